@@ -1,0 +1,153 @@
+#include "detect/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace adem {
+
+std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>& balls, double skin)
+{
+    std::vector<std::pair<BallId, BallId>> pairs;
+    const auto n = static_cast<BallId>(balls.size());
+    if (n < 2) return pairs;
+
+    Vec3 lo = balls[0].position, hi = balls[0].position;
+    double r_max = 0.0;
+    for (const Ball& b : balls) {
+        lo = lo.cwiseMin(b.position);
+        hi = hi.cwiseMax(b.position);
+        r_max = std::max(r_max, b.radius);
+    }
+    // Cell edge: no pair closer than 2 r_max + skin spans more than one cell. Cap the
+    // grid at about 8 cells per ball so a sparse scene cannot allocate a huge grid.
+    double edge = 2.0 * r_max + skin;
+    const Vec3 extent = (hi - lo).cwiseMax(Vec3::Constant(edge));
+    while ((extent / edge).array().ceil().prod() > 8.0 * n + 27.0) edge *= 1.5;
+    const Eigen::Vector3i dims = ((extent / edge).array().floor().cast<int>() + 1).matrix();
+
+    auto cell_of = [&](const Vec3& x) {
+        Eigen::Vector3i c = ((x - lo) / edge).array().floor().cast<int>().matrix();
+        return c.cwiseMax(Eigen::Vector3i::Zero()).cwiseMin(dims - Eigen::Vector3i::Ones()).eval();
+    };
+    auto index_of = [&](const Eigen::Vector3i& c) { return (c.z() * dims.y() + c.y()) * dims.x() + c.x(); };
+
+    // Counting sort of balls into cells: cell k holds order[start[k] .. start[k+1]).
+    const int n_cells = dims.prod();
+    std::vector<int> start(n_cells + 1, 0), cell(n);
+    for (BallId i = 0; i < n; ++i) ++start[(cell[i] = index_of(cell_of(balls[i].position))) + 1];
+    for (int k = 0; k < n_cells; ++k) start[k + 1] += start[k];
+    std::vector<BallId> order(n);
+    {
+        std::vector<int> fill(start.begin(), start.end() - 1);
+        for (BallId i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
+    }
+
+    std::vector<BallId> near;
+    for (BallId i = 0; i < n; ++i) {
+        const Eigen::Vector3i c = cell_of(balls[i].position);
+        near.clear();
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const Eigen::Vector3i k = c + Eigen::Vector3i(dx, dy, dz);
+                    if ((k.array() < 0).any() || (k.array() >= dims.array()).any()) continue;
+                    const int id = index_of(k);
+                    for (int s = start[id]; s < start[id + 1]; ++s) {
+                        const BallId j = order[s];
+                        if (j <= i) continue;
+                        const double reach = balls[i].radius + balls[j].radius + skin;
+                        if ((balls[j].position - balls[i].position).squaredNorm() < reach * reach)
+                            near.push_back(j);
+                    }
+                }
+        std::sort(near.begin(), near.end());
+        for (BallId j : near) pairs.emplace_back(i, j);
+    }
+    return pairs;
+}
+
+bool detection_is_stale(const World& w)
+{
+    if (w.needs_detection) return true;
+    double ball_move2 = 0.0;
+    for (std::size_t i = 0; i < w.balls.size(); ++i)
+        ball_move2 = std::max(ball_move2, (w.balls[i].position - w.positions_at_detection[i]).squaredNorm());
+    const double ball_move = std::sqrt(ball_move2);
+    if (w.ball_ball_law && 2.0 * ball_move >= w.skin) return true;
+    if (w.ball_wall_law)
+        for (std::size_t k = 0; k < w.walls.size(); ++k)
+            if (ball_move + (w.walls[k].point - w.wall_points_at_detection[k]).norm() >= w.skin) return true;
+    return false;
+}
+
+namespace {
+
+// Merge the new key list with the old set: states of surviving pairs are kept.
+template <class Pair, class Key, class MakeKey, class Make>
+std::vector<Pair> merge_pairs(const std::vector<Pair>& old, const std::vector<Key>& keys,
+                              MakeKey key_of, Make make)
+{
+    std::vector<Pair> out;
+    out.reserve(keys.size());
+    std::size_t o = 0;
+    for (const Key& k : keys) {
+        while (o < old.size() && key_of(old[o]) < k) ++o;
+        if (o < old.size() && key_of(old[o]) == k) out.push_back(old[o]);
+        else out.push_back(make(k));
+    }
+    return out;
+}
+
+}  // namespace
+
+void update_neighbour_lists(World& w)
+{
+    if (w.skin <= 0.0) {
+        double r_min = w.balls.empty() ? 1.0 : w.balls[0].radius;
+        for (const Ball& b : w.balls) r_min = std::min(r_min, b.radius);
+        w.skin = w.settings.skin > 0.0 ? w.settings.skin : 0.1 * r_min;
+    }
+
+    if (w.ball_ball_law) {
+        const auto keys = find_close_pairs(w.balls, w.skin);
+        w.contacts = merge_pairs(
+            w.contacts, keys, [](const BallPair<LinearContact>& c) { return std::pair(c.a, c.b); },
+            [&](const std::pair<BallId, BallId>& k) {
+                BallPair<LinearContact> c;
+                c.a = k.first;
+                c.b = k.second;
+                c.params = linear_contact_params(w.springs_of(k.first), w.springs_of(k.second));
+                return c;
+            });
+    }
+
+    if (w.ball_wall_law) {
+        std::vector<std::pair<WallId, BallId>> keys;
+        for (WallId k = 0; k < static_cast<WallId>(w.walls.size()); ++k)
+            for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
+                double h;
+                Vec3 normal;
+                w.walls[k].surface(w.balls[i].position, h, normal);
+                if (h - w.balls[i].radius < w.skin) keys.emplace_back(k, i);
+            }
+        w.wall_contacts = merge_pairs(
+            w.wall_contacts, keys, [](const WallPair<LinearContact>& c) { return std::pair(c.wall, c.ball); },
+            [&](const std::pair<WallId, BallId>& k) {
+                const Wall& wall = w.walls[k.first];
+                WallPair<LinearContact> c;
+                c.wall = k.first;
+                c.ball = k.second;
+                c.params = linear_contact_params(w.springs_of(k.second), {wall.k_n, wall.k_s, wall.friction});
+                return c;
+            });
+    }
+
+    w.positions_at_detection.resize(w.balls.size());
+    for (std::size_t i = 0; i < w.balls.size(); ++i) w.positions_at_detection[i] = w.balls[i].position;
+    w.wall_points_at_detection.resize(w.walls.size());
+    for (std::size_t k = 0; k < w.walls.size(); ++k) w.wall_points_at_detection[k] = w.walls[k].point;
+    w.needs_detection = false;
+    ++w.detections;
+}
+
+}  // namespace adem

@@ -1,0 +1,207 @@
+// engine/step.cpp -- one time step, top to bottom (physics.md §7.1, style.md §2).
+#include "engine/step.hpp"
+
+#include "detect/neighbour_list.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace adem {
+
+namespace {
+
+BodyMotion motion_of(const Ball& b) { return {b.position, b.velocity, b.spin}; }
+
+// Stage 4 for a ball pair: a gets F and branch_a x F + M; b gets -F and branch_b x (-F) - M.
+void accumulate(World& w, BallId a, BallId b, const ContactGeometry& g, const Vec3& f, const Vec3& m)
+{
+    w.force[a] += f;
+    w.moment[a] += g.branch_a.cross(f) + m;
+    w.force[b] -= f;
+    w.moment[b] += g.branch_b.cross(-f) - m;
+}
+
+// Scratch space for one law's results; reused every step, so the hot loop never allocates.
+template <class Law>
+struct Scratch {
+    std::vector<typename Law::Result> results;
+    std::vector<ContactGeometry> geometry;
+    void resize(std::size_t n)
+    {
+        results.resize(n);
+        geometry.resize(n);
+    }
+};
+
+// Stages 2-3 for one homogeneous ball-pair set, on threads into a result vector
+// (every pair writes its own slot, so the thread count cannot change the numbers).
+template <class Law>
+void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, Scratch<Law>& s)
+{
+    s.resize(pairs.size());
+    const double dt = w.settings.dt;
+    const auto n = static_cast<std::int64_t>(pairs.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (n > 2048)
+    for (std::int64_t k = 0; k < n; ++k) {
+        const BallPair<Law>& p = pairs[k];
+        const Ball& a = w.balls[p.a];
+        const Ball& b = w.balls[p.b];
+        s.geometry[k] = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
+        s.results[k] = Law::update(p.params, p.state, s.geometry[k], dt);
+    }
+}
+
+void contact_stage(World& w)
+{
+    static Scratch<LinearContact> s;
+    update_ball_pairs(w, w.contacts, s);
+    for (std::size_t k = 0; k < w.contacts.size(); ++k) {           // stage 4, in pair order
+        auto& c = w.contacts[k];
+        const auto& r = s.results[k];
+        c.state = r.state;
+        if (r.active) accumulate(w, c.a, c.b, s.geometry[k], r.force_on_a, r.couple_on_a);
+    }
+}
+
+void bond_stage(World& w)
+{
+    static Scratch<ParallelBond> s;
+    update_ball_pairs(w, w.bonds, s);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < w.bonds.size(); ++k) {
+        auto& bond = w.bonds[k];
+        const auto& r = s.results[k];
+        if (r.broken) {                                              // physics.md §2.3
+            w.breakages.push_back({w.step, w.time, bond.a, bond.b, s.geometry[k].point, r.mode,
+                                   r.sigma_max, r.tau_max});
+            continue;
+        }
+        bond.state = r.state;
+        accumulate(w, bond.a, bond.b, s.geometry[k], r.force_on_a, r.couple_on_a);
+        w.bonds[kept++] = bond;
+    }
+    w.bonds.resize(kept);
+}
+
+void wall_stage(World& w)
+{
+    for (Wall& wall : w.walls) wall.force = Vec3::Zero();
+    const double dt = w.settings.dt;
+    for (auto& c : w.wall_contacts) {
+        const Ball& ball = w.balls[c.ball];
+        Wall& wall = w.walls[c.wall];
+        double h;
+        Vec3 normal;
+        wall.surface(ball.position, h, normal);
+        const ContactGeometry g = ball_surface_geometry(motion_of(ball), ball.radius, normal, h, wall.velocity);
+        const auto r = LinearContact::update(c.params, c.state, g, dt);
+        c.state = r.state;
+        if (!r.active) continue;
+        w.force[c.ball] += r.force_on_a;
+        w.moment[c.ball] += g.branch_a.cross(r.force_on_a) + r.couple_on_a;
+        wall.force -= r.force_on_a;
+    }
+}
+
+double sign(double x) { return (x > 0.0) - (x < 0.0); }
+
+// Stage 5: body loads, local damping (physics.md §7.4), central difference (§7.1).
+void integrate(World& w)
+{
+    const double dt = w.settings.dt;
+    const double alpha = w.settings.local_damping;
+    double work = 0.0, work_abs = 0.0, damping = 0.0;
+    for (std::size_t i = 0; i < w.balls.size(); ++i) {
+        Ball& b = w.balls[i];
+        if (b.fixed) {   // prescribed motion: the contacts' load is work done by the driver
+            const double dw = -(w.force[i].dot(b.velocity) + w.moment[i].dot(b.spin)) * dt;
+            work += dw;
+            work_abs += std::abs(dw);
+            b.position += dt * b.velocity;
+            b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
+            continue;
+        }
+        const Vec3 external = b.mass * w.settings.gravity + b.applied_force;
+        Vec3 f = w.force[i] + external;
+        Vec3 m = w.moment[i] + b.applied_moment;
+        Vec3 f_damp = Vec3::Zero(), m_damp = Vec3::Zero();
+        if (alpha > 0.0)
+            for (int d = 0; d < 3; ++d) {
+                f_damp[d] = -alpha * std::abs(f[d]) * sign(b.velocity[d]);
+                m_damp[d] = -alpha * std::abs(m[d]) * sign(b.spin[d]);
+            }
+        f += f_damp;
+        m += m_damp;
+        b.velocity += dt * f / b.mass;
+        b.spin += dt * m / b.inertia;
+        b.position += dt * b.velocity;
+        b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
+        const double dw = (external.dot(b.velocity) + b.applied_moment.dot(b.spin)) * dt;
+        work += dw;
+        work_abs += std::abs(dw);
+        damping -= (f_damp.dot(b.velocity) + m_damp.dot(b.spin)) * dt;
+        if (!std::isfinite(b.position.squaredNorm() + b.velocity.squaredNorm() + b.spin.squaredNorm())) {
+            std::ostringstream msg;
+            msg << "step " << w.step << " (t = " << w.time << " s): non-finite position or velocity of ball "
+                << i << "; likely cause: time step dt = " << dt
+                << " s above the stable limit, or a zero or non-finite mass or stiffness";
+            throw InstabilityError(msg.str());
+        }
+    }
+    for (Wall& wall : w.walls) {
+        const double dw = -wall.force.dot(wall.velocity) * dt;   // the wall pushes the balls with -force
+        work += dw;
+        work_abs += std::abs(dw);
+        wall.point += dt * wall.velocity;
+    }
+    w.energy.work_in += work;
+    w.energy.work_in_abs += work_abs;
+    w.energy.damping += damping;
+}
+
+void check_time_step(const World& w)
+{
+    if (w.settings.allow_unstable_dt) return;
+    const TimeStepEstimate est = estimate_critical_time_step(w);
+    if (w.settings.dt > est.dt) {
+        std::ostringstream msg;
+        msg << "step " << w.step << ": time step dt = " << w.settings.dt
+            << " s exceeds the estimated stable limit " << est.dt << " s (" << est.describe()
+            << "); lower run.dt or run.dt_safety, or set run.allow_unstable_dt = true for a stability study";
+        throw InstabilityError(msg.str());
+    }
+}
+
+}  // namespace
+
+void prepare(World& w)
+{
+    w.force.assign(w.balls.size(), Vec3::Zero());
+    w.moment.assign(w.balls.size(), Vec3::Zero());
+    w.needs_detection = true;
+    update_neighbour_lists(w);
+    check_time_step(w);
+    const Energies e = energies(w);
+    w.energy.initial = e.kinetic + e.stored;
+    w.prepared = true;
+}
+
+void advance(World& w)
+{
+    require(w.prepared, "advance() called before prepare()");
+    if (detection_is_stale(w)) {                     // 1 detect: pairs in, pairs out
+        update_neighbour_lists(w);
+        check_time_step(w);
+    }
+    std::fill(w.force.begin(), w.force.end(), Vec3::Zero());
+    std::fill(w.moment.begin(), w.moment.end(), Vec3::Zero());
+    if (w.ball_ball_law) contact_stage(w);           // 2-4 geometry, law, accumulate
+    if (!w.bonds.empty()) bond_stage(w);
+    if (w.ball_wall_law) wall_stage(w);
+    integrate(w);                                    // 5 integrate
+    w.time += w.settings.dt;
+    ++w.step;
+    if (w.settings.energy_check_every > 0 && w.step % w.settings.energy_check_every == 0) check_energy(w);
+}
+
+}  // namespace adem

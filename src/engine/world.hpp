@@ -1,0 +1,100 @@
+// engine/world.hpp -- everything one simulation holds, as plain data.
+//
+// One homogeneous set per law, chosen when the scene is read: a scene without
+// bonds has an empty bond set and pays nothing for it; a ball-ball law "none"
+// switches contact detection off.
+#pragma once
+#include "bodies/ball.hpp"
+#include "bodies/wall.hpp"
+#include "laws/linear_contact.hpp"
+#include "laws/parallel_bond.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace adem {
+
+template <class Law>
+struct BallPair {                    // keyed by (a, b), a < b; sets are sorted by key
+    BallId a = 0, b = 0;
+    typename Law::Params params;
+    typename Law::State state;
+};
+
+template <class Law>
+struct WallPair {                    // keyed by (wall, ball)
+    WallId wall = 0;
+    BallId ball = 0;
+    typename Law::Params params;
+    typename Law::State state;
+};
+
+// One bond breakage (physics.md §2.3), logged for output.
+struct Breakage {
+    std::int64_t step = 0;
+    double time = 0.0;          // [s]
+    BallId a = 0, b = 0;
+    Vec3 point = Vec3::Zero();  // contact point at breakage [m]
+    BreakMode mode = BreakMode::none;
+    double sigma_max = 0.0;     // [Pa]
+    double tau_max = 0.0;       // [Pa]
+};
+
+struct Settings {
+    double dt = 0.0;                  // time step [s]
+    double local_damping = 0.0;       // alpha_d, physics.md §7.4 [-]
+    Vec3 gravity = Vec3::Zero();      // [m/s^2]
+    bool allow_unstable_dt = false;   // run above the estimated limit (stability studies)
+    double skin = 0.0;                // neighbour-list skin [m]; 0: 0.1 x smallest radius
+    int energy_check_every = 100;     // steps between energy blow-up checks
+    double blowup_factor = 1.0e3;     // stop when E_kin + E_stored > factor x energy budget
+    int threads = 1;                  // force-loop threads; results do not depend on it
+};
+
+// Energy ledger (physics.md §7): what came in, what is stored, what is moving.
+struct EnergyLedger {
+    double initial = 0.0;        // E_kin + E_stored at the first step [J]
+    double work_in = 0.0;        // net work of walls, prescribed balls, loads, gravity [J]
+    double work_in_abs = 0.0;    // the same with every increment counted positive [J]
+    double damping = 0.0;        // work removed by local damping (>= 0) [J]
+};
+
+struct World {
+    std::vector<Material> materials;
+    std::vector<Ball> balls;
+    std::vector<Wall> walls;
+    Settings settings;
+
+    bool ball_ball_law = true;    // "linear" (true) or "none"
+    bool ball_wall_law = true;
+    std::vector<BallPair<LinearContact>> contacts;        // candidate pairs (within skin)
+    std::vector<WallPair<LinearContact>> wall_contacts;   // candidate ball-wall pairs
+    std::vector<BallPair<ParallelBond>> bonds;            // intact bonds
+    std::vector<Breakage> breakages;
+
+    double time = 0.0;            // [s]
+    std::int64_t step = 0;
+    EnergyLedger energy;
+
+    // Per-step loads on each ball (stage 4), kept for measurement.
+    std::vector<Vec3> force;      // [N]
+    std::vector<Vec3> moment;     // [N m]
+
+    // Neighbour-list bookkeeping (detect/).
+    bool needs_detection = true;
+    std::vector<Vec3> positions_at_detection;
+    std::vector<Vec3> wall_points_at_detection;
+    double skin = 0.0;            // in use [m]
+    int detections = 0;           // how many rebuilds so far
+    bool prepared = false;
+
+    // Wall contact springs of ball i (seed Eqs. 1, 3).
+    BallSprings springs_of(BallId i) const
+    {
+        const Ball& b = balls[i];
+        const Material& m = materials[b.material];
+        return ball_springs(b.radius, m.contact_modulus, m.stiffness_ratio, m.friction);
+    }
+};
+
+}  // namespace adem

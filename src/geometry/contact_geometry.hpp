@@ -1,0 +1,93 @@
+// geometry/contact_geometry.hpp -- the pair geometry every contact law sees.
+//
+// Conventions, stated once for every contact (physics.md §0.2, §0.3):
+//  - pair (a, b): ball-ball, a has the smaller id; ball-wall, a is the ball, b the wall;
+//  - normal points from a to b (ball-wall: from the ball centre to the wall);
+//  - overlap = -gap > 0 when the bodies interpenetrate;
+//  - velocities are those of a relative to b, taken at the contact point;
+//  - laws return the force and the couple acting on a; engine/step.cpp adds the
+//    lever arms: a gets branch_a x F + M, b gets branch_b x (-F) - M.
+#pragma once
+#include "core/types.hpp"
+
+#include <cmath>
+
+namespace adem {
+
+struct ContactGeometry {
+    Vec3   normal = Vec3::UnitX();          // unit vector, a -> b                        [-]
+    double overlap = 0.0;                   // R_a + R_b - d (ball-wall: R - h)            [m]
+    Vec3   point = Vec3::Zero();            // contact point, mid-gap or mid-overlap       [m]
+    Vec3   branch_a = Vec3::Zero();         // point - centre of a                         [m]
+    Vec3   branch_b = Vec3::Zero();         // point - centre of b (wall: zero)            [m]
+    Vec3   relative_velocity = Vec3::Zero();  // V of a w.r.t. b at the point (§0.3)     [m/s]
+    Vec3   relative_spin = Vec3::Zero();    // omega_a - omega_b                           [rad/s]
+    double mean_spin_n = 0.0;               // (omega_a + omega_b)/2 . normal, twist rate  [rad/s]
+
+    double normal_velocity() const { return relative_velocity.dot(normal); }   // > 0: approach
+    Vec3   shear_velocity() const { return relative_velocity - normal_velocity() * normal; }
+};
+
+// Kinematics of one rigid body, as a contact sees it.
+struct BodyMotion {
+    Vec3 centre = Vec3::Zero();     // [m]
+    Vec3 velocity = Vec3::Zero();   // [m/s]
+    Vec3 spin = Vec3::Zero();       // [rad/s]
+};
+
+// Carry a stored in-plane vector w from the plane normal to n_old into the plane
+// normal to n_new, then twist it about n_new by psi [rad] (physics.md §0.4).
+// Exact rotations: |w| is kept to round-off.
+inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_new, double psi)
+{
+    Vec3 out = w;
+    const Vec3 axis = n_old.cross(n_new);
+    const double s = axis.norm();
+    if (s > 0.0) {   // swing by atan2(|n_old x n_new|, n_old . n_new) about the common normal
+        const double angle = std::atan2(s, n_old.dot(n_new));
+        out = Eigen::AngleAxisd(angle, axis / s) * out;
+    }
+    if (psi != 0.0) out = Eigen::AngleAxisd(psi, n_new) * out;
+    return out;
+}
+
+// Ball a (radius r_a) against ball b (radius r_b); physics.md §0.2-0.3.
+inline ContactGeometry ball_ball_geometry(const BodyMotion& a, double r_a,
+                                          const BodyMotion& b, double r_b)
+{
+    ContactGeometry g;
+    const Vec3 ab = b.centre - a.centre;
+    const double d = ab.norm();
+    g.normal = ab / d;
+    const double gap = d - r_a - r_b;
+    g.overlap = -gap;
+    g.branch_a = (r_a + 0.5 * gap) * g.normal;
+    g.branch_b = -(r_b + 0.5 * gap) * g.normal;
+    g.point = a.centre + g.branch_a;
+    g.relative_velocity = (a.velocity + a.spin.cross(g.branch_a))
+                        - (b.velocity + b.spin.cross(g.branch_b));
+    g.relative_spin = a.spin - b.spin;
+    g.mean_spin_n = 0.5 * (a.spin + b.spin).dot(g.normal);
+    return g;
+}
+
+// Ball against a wall surface: `normal` from the ball centre towards the surface,
+// `distance` h from the centre to the surface, `wall_velocity` of the surface
+// (walls translate only). Shared by the plane and the cylinder (physics.md §0.2).
+inline ContactGeometry ball_surface_geometry(const BodyMotion& a, double r_a, const Vec3& normal,
+                                             double distance, const Vec3& wall_velocity)
+{
+    ContactGeometry g;
+    g.normal = normal;
+    const double gap = distance - r_a;
+    g.overlap = -gap;
+    g.branch_a = (r_a + 0.5 * gap) * normal;
+    g.branch_b = Vec3::Zero();
+    g.point = a.centre + g.branch_a;
+    g.relative_velocity = a.velocity + a.spin.cross(g.branch_a) - wall_velocity;
+    g.relative_spin = a.spin;
+    g.mean_spin_n = 0.5 * a.spin.dot(normal);
+    return g;
+}
+
+}  // namespace adem

@@ -1,0 +1,101 @@
+#include "laws/strength.hpp"
+
+#include <cmath>
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_sf_gamma.h>
+#include <memory>
+#include <numbers>
+
+namespace adem {
+
+namespace {
+// splitmix64: mixes (seed, pair, stream) into one well-spread 64-bit seed.
+std::uint64_t mix(std::uint64_t x)
+{
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+struct RngDeleter {
+    void operator()(gsl_rng* r) const { gsl_rng_free(r); }
+};
+}  // namespace
+
+double draw_strength(const StrengthDistribution& d, std::uint64_t seed, std::int64_t a,
+                     std::int64_t b, int stream)
+{
+    if (d.kind == StrengthDistribution::Kind::constant) return d.value;
+    const std::uint64_t s = mix(mix(mix(seed) ^ std::uint64_t(a)) ^ std::uint64_t(b)) ^ std::uint64_t(stream);
+    std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_mt19937));
+    gsl_rng_set(rng.get(), static_cast<unsigned long>(mix(s)));
+    if (d.kind == StrengthDistribution::Kind::normal) {
+        double x;
+        do x = d.mean + gsl_ran_gaussian(rng.get(), d.std);   // truncated to > 0 by redrawing
+        while (!(x > 0.0));
+        return x;
+    }
+    double x;
+    do x = gsl_ran_weibull(rng.get(), d.scale, d.shape);   // x = eta (-ln U)^(1/k)
+    while (!(x > 0.0));
+    return x;
+}
+
+double StrengthDistribution::expected_mean() const
+{
+    switch (kind) {
+    case Kind::constant: return value;
+    case Kind::normal: {   // physics.md §2.4: mean + s Lambda
+        const double a = -mean / std;
+        const double lambda = gsl_ran_ugaussian_pdf(a) / gsl_cdf_ugaussian_Q(a);
+        return mean + std * lambda;
+    }
+    case Kind::weibull: return scale * gsl_sf_gamma(1.0 + 1.0 / shape);
+    }
+    return 0.0;
+}
+
+double StrengthDistribution::expected_variance() const
+{
+    switch (kind) {
+    case Kind::constant: return 0.0;
+    case Kind::normal: {   // physics.md §2.4: s^2 (1 + a Lambda - Lambda^2)
+        const double a = -mean / std;
+        const double lambda = gsl_ran_ugaussian_pdf(a) / gsl_cdf_ugaussian_Q(a);
+        return std * std * (1.0 + a * lambda - lambda * lambda);
+    }
+    case Kind::weibull: {
+        const double g1 = gsl_sf_gamma(1.0 + 1.0 / shape);
+        return scale * scale * (gsl_sf_gamma(1.0 + 2.0 / shape) - g1 * g1);
+    }
+    }
+    return 0.0;
+}
+
+std::vector<Problem> StrengthDistribution::check(const std::string& field) const
+{
+    std::vector<Problem> out;
+    auto positive = [&](const char* name, double v) {
+        if (!(v > 0.0) || !std::isfinite(v))
+            out.push_back({field + "." + name, format_number(v), "must be > 0 and finite [Pa]"});
+    };
+    switch (kind) {
+    case Kind::constant: positive("value", value); break;
+    case Kind::normal:
+        positive("std", std);
+        if (!std::isfinite(mean)) out.push_back({field + ".mean", format_number(mean), "must be finite [Pa]"});
+        else if (std > 0.0 && mean / std < -5.0)   // acceptance of the redraw below 3e-7
+            out.push_back({field + ".mean", format_number(mean), "must be >= -5 std (truncated normal would almost never draw > 0) [Pa]"});
+        break;
+    case Kind::weibull:
+        if (!(shape > 0.0) || !std::isfinite(shape))
+            out.push_back({field + ".shape", format_number(shape), "must be > 0 and finite [-]"});
+        positive("scale", scale);
+        break;
+    }
+    return out;
+}
+
+}  // namespace adem

@@ -1,0 +1,22 @@
+# Every tests/**/X_test.cpp is one GoogleTest program; its tests are registered
+# with CTest one by one. Tests labelled "long" (names ending in _long_test.cpp)
+# stay out of the default run: ctest -L long runs them.
+include(GoogleTest)
+file(GLOB_RECURSE ADEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB ADEM_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(adem_test_support STATIC ${ADEM_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp)
+target_include_directories(adem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(adem_test_support PUBLIC adem GTest::gtest)
+target_compile_definitions(adem_test_support PUBLIC
+  ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ADEM_CLI="$<TARGET_FILE:asphalt-dem>")
+foreach(src ${ADEM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE adem_test_support GTest::gtest_main)
+  add_dependencies(${name} asphalt-dem)
+  if(name MATCHES "_long_test$")
+    gtest_discover_tests(${name} PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
