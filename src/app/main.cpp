@@ -1,1 +1,94 @@
-int main() { return 0; }
+// app/main.cpp -- the command line: asphalt-dem run | check | scene-help.
+// Library code throws; this is the one place that reports and chooses the exit code.
+#include "engine/step.hpp"
+#include "io/run.hpp"
+#include "io/scene.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+// Progress only on a terminal, never in CI.
+bool interactive() { return isatty(fileno(stderr)) && std::getenv("CI") == nullptr; }
+
+int run_command(const std::string& path, const std::string& output_dir, bool quiet)
+{
+    adem::Scene scene = adem::read_scene(path);
+    adem::RunOptions options;
+    options.output_directory = output_dir;
+    options.progress = !quiet && interactive();
+    if (!quiet)
+        std::cout << "scene " << scene.name << ": " << scene.world.balls.size() << " balls, "
+                  << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "
+                  << scene.steps << " steps of dt = " << scene.world.settings.dt << " s\n";
+    const adem::RunSummary r = adem::run_scene(scene, options);
+    if (!quiet)
+        std::cout << "done: " << r.steps << " steps, simulated " << r.simulated_time << " s in " << r.wall_seconds
+                  << " s (dt = " << r.dt << " s, estimated limit " << r.dt_estimate << " s)\n"
+                  << "  history and snapshots: " << r.h5.string() << "\n"
+                  << "  history as CSV:        " << r.csv.string() << "\n"
+                  << "  ParaView:              " << r.xdmf.string() << "\n";
+    return 0;
+}
+
+int check_command(const std::string& path)
+{
+    adem::Scene scene = adem::read_scene(path);
+    adem::prepare(scene.world);
+    const adem::TimeStepEstimate est = adem::estimate_critical_time_step(scene.world);
+    std::cout << "scene " << scene.name << " is valid: " << scene.world.balls.size() << " balls, "
+              << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "
+              << scene.world.contacts.size() << " candidate contacts\n"
+              << "  dt = " << scene.world.settings.dt << " s, estimated stable limit " << est.dt << " s ("
+              << est.describe() << "), " << scene.steps << " steps\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"asphalt-dem: discrete element model of visco-elastic asphalt mixtures\n"
+                 "(after Cai, McDowell & Airey 2014). Every law is checked against an exact solution;\n"
+                 "see README.md and shared physics reference."};
+    app.require_subcommand(1);
+
+    std::string scene_path, output_dir;
+    bool quiet = false;
+    CLI::App* run = app.add_subcommand("run", "Run one scene file (TOML) and write NAME.h5 (history, snapshots, "
+                                              "breakages), NAME.csv (history) and NAME.xdmf (open in ParaView).");
+    run->add_option("scene", scene_path, "scene file, e.g. verification/scenes/two_ball_stretch.toml")->required();
+    run->add_option("-o,--output-dir", output_dir, "directory for the results (default: the scene's output.directory)");
+    run->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
+    std::string check_path;
+    CLI::App* check = app.add_subcommand("check", "Validate a scene file and print what it builds and its time step "
+                                                  "against the estimated stable limit; writes nothing.");
+    check->add_option("scene", check_path, "scene file")->required();
+
+    CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
+
+    CLI11_PARSE(app, argc, argv);
+    try {
+        if (*run) return run_command(scene_path, output_dir, quiet);
+        if (*check) return check_command(check_path);
+        if (*scene_help) {
+            std::cout << adem::scene_reference();
+            return 0;
+        }
+    } catch (const adem::InputError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const adem::InstabilityError& e) {
+        std::cerr << "instability: " << e.what() << "\nno result file was written\n";
+        return 3;
+    } catch (const std::exception& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

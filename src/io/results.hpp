@@ -1,0 +1,78 @@
+// io/results.hpp -- what a run writes: a time history, snapshots of particle and
+// bond state, the breakage log, the scene text and provenance.
+//
+// Files (style.md §9): NAME.h5 (everything), NAME.csv (the history), NAME.xdmf
+// (ParaView reads the snapshots through it). Each is written as NAME.ext.partial
+// and renamed when complete, so a crash never leaves a file that looks complete.
+// HDF5 layout:
+//   /scene                       string attribute: the scene file text
+//   /provenance                  attributes: version, build, seed, scene_path, created
+//   /history/<column>            1-D double datasets, attribute "units"
+//   /snapshots/<step>/           attributes: step, time [s]
+//       balls/position (N x 3) [m], velocity (N x 3) [m/s], spin (N x 3) [rad/s],
+//       orientation (N x 4, w x y z), radius (N) [m], force (N x 3) [N], fixed (N, 0/1)
+//       bonds/pair (M x 2, ball ids), force_n (M) [N], force_s (M x 3) [N],
+//       moment_n (M) [N m], moment_s (M x 3) [N m], sigma_max (M) [Pa], tau_max (M) [Pa]
+//   /breakages/step, time, a, b, point (K x 3), mode (0 none,1 tension,2 shear,3 both),
+//       sigma_max, tau_max
+#pragma once
+#include "engine/world.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace adem {
+
+struct HistoryColumn {
+    std::string name;   // e.g. "time", "wall.top.force_z"
+    std::string unit;   // e.g. "s", "N", "-"
+};
+
+struct History {
+    std::vector<HistoryColumn> columns;
+    std::vector<std::vector<double>> rows;   // one row per record, one value per column
+};
+
+struct Snapshot {
+    std::int64_t step = 0;
+    double time = 0.0;                        // [s]
+    std::vector<Vec3> position, velocity, spin, force;
+    std::vector<Quat> orientation;
+    std::vector<double> radius;
+    std::vector<int> fixed;
+    std::vector<std::pair<BallId, BallId>> bond_pair;
+    std::vector<double> bond_force_n, bond_moment_n, bond_sigma_max, bond_tau_max;
+    std::vector<Vec3> bond_force_s, bond_moment_s;
+};
+
+// Takes a snapshot of the world now (velocities are the half-step values).
+Snapshot snapshot_of(const World& w);
+
+// Writes NAME.h5.partial while the run goes on; finish() writes the history, the
+// breakages, the CSV and the XDMF, then renames every file to its final name.
+// Destroying an unfinished writer removes its .partial file.
+class ResultWriter {
+public:
+    // `stem` is the output path without extension, e.g. "out/creep".
+    ResultWriter(std::filesystem::path stem, const std::string& scene_text,
+                 const std::map<std::string, std::string>& provenance);
+    ~ResultWriter();
+    ResultWriter(const ResultWriter&) = delete;
+    ResultWriter& operator=(const ResultWriter&) = delete;
+
+    void add_snapshot(const Snapshot& s);
+    void finish(const History& history, const std::vector<Breakage>& breakages);
+
+    std::filesystem::path h5_path() const;
+    std::filesystem::path csv_path() const;
+    std::filesystem::path xdmf_path() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace adem

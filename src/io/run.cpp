@@ -1,0 +1,157 @@
+#include "io/run.hpp"
+
+#include "engine/step.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <unistd.h>
+
+namespace adem {
+
+namespace {
+
+void add_vector(std::vector<HistoryColumn>& c, const std::string& name, const std::string& unit)
+{
+    for (const char* axis : {"_x", "_y", "_z"}) c.push_back({name + axis, unit});
+}
+void put(std::vector<double>& row, const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); }
+
+const BallPair<ParallelBond>* find_bond(const World& w, BallId a, BallId b)
+{
+    auto it = std::lower_bound(w.bonds.begin(), w.bonds.end(), std::pair(a, b),
+                               [](const auto& x, const auto& key) { return std::pair(x.a, x.b) < key; });
+    return it != w.bonds.end() && it->a == a && it->b == b ? &*it : nullptr;
+}
+
+std::string bond_name(BallId a, BallId b) { return "bond." + std::to_string(a) + "-" + std::to_string(b); }
+
+}  // namespace
+
+std::vector<HistoryColumn> history_columns(const Scene& s)
+{
+    std::vector<HistoryColumn> c = {{"time", "s"},           {"step", "-"},          {"kinetic_energy", "J"},
+                                    {"stored_energy", "J"},  {"work_in", "J"},        {"damping_work", "J"},
+                                    {"contacts_active", "-"}, {"bonds_intact", "-"},  {"bonds_broken", "-"}};
+    for (const Wall& wall : s.world.walls) {
+        add_vector(c, "wall." + wall.name + ".force", "N");
+        add_vector(c, "wall." + wall.name + ".position", "m");
+    }
+    for (BallId i : s.output.track_balls) {
+        const std::string b = "ball." + std::to_string(i);
+        add_vector(c, b + ".position", "m");
+        add_vector(c, b + ".velocity", "m/s");
+        add_vector(c, b + ".spin", "rad/s");
+        add_vector(c, b + ".rotation", "rad");
+        add_vector(c, b + ".force", "N");
+        add_vector(c, b + ".moment", "N m");
+    }
+    for (auto [a, b] : s.output.track_bonds) {
+        const std::string n = bond_name(a, b);
+        c.push_back({n + ".force_n", "N"});
+        add_vector(c, n + ".force_s", "N");
+        c.push_back({n + ".moment_n", "N m"});
+        add_vector(c, n + ".moment_s", "N m");
+        c.push_back({n + ".sigma_max", "Pa"});
+        c.push_back({n + ".tau_max", "Pa"});
+        c.push_back({n + ".intact", "-"});
+    }
+    return c;
+}
+
+std::vector<double> history_row(const Scene& s, const World& w)
+{
+    const Energies e = energies(w);
+    std::size_t active = 0;
+    for (const auto& c : w.contacts) active += !c.state.normal.isZero();
+    for (const auto& c : w.wall_contacts) active += !c.state.normal.isZero();
+    std::vector<double> row = {w.time,
+                               static_cast<double>(w.step),
+                               e.kinetic,
+                               e.stored,
+                               w.energy.work_in,
+                               w.energy.damping,
+                               static_cast<double>(active),
+                               static_cast<double>(w.bonds.size()),
+                               static_cast<double>(w.breakages.size())};
+    for (const Wall& wall : w.walls) {
+        put(row, wall.force);
+        put(row, wall.point);
+    }
+    for (BallId i : s.output.track_balls) {
+        const Ball& b = w.balls[i];
+        const Eigen::AngleAxisd aa(b.orientation);
+        put(row, b.position);
+        put(row, b.velocity);
+        put(row, b.spin);
+        put(row, Vec3(aa.angle() * aa.axis()));
+        put(row, w.force[i]);
+        put(row, w.moment[i]);
+    }
+    for (auto [a, b] : s.output.track_bonds) {
+        const auto* bond = find_bond(w, a, b);
+        if (!bond) {
+            row.insert(row.end(), 11, 0.0);   // broken: zero loads, intact = 0
+            continue;
+        }
+        const auto& st = bond->state;
+        row.push_back(st.force_n);
+        put(row, st.force_s);
+        row.push_back(st.moment_n);
+        put(row, st.moment_s);
+        row.push_back(ParallelBond::sigma_max(bond->params, st.force_n, st.moment_s));
+        row.push_back(ParallelBond::tau_max(bond->params, st.force_s, st.moment_n));
+        row.push_back(1.0);
+    }
+    return row;
+}
+
+RunSummary run_scene(Scene& s, const RunOptions& options)
+{
+    using clock = std::chrono::steady_clock;
+    World& w = s.world;
+    prepare(w);
+    RunSummary summary;
+    summary.dt = w.settings.dt;
+    summary.dt_estimate = estimate_critical_time_step(w).dt;
+
+    const std::filesystem::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
+    const std::map<std::string, std::string> provenance = {
+        {"program", "asphalt-dem"}, {"version", ADEM_VERSION}, {"scene_path", s.path},
+        {"scene_name", s.name},     {"seed", std::to_string(s.seed)},
+        {"build", __DATE__ " " __TIME__}};
+    ResultWriter writer(dir / s.output.stem, s.text, provenance);
+
+    History history;
+    history.columns = history_columns(s);
+    history.rows.push_back(history_row(s, w));
+    writer.add_snapshot(snapshot_of(w));
+
+    const auto start = clock::now();
+    auto last_print = start;
+    for (std::int64_t k = 1; k <= s.steps; ++k) {
+        advance(w);
+        if (k % s.output.history_every == 0 || k == s.steps) history.rows.push_back(history_row(s, w));
+        if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
+            writer.add_snapshot(snapshot_of(w));
+        if (options.progress && clock::now() - last_print > std::chrono::milliseconds(500)) {
+            last_print = clock::now();
+            const double elapsed = std::chrono::duration<double>(last_print - start).count();
+            const double rate = k / elapsed;
+            std::fprintf(stderr, "\rstep %lld/%lld  t = %.4g s  %.3g steps/s  %.0f s left   ",
+                         static_cast<long long>(k), static_cast<long long>(s.steps), w.time, rate,
+                         (s.steps - k) / rate);
+        }
+    }
+    if (options.progress) std::fprintf(stderr, "\r%*s\r", 70, "");
+    writer.finish(history, w.breakages);
+    summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+    summary.steps = s.steps;
+    summary.simulated_time = w.time;
+    summary.h5 = writer.h5_path();
+    summary.csv = writer.csv_path();
+    summary.xdmf = writer.xdmf_path();
+    return summary;
+}
+
+}  // namespace adem

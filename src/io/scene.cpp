@@ -1,0 +1,718 @@
+// io/scene.cpp -- TOML -> validated Scene -> World. The only place where law
+// names exist as text.
+#include "io/scene.hpp"
+
+#include "engine/bonding.hpp"
+#include "engine/step.hpp"
+#include "specimen/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace adem {
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string node_text(const toml::node& n)
+{
+    std::ostringstream out;
+    if (auto s = n.as_string()) out << '"' << s->get() << '"';
+    else if (auto d = n.as_floating_point()) out << format_number(d->get());
+    else if (auto i = n.as_integer()) out << i->get();
+    else if (auto b = n.as_boolean()) out << (b->get() ? "true" : "false");
+    else if (n.is_array()) out << toml::toml_formatter(*n.as_array(), toml::format_flags::none);
+    else if (n.is_table()) out << "{...}";
+    return out.str();
+}
+
+// Collects every problem; reads typed values with their constraints.
+class Reader {
+public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    void problem(const std::string& field, const std::string& value, const std::string& allowed)
+    {
+        problems_.push_back({field, value, allowed});
+    }
+    void finish() const
+    {
+        if (!problems_.empty()) throw InputError(file_, problems_);
+    }
+    bool ok() const { return problems_.empty(); }
+
+    // Unknown keys are errors, with the nearest known key as a hint.
+    void known_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys)
+    {
+        for (auto&& [k, v] : t) {
+            const std::string key(k.str());
+            bool found = false;
+            std::string best;
+            std::size_t best_d = 3;
+            for (const char* known : keys) {
+                if (key == known) found = true;
+                const std::size_t d = edit_distance(key, known);
+                if (d < best_d) { best_d = d; best = known; }
+            }
+            if (!found)
+                problem(join(path, key), node_text(v),
+                        best.empty() ? "unknown key" : "unknown key (did you mean \"" + best + "\"?)");
+        }
+    }
+
+    static std::string join(const std::string& path, const std::string& key)
+    {
+        return path.empty() ? key : path + "." + key;
+    }
+
+    // A number; `rule` returns the empty string when the value is allowed.
+    std::optional<double> number(const toml::table& t, const std::string& path, const char* key,
+                                 bool required, const std::string& unit,
+                                 const std::function<std::string(double)>& rule = {})
+    {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) problem(join(path, key), "", "missing; required [" + unit + "]");
+            return std::nullopt;
+        }
+        std::optional<double> v;
+        if (auto d = n->as_floating_point()) v = d->get();
+        else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+        if (!v) {
+            problem(join(path, key), node_text(*n), "must be a number [" + unit + "]");
+            return std::nullopt;
+        }
+        if (!std::isfinite(*v)) {
+            problem(join(path, key), node_text(*n), "must be finite [" + unit + "]");
+            return std::nullopt;
+        }
+        if (rule) {
+            const std::string why = rule(*v);
+            if (!why.empty()) {
+                problem(join(path, key), node_text(*n), why + " [" + unit + "]");
+                return std::nullopt;
+            }
+        }
+        return v;
+    }
+
+    std::optional<std::int64_t> integer(const toml::table& t, const std::string& path, const char* key,
+                                        bool required, std::int64_t min_value)
+    {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) problem(join(path, key), "", "missing; required (integer)");
+            return std::nullopt;
+        }
+        auto i = n->as_integer();
+        if (!i) {
+            problem(join(path, key), node_text(*n), "must be an integer");
+            return std::nullopt;
+        }
+        if (i->get() < min_value) {
+            problem(join(path, key), node_text(*n), "must be >= " + std::to_string(min_value));
+            return std::nullopt;
+        }
+        return i->get();
+    }
+
+    std::optional<bool> boolean(const toml::table& t, const std::string& path, const char* key)
+    {
+        const toml::node* n = t.get(key);
+        if (!n) return std::nullopt;
+        if (auto b = n->as_boolean()) return b->get();
+        problem(join(path, key), node_text(*n), "must be true or false");
+        return std::nullopt;
+    }
+
+    std::optional<std::string> text(const toml::table& t, const std::string& path, const char* key,
+                                    bool required)
+    {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) problem(join(path, key), "", "missing; required (string)");
+            return std::nullopt;
+        }
+        if (auto s = n->as_string()) return s->get();
+        problem(join(path, key), node_text(*n), "must be a string");
+        return std::nullopt;
+    }
+
+    // One of a fixed set of names.
+    std::optional<std::string> choice(const toml::table& t, const std::string& path, const char* key,
+                                      bool required, const std::vector<std::string>& known)
+    {
+        auto s = text(t, path, key, required);
+        if (!s) return s;
+        if (std::find(known.begin(), known.end(), *s) != known.end()) return s;
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        problem(join(path, key), "\"" + *s + "\"", "unknown; known: " + list);
+        return std::nullopt;
+    }
+
+    std::optional<Vec3> vector3(const toml::table& t, const std::string& path, const char* key,
+                                bool required, const std::string& unit)
+    {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) problem(join(path, key), "", "missing; required: [x, y, z] [" + unit + "]");
+            return std::nullopt;
+        }
+        const toml::array* a = n->as_array();
+        Vec3 v;
+        bool good = a && a->size() == 3;
+        for (std::size_t i = 0; good && i < 3; ++i) {
+            const toml::node& e = *a->get(i);
+            if (auto d = e.as_floating_point()) v[i] = d->get();
+            else if (auto k = e.as_integer()) v[i] = static_cast<double>(k->get());
+            else good = false;
+            good = good && std::isfinite(v[i]);
+        }
+        if (!good) {
+            problem(join(path, key), node_text(*n), "must be three finite numbers [x, y, z] [" + unit + "]");
+            return std::nullopt;
+        }
+        return v;
+    }
+
+    const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required)
+    {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) problem(join(path, key), "", "missing; required table [" + join(path, key) + "]");
+            return nullptr;
+        }
+        if (auto tt = n->as_table()) return tt;
+        problem(join(path, key), node_text(*n), "must be a table");
+        return nullptr;
+    }
+
+    // An array of tables ([[key]]); empty when absent.
+    std::vector<const toml::table*> tables(const toml::table& t, const std::string& path, const char* key)
+    {
+        std::vector<const toml::table*> out;
+        const toml::node* n = t.get(key);
+        if (!n) return out;
+        const toml::array* a = n->as_array();
+        if (!a) {
+            problem(join(path, key), node_text(*n), "must be an array of tables [[" + join(path, key) + "]]");
+            return out;
+        }
+        for (std::size_t i = 0; i < a->size(); ++i) {
+            if (auto tt = a->get(i)->as_table()) out.push_back(tt);
+            else problem(join(path, key) + "[" + std::to_string(i) + "]", node_text(*a->get(i)), "must be a table");
+        }
+        return out;
+    }
+
+private:
+    std::string file_;
+    std::vector<Problem> problems_;
+};
+
+const auto positive = [](double v) { return v > 0.0 ? std::string() : std::string("must be > 0"); };
+const auto non_negative = [](double v) { return v >= 0.0 ? std::string() : std::string("must be >= 0"); };
+
+std::string index_path(const char* key, std::size_t i) { return std::string(key) + "[" + std::to_string(i) + "]"; }
+
+// ---- [run] ---------------------------------------------------------------------------
+struct RunInput {
+    std::optional<double> dt, dt_safety, duration;
+    std::optional<std::int64_t> steps;
+};
+
+RunInput read_run(Reader& r, const toml::table& root, Scene& s)
+{
+    RunInput in;
+    const toml::table* t = r.table(root, "", "run", true);
+    if (!t) return in;
+    r.known_keys(*t, "run", {"steps", "duration", "dt", "dt_safety", "seed", "local_damping", "gravity",
+                             "allow_unstable_dt", "threads", "skin", "energy_check_every"});
+    Settings& st = s.world.settings;
+    in.steps = r.integer(*t, "run", "steps", false, 1);
+    in.duration = r.number(*t, "run", "duration", false, "s", positive);
+    if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
+        r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
+    in.dt = r.number(*t, "run", "dt", false, "s", positive);
+    in.dt_safety = r.number(*t, "run", "dt_safety", false, "-", positive);
+    if (!t->get("dt") == !t->get("dt_safety"))
+        r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)");
+    if (auto v = r.integer(*t, "run", "seed", false, 0)) s.seed = static_cast<std::uint64_t>(*v);
+    if (auto v = r.number(*t, "run", "local_damping", false, "-", [](double a) {
+            return a >= 0.0 && a < 1.0 ? std::string() : std::string("must be in [0, 1)");
+        }))
+        st.local_damping = *v;
+    if (auto v = r.vector3(*t, "run", "gravity", false, "m/s^2")) st.gravity = *v;
+    if (auto v = r.boolean(*t, "run", "allow_unstable_dt")) st.allow_unstable_dt = *v;
+    if (auto v = r.integer(*t, "run", "threads", false, 1)) st.threads = static_cast<int>(*v);
+    if (auto v = r.number(*t, "run", "skin", false, "m", positive)) st.skin = *v;
+    if (auto v = r.integer(*t, "run", "energy_check_every", false, 0)) st.energy_check_every = static_cast<int>(*v);
+    return in;
+}
+
+// ---- [materials.NAME] ------------------------------------------------------------------
+std::map<std::string, int> read_materials(Reader& r, const toml::table& root, World& w)
+{
+    std::map<std::string, int> index;
+    const toml::table* t = r.table(root, "", "materials", true);
+    if (!t) return index;
+    for (auto&& [k, v] : *t) {
+        const std::string path = "materials." + std::string(k.str());
+        const toml::table* m = v.as_table();
+        if (!m) {
+            r.problem(path, node_text(v), "must be a table [materials.NAME]");
+            continue;
+        }
+        r.known_keys(*m, path, {"density", "contact_modulus", "stiffness_ratio", "friction"});
+        Material mat;
+        mat.name = std::string(k.str());
+        mat.density = r.number(*m, path, "density", true, "kg/m^3", positive).value_or(0.0);
+        mat.contact_modulus = r.number(*m, path, "contact_modulus", true, "Pa", positive).value_or(0.0);
+        mat.stiffness_ratio = r.number(*m, path, "stiffness_ratio", true, "-", positive).value_or(0.0);
+        mat.friction = r.number(*m, path, "friction", true, "-", non_negative).value_or(0.0);
+        index[mat.name] = static_cast<int>(w.materials.size());
+        w.materials.push_back(mat);
+    }
+    if (w.materials.empty()) r.problem("materials", "{}", "must name at least one material");
+    return index;
+}
+
+std::optional<int> material_ref(Reader& r, const toml::table& t, const std::string& path,
+                                const std::map<std::string, int>& materials)
+{
+    auto name = r.text(t, path, "material", true);
+    if (!name) return std::nullopt;
+    auto it = materials.find(*name);
+    if (it != materials.end()) return it->second;
+    std::string list;
+    for (const auto& [k, v] : materials) list += (list.empty() ? "" : ", ") + k;
+    r.problem(Reader::join(path, "material"), "\"" + *name + "\"", "unknown material; defined: " + list);
+    return std::nullopt;
+}
+
+void add_ball(World& w, const Vec3& x, double radius, int material)
+{
+    w.balls.push_back(make_ball(x, radius, w.materials[material].density, material));
+}
+
+// ---- [[balls]] and [[generate]] ---------------------------------------------------------
+void read_balls(Reader& r, const toml::table& root, World& w, const std::map<std::string, int>& materials)
+{
+    const auto balls = r.tables(root, "", "balls");
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+        const toml::table& t = *balls[i];
+        const std::string path = index_path("balls", i);
+        r.known_keys(t, path, {"position", "radius", "material", "velocity", "spin", "fixed", "force", "moment"});
+        auto x = r.vector3(t, path, "position", true, "m");
+        auto radius = r.number(t, path, "radius", true, "m", positive);
+        auto mat = material_ref(r, t, path, materials);
+        if (!x || !radius || !mat) continue;
+        add_ball(w, *x, *radius, *mat);
+        Ball& b = w.balls.back();
+        if (auto v = r.vector3(t, path, "velocity", false, "m/s")) b.velocity = *v;
+        if (auto v = r.vector3(t, path, "spin", false, "rad/s")) b.spin = *v;
+        if (auto v = r.boolean(t, path, "fixed")) b.fixed = *v;
+        if (auto v = r.vector3(t, path, "force", false, "N")) b.applied_force = *v;
+        if (auto v = r.vector3(t, path, "moment", false, "N m")) b.applied_moment = *v;
+    }
+
+    const auto gens = r.tables(root, "", "generate");
+    for (std::size_t i = 0; i < gens.size(); ++i) {
+        const toml::table& t = *gens[i];
+        const std::string path = index_path("generate", i);
+        auto kind = r.choice(t, path, "kind", true, {"hcp", "fcc", "chain"});
+        if (!kind) continue;
+        if (*kind == "hcp") {
+            r.known_keys(t, path, {"kind", "material", "radius", "box_min", "box_max"});
+            auto mat = material_ref(r, t, path, materials);
+            auto radius = r.number(t, path, "radius", true, "m", positive);
+            auto lo = r.vector3(t, path, "box_min", true, "m");
+            auto hi = r.vector3(t, path, "box_max", true, "m");
+            if (!mat || !radius || !lo || !hi) continue;
+            if (((*hi - *lo).array() < 2.0 * *radius).any()) {
+                r.problem(path + ".box_max", "", "box must be at least one diameter wide on every axis [m]");
+                continue;
+            }
+            for (const Vec3& x : hcp_lattice(*radius, *lo, *hi)) add_ball(w, x, *radius, *mat);
+        } else if (*kind == "fcc") {
+            r.known_keys(t, path, {"kind", "material", "radius", "lattice_constant", "cells", "origin"});
+            auto mat = material_ref(r, t, path, materials);
+            auto radius = r.number(t, path, "radius", true, "m", positive);
+            auto a = r.number(t, path, "lattice_constant", true, "m", positive);
+            auto cells = r.vector3(t, path, "cells", true, "-");
+            auto origin = r.vector3(t, path, "origin", false, "m");
+            if (!mat || !radius || !a || !cells) continue;
+            if ((cells->array() < 1.0).any() || (cells->array() != cells->array().round()).any()) {
+                r.problem(path + ".cells", "", "must be three integers >= 1");
+                continue;
+            }
+            const Eigen::Vector3i n = cells->cast<int>();
+            for (const Vec3& x : fcc_lattice(*a, n, origin.value_or(Vec3::Zero()))) add_ball(w, x, *radius, *mat);
+        } else {
+            r.known_keys(t, path, {"kind", "material", "radius", "count", "origin"});
+            auto mat = material_ref(r, t, path, materials);
+            auto radius = r.number(t, path, "radius", true, "m", positive);
+            auto count = r.integer(t, path, "count", true, 2);
+            auto origin = r.vector3(t, path, "origin", false, "m");
+            if (!mat || !radius || !count) continue;
+            for (const Vec3& x : chain_positions(static_cast<int>(*count), *radius, origin.value_or(Vec3::Zero())))
+                add_ball(w, x, *radius, *mat);
+        }
+    }
+    if (w.balls.empty() && r.ok()) r.problem("balls", "", "the scene has no balls: add [[balls]] or [[generate]]");
+}
+
+// ---- [[boundary]]: prescribe motion or loads on a selection -------------------------------
+void read_boundaries(Reader& r, const toml::table& root, World& w)
+{
+    const auto bounds = r.tables(root, "", "boundary");
+    for (std::size_t i = 0; i < bounds.size(); ++i) {
+        const toml::table& t = *bounds[i];
+        const std::string path = index_path("boundary", i);
+        r.known_keys(t, path, {"ids", "axis", "below", "above", "fixed", "velocity", "spin", "force", "moment"});
+        std::vector<BallId> chosen;
+        if (const toml::node* ids = t.get("ids")) {
+            const toml::array* a = ids->as_array();
+            bool good = a != nullptr;
+            for (std::size_t k = 0; good && k < a->size(); ++k) {
+                auto v = a->get(k)->value<std::int64_t>();
+                good = v && *v >= 0 && *v < static_cast<std::int64_t>(w.balls.size());
+                if (good) chosen.push_back(static_cast<BallId>(*v));
+            }
+            if (!good) {
+                r.problem(path + ".ids", node_text(*ids),
+                          "must be ball ids in [0, " + std::to_string(w.balls.size()) + ")");
+                continue;
+            }
+        } else {
+            auto axis = r.choice(t, path, "axis", true, {"x", "y", "z"});
+            auto below = r.number(t, path, "below", false, "m");
+            auto above = r.number(t, path, "above", false, "m");
+            if (!below && !above && !t.get("below") && !t.get("above"))
+                r.problem(path + ".below", "", "give ids, or axis with below and/or above [m]");
+            if (!axis) continue;
+            const int d = (*axis)[0] - 'x';
+            // Positions relative to the extent of the generated balls, so "the bottom layer"
+            // is `below = 0.5 * R` whatever the origin.
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const Ball& b : w.balls) {
+                lo = std::min(lo, b.position[d]);
+                hi = std::max(hi, b.position[d]);
+            }
+            for (BallId k = 0; k < static_cast<BallId>(w.balls.size()); ++k) {
+                const double x = w.balls[k].position[d];
+                const bool in = (below && x < lo + *below) || (above && x > hi - *above);
+                if (in) chosen.push_back(k);
+            }
+            if (chosen.empty() && r.ok())
+                r.problem(path, "", "selects no ball (below/above are measured from the lowest/highest centre)");
+        }
+        auto fixed = r.boolean(t, path, "fixed");
+        auto v = r.vector3(t, path, "velocity", false, "m/s");
+        auto spin = r.vector3(t, path, "spin", false, "rad/s");
+        auto f = r.vector3(t, path, "force", false, "N");
+        auto m = r.vector3(t, path, "moment", false, "N m");
+        for (BallId k : chosen) {
+            Ball& b = w.balls[k];
+            if (fixed) b.fixed = *fixed;
+            if (v) b.velocity = *v;
+            if (spin) b.spin = *spin;
+            if (f) b.applied_force = *f;
+            if (m) b.applied_moment = *m;
+        }
+    }
+}
+
+// ---- [[walls]] ---------------------------------------------------------------------------
+void read_walls(Reader& r, const toml::table& root, World& w)
+{
+    const auto walls = r.tables(root, "", "walls");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+        const toml::table& t = *walls[i];
+        const std::string path = index_path("walls", i);
+        auto kind = r.choice(t, path, "kind", true, {"plane", "cylinder"});
+        if (!kind) continue;
+        Wall wall;
+        wall.name = r.text(t, path, "name", false).value_or("wall" + std::to_string(i));
+        if (!names.insert(wall.name).second) r.problem(path + ".name", "\"" + wall.name + "\"", "must be unique");
+        if (*kind == "plane") {
+            r.known_keys(t, path, {"kind", "name", "point", "normal", "velocity", "stiffness_n", "stiffness_s", "friction"});
+            wall.kind = Wall::Kind::plane;
+            auto p = r.vector3(t, path, "point", true, "m");
+            auto n = r.vector3(t, path, "normal", true, "-");
+            if (p) wall.point = *p;
+            if (n) {
+                if (n->norm() == 0.0) r.problem(path + ".normal", "[0, 0, 0]", "must be a non-zero vector (towards the balls)");
+                else wall.direction = n->normalized();
+            }
+        } else {
+            r.known_keys(t, path, {"kind", "name", "point", "axis", "radius", "velocity", "stiffness_n", "stiffness_s", "friction"});
+            wall.kind = Wall::Kind::cylinder;
+            auto p = r.vector3(t, path, "point", true, "m");
+            auto a = r.vector3(t, path, "axis", true, "-");
+            if (p) wall.point = *p;
+            if (a) {
+                if (a->norm() == 0.0) r.problem(path + ".axis", "[0, 0, 0]", "must be a non-zero vector");
+                else wall.direction = a->normalized();
+            }
+            wall.radius = r.number(t, path, "radius", true, "m", positive).value_or(0.0);
+        }
+        if (auto v = r.vector3(t, path, "velocity", false, "m/s")) wall.velocity = *v;
+        // A wall's springs: a number [N/m] or absent (rigid, physics.md §1.1).
+        if (auto k = r.number(t, path, "stiffness_n", false, "N/m", positive)) wall.k_n = *k;
+        if (auto k = r.number(t, path, "stiffness_s", false, "N/m", positive)) wall.k_s = *k;
+        wall.friction = r.number(t, path, "friction", true, "-", non_negative).value_or(0.0);
+        w.walls.push_back(wall);
+    }
+}
+
+// ---- [contacts] and [bonds] -----------------------------------------------------------------
+std::optional<StrengthDistribution> read_strength(Reader& r, const toml::table& parent, const std::string& parent_path,
+                                                  const char* key)
+{
+    const toml::table* t = r.table(parent, parent_path, key, true);
+    if (!t) return std::nullopt;
+    const std::string path = Reader::join(parent_path, key);
+    StrengthDistribution d;
+    auto kind = r.choice(*t, path, "distribution", true, {"constant", "normal", "weibull"});
+    if (!kind) return std::nullopt;
+    if (*kind == "constant") {
+        r.known_keys(*t, path, {"distribution", "value"});
+        d.kind = StrengthDistribution::Kind::constant;
+        d.value = r.number(*t, path, "value", true, "Pa", positive).value_or(0.0);
+    } else if (*kind == "normal") {
+        r.known_keys(*t, path, {"distribution", "mean", "std"});
+        d.kind = StrengthDistribution::Kind::normal;
+        d.mean = r.number(*t, path, "mean", true, "Pa", positive).value_or(0.0);
+        d.std = r.number(*t, path, "std", true, "Pa", positive).value_or(0.0);
+    } else {
+        r.known_keys(*t, path, {"distribution", "shape", "scale"});
+        d.kind = StrengthDistribution::Kind::weibull;
+        d.shape = r.number(*t, path, "shape", true, "-", positive).value_or(0.0);
+        d.scale = r.number(*t, path, "scale", true, "Pa", positive).value_or(0.0);
+    }
+    return d;
+}
+
+void read_laws(Reader& r, const toml::table& root, Scene& s)
+{
+    World& w = s.world;
+    if (const toml::table* t = r.table(root, "", "contacts", true)) {
+        r.known_keys(*t, "contacts", {"ball_ball", "ball_wall"});
+        if (auto v = r.choice(*t, "contacts", "ball_ball", true, {"linear", "none"})) w.ball_ball_law = *v == "linear";
+        if (auto v = r.choice(*t, "contacts", "ball_wall", false, {"linear", "none"})) w.ball_wall_law = *v == "linear";
+        else if (!t->get("ball_wall")) w.ball_wall_law = !w.walls.empty();
+    }
+    const toml::table* t = r.table(root, "", "bonds", false);
+    if (!t) return;
+    r.known_keys(*t, "bonds", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
+                               "tensile_strength", "shear_strength"});
+    auto law = r.choice(*t, "bonds", "law", true, {"parallel_bond", "none"});
+    if (!law || *law == "none") return;
+    BondSpec spec;
+    spec.seed = s.seed;
+    spec.modulus = r.number(*t, "bonds", "modulus", true, "Pa", positive).value_or(0.0);
+    spec.stiffness_ratio = r.number(*t, "bonds", "stiffness_ratio", true, "-", positive).value_or(0.0);
+    spec.radius_multiplier = r.number(*t, "bonds", "radius_multiplier", true, "-", [](double l) {
+        return l > 0.0 && l <= 1.0 ? std::string() : std::string("must be in (0, 1]");
+    }).value_or(0.0);
+    auto tensile = read_strength(r, *t, "bonds", "tensile_strength");
+    auto shear = read_strength(r, *t, "bonds", "shear_strength");
+    auto gap = r.number(*t, "bonds", "gap_tolerance", false, "m", non_negative);
+    std::vector<std::pair<BallId, BallId>> pairs;
+    if (const toml::node* p = t->get("pairs")) {
+        const toml::array* a = p->as_array();
+        bool good = a != nullptr;
+        for (std::size_t k = 0; good && k < a->size(); ++k) {
+            const toml::array* pair = a->get(k)->as_array();
+            good = pair && pair->size() == 2;
+            if (!good) break;
+            auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
+            const auto n = static_cast<std::int64_t>(w.balls.size());
+            good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
+            if (good) pairs.emplace_back(static_cast<BallId>(*x), static_cast<BallId>(*y));
+        }
+        if (!good)
+            r.problem("bonds.pairs", node_text(*p),
+                      "must be [[a, b], ...] with distinct ball ids in [0, " + std::to_string(w.balls.size()) + ")");
+    }
+    if (!gap && !t->get("pairs") && !t->get("gap_tolerance"))
+        r.problem("bonds.gap_tolerance", "", "give bonds.gap_tolerance [m] (bond every pair closer) and/or bonds.pairs");
+    if (!r.ok() || !tensile || !shear) return;
+    spec.tensile = *tensile;
+    spec.shear = *shear;
+    if (!pairs.empty()) bond_pairs(w, spec, pairs);
+    if (gap) bond_close_pairs(w, spec, *gap);
+}
+
+// ---- [output] ---------------------------------------------------------------------------
+void read_output(Reader& r, const toml::table& root, Scene& s)
+{
+    const toml::table* t = r.table(root, "", "output", false);
+    s.output.stem = s.name;
+    if (!t) return;
+    r.known_keys(*t, "output", {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds"});
+    if (auto v = r.text(*t, "output", "directory", false)) s.output.directory = *v;
+    if (auto v = r.text(*t, "output", "stem", false)) s.output.stem = *v;
+    if (auto v = r.integer(*t, "output", "history_every", false, 1)) s.output.history_every = static_cast<int>(*v);
+    if (auto v = r.integer(*t, "output", "snapshot_every", false, 0)) s.output.snapshot_every = static_cast<int>(*v);
+    const auto n = static_cast<std::int64_t>(s.world.balls.size());
+    if (const toml::node* p = t->get("track_balls")) {
+        const toml::array* a = p->as_array();
+        bool good = a != nullptr;
+        for (std::size_t k = 0; good && k < a->size(); ++k) {
+            auto id = a->get(k)->value<std::int64_t>();
+            good = id && *id >= 0 && *id < n;
+            if (good) s.output.track_balls.push_back(static_cast<BallId>(*id));
+        }
+        if (!good) r.problem("output.track_balls", node_text(*p), "must be ball ids in [0, " + std::to_string(n) + ")");
+    }
+    if (const toml::node* p = t->get("track_bonds")) {
+        const toml::array* a = p->as_array();
+        bool good = a != nullptr;
+        for (std::size_t k = 0; good && k < a->size(); ++k) {
+            const toml::array* pair = a->get(k)->as_array();
+            good = pair && pair->size() == 2;
+            if (!good) break;
+            auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
+            good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
+            if (!good) break;
+            const auto key = std::minmax(static_cast<BallId>(*x), static_cast<BallId>(*y));
+            good = std::any_of(s.world.bonds.begin(), s.world.bonds.end(),
+                               [&](const auto& b) { return b.a == key.first && b.b == key.second; });
+            if (good) s.output.track_bonds.emplace_back(key.first, key.second);
+        }
+        if (!good) r.problem("output.track_bonds", node_text(*p), "must be [[a, b], ...] naming bonds the scene creates");
+    }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& path)
+{
+    Scene s;
+    s.path = path;
+    s.text = text;
+    toml::table root;
+    try {
+        root = toml::parse(text, path);
+    } catch (const toml::parse_error& e) {
+        std::ostringstream where;
+        where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
+        throw InputError(path, {{"(syntax)", where.str(), std::string(e.description())}});
+    }
+    Reader r(path);
+    r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
+                            "bonds", "output"});
+    if (const toml::table* t = r.table(root, "", "scene", true)) {
+        r.known_keys(*t, "scene", {"name", "description"});
+        s.name = r.text(*t, "scene", "name", true).value_or("");
+        s.description = r.text(*t, "scene", "description", false).value_or("");
+        if (s.name.empty() && t->get("name")) r.problem("scene.name", "\"\"", "must not be empty");
+        if (s.name.find('/') != std::string::npos) r.problem("scene.name", "\"" + s.name + "\"", "must not contain '/'");
+    }
+    const RunInput run = read_run(r, root, s);
+    const auto materials = read_materials(r, root, s.world);
+    if (r.ok()) read_balls(r, root, s.world, materials);
+    if (r.ok()) read_boundaries(r, root, s.world);
+    read_walls(r, root, s.world);
+    if (r.ok()) read_laws(r, root, s);
+    if (r.ok()) read_output(r, root, s);
+    r.finish();
+
+    // The time step: given, or a fraction of the estimate at the initial configuration.
+    World& w = s.world;
+    if (run.dt) w.settings.dt = *run.dt;
+    else {
+        World probe = w;
+        probe.settings.dt = 0.0;
+        prepare(probe);
+        const TimeStepEstimate est = estimate_critical_time_step(probe);
+        if (!std::isfinite(est.dt))
+            throw InputError(path, {{"run.dt_safety", format_number(*run.dt_safety),
+                                     "no ball moves or has a spring, so there is no estimate: give run.dt [s]"}});
+        w.settings.dt = *run.dt_safety * est.dt;
+    }
+    s.steps = run.steps ? *run.steps : static_cast<std::int64_t>(std::ceil(*run.duration / w.settings.dt - 1e-9));
+    return s;
+}
+
+Scene read_scene(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, {{"(file)", "", "cannot be opened for reading"}});
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_scene(text.str(), path);
+}
+
+}  // namespace adem
+
+namespace adem {
+
+std::string scene_reference()
+{
+    return R"(Scene file reference (TOML). SI units. Unknown keys are errors.
+
+[scene]            name (string, required: output file stem), description
+[run]              steps (int >= 1) | duration [s]     -- exactly one
+                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (physics.md 7.3)
+                   seed (int, strength draws), local_damping alpha_d in [0, 1) (default 0),
+                   gravity [m/s^2] (default [0, 0, 0]), allow_unstable_dt (default false: refuse dt above
+                   the estimated limit), threads (default 1; results do not depend on it), skin [m]
+                   (neighbour list; default 0.1 x smallest radius), energy_check_every (steps, default 100;
+                   0 = off)
+[materials.NAME]   density [kg/m^3], contact_modulus E_c [Pa] (k_n = 4 R E_c, seed Eq. 1),
+                   stiffness_ratio n = k_n/k_s [-] (seed Eq. 3), friction f [-]
+[[balls]]          position [m], radius [m], material, velocity [m/s], spin [rad/s], fixed (motion
+                   prescribed), force [N], moment [N m] (constant applied loads)
+[[generate]]       kind = "hcp": material, radius, box_min, box_max [m] (touching, inside the box)
+                   kind = "fcc": material, radius, lattice_constant [m], cells [nx, ny, nz], origin [m]
+                   kind = "chain": material, radius, count (>= 2), origin [m] (touching, along +x)
+                   Balls are numbered in the order they are listed and generated, [[balls]] first.
+[[boundary]]       ids = [..] | axis = "x"|"y"|"z" with below / above [m] measured from the lowest /
+                   highest centre; sets fixed, velocity, spin, force, moment on the selection
+[[walls]]          kind = "plane": name, point [m], normal (towards the balls), velocity [m/s],
+                   stiffness_n, stiffness_s [N/m] (absent = rigid), friction f_w
+                   kind = "cylinder": name, point, axis, radius [m] (balls inside), velocity,
+                   stiffness_n, stiffness_s, friction
+[contacts]         ball_ball = "linear" | "none"; ball_wall = "linear" | "none" (default linear when
+                   there are walls). "none" switches detection off: no cost.
+[bonds]            law = "parallel_bond" | "none"; modulus E_bar [Pa] (seed Eq. 2),
+                   stiffness_ratio n_bar [-] (seed Eq. 4), radius_multiplier lambda in (0, 1] (seed Eq. 8),
+                   gap_tolerance [m] (bond every pair with gap <= it) and/or pairs = [[a, b], ...],
+                   tensile_strength, shear_strength = { distribution = "constant", value [Pa] }
+                                                    | { distribution = "normal", mean [Pa], std [Pa] }
+                                                    | { distribution = "weibull", shape [-], scale [Pa] }
+[output]           directory (default "out"), stem (default scene.name), history_every (steps, default 1),
+                   snapshot_every (steps; 0 = first and last only), track_balls = [ids],
+                   track_bonds = [[a, b], ...]
+)";
+}
+
+}  // namespace adem

@@ -1,0 +1,46 @@
+// io/scene.hpp -- a TOML scene file, validated once, into a ready World.
+//
+// The scene names everything it uses: materials, balls or generators, walls,
+// which law applies to which pair kind, loading, time step and output. What it
+// does not name is not built (no [bonds] table: no bond set, no bond cost).
+// Every problem is reported at once, one line each, naming file, field, value
+// and what is allowed (InputError); nothing is written on error.
+// The accepted keys and their meaning are listed in scene.cpp's schema and in
+// `asphalt-dem help-scene`.
+#pragma once
+#include "engine/world.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace adem {
+
+struct OutputSpec {
+    std::filesystem::path directory = "out";   // created if missing
+    std::string stem;                          // file name without extension; default scene.name
+    int history_every = 1;                     // steps between history rows
+    int snapshot_every = 0;                    // steps between snapshots; 0: first and last only
+    std::vector<BallId> track_balls;           // balls whose kinematics go into the history
+    std::vector<std::pair<BallId, BallId>> track_bonds;   // bonds whose loads go into the history
+};
+
+struct Scene {
+    std::string path;          // as given
+    std::string text;          // the file's text, stored in the output
+    std::string name;
+    std::string description;
+    std::uint64_t seed = 1;
+    std::int64_t steps = 0;
+    World world;               // built, not yet prepared
+    OutputSpec output;
+};
+
+// Reads, validates and builds. Throws InputError listing every problem.
+Scene read_scene(const std::string& path);
+Scene parse_scene(const std::string& text, const std::string& path_for_messages);
+
+// Text describing every table and key of a scene file (for --help).
+std::string scene_reference();
+
+}  // namespace adem
