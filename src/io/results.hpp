@@ -10,11 +10,17 @@
 //   /history/<column>            1-D double datasets, attribute "units"
 //   /snapshots/<step>/           attributes: step, time [s]
 //       balls/position (N x 3) [m], velocity (N x 3) [m/s], spin (N x 3) [rad/s],
-//       orientation (N x 4, w x y z), radius (N) [m], force (N x 3) [N], fixed (N, 0/1)
+//       orientation (N x 4, w x y z), radius (N) [m], force (N x 3) [N], fixed (N, 0/1),
+//       id (N, 0..N-1: the XDMF vertex connectivity)
 //       bonds/pair (M x 2, ball ids), force_n (M) [N], force_s (M x 3) [N],
 //       moment_n (M) [N m], moment_s (M x 3) [N m], sigma_max (M) [Pa], tau_max (M) [Pa]
 //   /breakages/step, time, a, b, point (K x 3), mode (0 none,1 tension,2 shear,3 both),
 //       sigma_max, tau_max
+// Types: doubles IEEE f64 LE; ids, pair, fixed i32; step i64; mode u8. Every dataset
+// with a unit carries a "units" string attribute. Strings are variable-length UTF-8.
+// /snapshots and /history keep link creation order (column order of the CSV).
+// /provenance gets version, build and created (UTC) when the caller does not give them.
+// The XDMF layout is described in io/xdmf.hpp.
 #pragma once
 #include "engine/world.hpp"
 
@@ -53,7 +59,11 @@ Snapshot snapshot_of(const World& w);
 
 // Writes NAME.h5.partial while the run goes on; finish() writes the history, the
 // breakages, the CSV and the XDMF, then renames every file to its final name.
-// Destroying an unfinished writer removes its .partial file.
+// Destroying an unfinished writer removes its .partial files. The constructor
+// creates the output directory if missing and removes stale NAME.{h5,csv,xdmf}
+// of an earlier run, so no file of another run can pass for this one. Failures
+// throw std::runtime_error (h5::Hdf5Error for the library) naming the path;
+// a malformed snapshot or history (sizes, names) is an InvariantError.
 class ResultWriter {
 public:
     // `stem` is the output path without extension, e.g. "out/creep".
