@@ -602,7 +602,7 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
             auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
             good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
             if (!good) break;
-            const auto key = std::minmax(static_cast<BallId>(*x), static_cast<BallId>(*y));
+            const std::pair<BallId, BallId> key(static_cast<BallId>(std::min(*x, *y)), static_cast<BallId>(std::max(*x, *y)));
             good = std::any_of(s.world.bonds.begin(), s.world.bonds.end(),
                                [&](const auto& b) { return b.a == key.first && b.b == key.second; });
             if (good) s.output.track_bonds.emplace_back(key.first, key.second);

@@ -1,0 +1,25 @@
+// support/cli.hpp -- run the asphalt-dem program as a user would, in a scratch directory.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace adem::test {
+
+struct CliResult {
+    int exit_code = -1;
+    std::string output;   // stdout and stderr together
+};
+
+// Runs `asphalt-dem ARGS` with the working directory `dir`; CI=true keeps it quiet.
+CliResult run_cli(const std::string& args, const std::filesystem::path& dir);
+
+// A fresh empty directory under the system temp dir, unique to this test.
+std::filesystem::path scratch_dir(const std::string& name);
+
+// Path of a shipped file, e.g. source_path("verification/scenes/cantilever.toml").
+std::filesystem::path source_path(const std::string& relative);
+
+// Every regular file below dir, as paths relative to it.
+std::string list_files(const std::filesystem::path& dir);
+
+}  // namespace adem::test
