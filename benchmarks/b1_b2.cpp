@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -223,86 +224,108 @@ World make_b2(int cells, int threads)
     return w;
 }
 
-// Work dissipated by Coulomb slip in the coming step: for each sliding contact,
+// After advance() the positions, contact states and loads refer to t^{n+1} and the
+// velocities to t^{n+1/2} (engine/step.hpp).
+//
+// Work dissipated by Coulomb slip in the step just taken: for each sliding contact,
 // |F_s| times the slip (|F_trial| - |F_s|) / K_s, F_trial being the law's update with
-// no friction limit (physics.md §1.2). Evaluated with the engine's own geometry and
-// law on the state before advance().
-double slip_work(const World& w)
+// no friction limit (physics.md §1.2). The engine's own geometry and law are re-run on
+// the states from before the step (`old`, sorted by pair like the sets).
+template <class Pair, class Key>
+double slip_work_of(const std::vector<Pair>& now, const std::vector<Pair>& old, Key key,
+                    const std::function<ContactGeometry(const Pair&)>& geometry, double dt)
 {
-    const double dt = w.settings.dt;
-    auto one = [&](const LinearContact::Params& p, const LinearContact::State& st, const ContactGeometry& g) {
-        const auto r = LinearContact::update(p, st, g, dt);
-        if (!r.sliding) return 0.0;
-        LinearContact::Params stuck = p;
-        stuck.mu = std::numeric_limits<double>::infinity();
-        const double trial = LinearContact::update(stuck, st, g, dt).state.shear_force.norm();
-        const double held = r.state.shear_force.norm();
-        return held * (trial - held) / p.k_s;
-    };
-    auto motion = [](const Ball& b) { return BodyMotion{b.position, b.velocity, b.spin}; };
     double work = 0.0;
-    for (const auto& c : w.contacts) {
-        const Ball& a = w.balls[c.a];
-        const Ball& b = w.balls[c.b];
-        work += one(c.params, c.state, ball_ball_geometry(motion(a), a.radius, motion(b), b.radius));
-    }
-    for (const auto& c : w.wall_contacts) {
-        const Ball& a = w.balls[c.ball];
-        const Wall& wall = w.walls[c.wall];
-        double h;
-        Vec3 normal;
-        wall.surface(a.position, h, normal);
-        work += one(c.params, c.state, ball_surface_geometry(motion(a), a.radius, normal, h, wall.velocity));
+    std::size_t o = 0;
+    for (const Pair& c : now) {
+        while (o < old.size() && key(old[o]) < key(c)) ++o;
+        const LinearContact::State before = o < old.size() && key(old[o]) == key(c) ? old[o].state
+                                                                                  : LinearContact::State{};
+        const ContactGeometry g = geometry(c);
+        const auto r = LinearContact::update(c.params, before, g, dt);
+        if (!r.sliding) continue;
+        LinearContact::Params stuck = c.params;
+        stuck.mu = std::numeric_limits<double>::infinity();
+        const double trial = LinearContact::update(stuck, before, g, dt).state.shear_force.norm();
+        const double held = r.state.shear_force.norm();
+        work += held * (trial - held) / c.params.k_s;
     }
     return work;
 }
 
-// Total energy at step n for the leapfrog: springs at x^n plus 1/2 m v^{n-1/2}.v^{n+1/2},
-// the product of the two half-step velocities, which the central difference conserves
-// exactly for linear springs (physics.md §7.3 oscillator); the half-step kinetic energy
-// alone is off by O((w dt)^2) of the kinetic part.
-struct EnergyProbe {
-    std::vector<Vec3> x, v, spin;   // x^n, v^{n-1/2}, omega^{n-1/2}
-    void before(const World& w)
+struct SlipMeter {
+    std::vector<BallPair<LinearContact>> contacts;
+    std::vector<WallPair<LinearContact>> wall_contacts;
+    void before(const World& w) { contacts = w.contacts, wall_contacts = w.wall_contacts; }
+    double after(const World& w) const
     {
-        x.clear(), v.clear(), spin.clear();
-        for (const Ball& b : w.balls) x.push_back(b.position), v.push_back(b.velocity), spin.push_back(b.spin);
-    }
-    double after(World& w)
-    {
-        double kinetic = 0.0;
-        for (std::size_t i = 0; i < w.balls.size(); ++i) {
-            Ball& b = w.balls[i];
-            kinetic += 0.5 * b.mass * v[i].dot(b.velocity) + 0.5 * b.inertia * spin[i].dot(b.spin);
-            std::swap(b.position, x[i]);   // springs at x^n
-        }
-        const double stored = energies(w).stored;
-        for (std::size_t i = 0; i < w.balls.size(); ++i) std::swap(w.balls[i].position, x[i]);
-        return kinetic + stored;
+        auto motion = [](const Ball& b) { return BodyMotion{b.position, b.velocity, b.spin}; };
+        const std::function<ContactGeometry(const BallPair<LinearContact>&)> ball_ball =
+            [&](const BallPair<LinearContact>& c) {
+                const Ball& a = w.balls[c.a];
+                const Ball& b = w.balls[c.b];
+                return ball_ball_geometry(motion(a), a.radius, motion(b), b.radius);
+            };
+        const std::function<ContactGeometry(const WallPair<LinearContact>&)> ball_wall =
+            [&](const WallPair<LinearContact>& c) {
+                const Ball& a = w.balls[c.ball];
+                const Wall& wall = w.walls[c.wall];
+                double h;
+                Vec3 normal;
+                wall.surface(a.position, h, normal);
+                return ball_surface_geometry(motion(a), a.radius, normal, h, wall.velocity);
+            };
+        const double dt = w.settings.dt;
+        return slip_work_of(w.contacts, contacts, [](const auto& c) { return std::pair(c.a, c.b); }, ball_ball, dt)
+             + slip_work_of(w.wall_contacts, wall_contacts, [](const auto& c) { return std::pair(c.wall, c.ball); },
+                            ball_wall, dt);
     }
 };
+
+// The leapfrog's energy at t^n: springs at x^n plus 1/2 m v^{n-1/2}.v^{n+1/2}, the
+// product of the half-step velocities around it, which the central difference conserves
+// exactly for linear springs (physics.md §7.3 oscillator); 1/2 m |v^n|^2 with the
+// synchronous velocity is off by dt^2/8 m |a|^2.
+double kinetic_across(const World& w, const std::vector<Ball>& before)
+{
+    double e = 0.0;
+    for (std::size_t i = 0; i < w.balls.size(); ++i) {
+        const Ball& b = w.balls[i];
+        if (!b.fixed)
+            e += 0.5 * b.mass * before[i].velocity.dot(b.velocity) + 0.5 * b.inertia * before[i].spin.dot(b.spin);
+    }
+    return e;
+}
 
 // The timed run; a reference run (check = true) also books the slip work of every step,
 // untimed, and checks E_kin + E_stored + slip work against the start.
 Outcome run_b2(int cells, int steps, bool check, int threads, bool trace)
 {
     World w = make_b2(cells, threads);
-    const double start = energies(w).stored;   // at rest
-    double worst = 0.0, worst_without = 0.0, slipped = 0.0;
-    EnergyProbe probe;
+    const double at_rest = energies(w).stored;
+    // The invariant at t^n needs v^{n-1/2}, so it is first taken at t^1; it differs from
+    // the energy at rest by O((w dt)^2) of the early motion.
+    double start = 0.0, worst = 0.0, worst_without = 0.0, slipped = 0.0, stored = 0.0, slipped_then = 0.0;
+    int sampled = -1;                     // the step whose springs and velocities are kept
+    std::vector<Ball> then;
+    SlipMeter slip;
     Clock::duration spent{};
-    for (int n = 0; n < steps; ++n) {
-        const bool sample = check && ((n + 1) % 50 == 0 || n + 1 == steps);
-        if (check) slipped += slip_work(w);
-        if (sample) probe.before(w);
+    for (int n = 1; n <= steps; ++n) {    // advance() number n ends at t^n
+        if (check) slip.before(w);
         const auto t0 = Clock::now();
         advance(w);
         spent += Clock::now() - t0;
-        if (sample) {
-            const double e = probe.after(w);
-            worst = std::max(worst, std::abs(e + slipped - start) / start);
-            worst_without = std::max(worst_without, std::abs(e - start) / start);
-            if (trace) std::printf("trace %d %.3e %.3e\n", n, (e - start) / start, slipped / start);
+        if (!check) continue;
+        slipped += slip.after(w);
+        if (sampled == n - 1) {           // E at t^{n-1}
+            const double e = stored + kinetic_across(w, then) + slipped_then;
+            if (sampled == 1) start = e;
+            worst = std::max(worst, std::abs(e - start) / start);
+            worst_without = std::max(worst_without, std::abs(e - slipped_then - start) / start);
+            if (trace) std::printf("trace %d %.3e %.3e\n", sampled, (e - start) / start, slipped_then / start);
+        }
+        if (n == 1 || n % 50 == 0 || n == steps - 1) {
+            sampled = n, stored = energies(w).stored, slipped_then = slipped, then = w.balls;
         }
     }
     const double wall = std::chrono::duration<double>(spent).count();
@@ -312,10 +335,10 @@ Outcome run_b2(int cells, int steps, bool check, int threads, bool trace)
     o.hash = state_hash(w);
     if (!check) return o;
     // Limit 1e-3 of the start (shared/benchmarks.md); with no slip (f = 1e9) the balance
-    // closes to 1.2e-4, the contact and rotation nonlinearity of the leapfrog invariant.
+    // closes to 1e-4, the contact and rotation nonlinearity of the leapfrog invariant.
     std::printf("B2 check: max |E_kin + E_stored + W_slip - E0|/E0 = %.3e (limit 1e-3); "
-                "without W_slip %.3e; slip took %.3e of E0\n",
-                worst, worst_without, slipped / start);
+                "without W_slip %.3e; slip took %.3e of E0; E0 / E_rest - 1 = %.1e\n",
+                worst, worst_without, slipped / start, start / at_rest - 1.0);
     o.ok = worst < 1.0e-3;
     return o;
 }
@@ -353,7 +376,7 @@ int main(int argc, char** argv)
         if (do_b1)   // the check runs on until the response is quasi-static (~7 transits)
             b1 = quick ? run_b1(16, 150, reference ? 600 : 0, threads[k], trace)
                        : run_b1(40, 300, reference ? 1200 : 0, threads[k], trace);
-        if (do_b2) b2 = quick ? run_b2(6, 200, reference, threads[k], trace) : run_b2(13, 2000, reference, threads[k], trace);
+        if (do_b2) b2 = quick ? run_b2(6, 400, reference, threads[k], trace) : run_b2(13, 2000, reference, threads[k], trace);
         ok = ok && b1.ok && b2.ok;
         if (k == 0) b1_hash = b1.hash, b2_hash = b2.hash;
         const bool same = b1.hash == b1_hash && b2.hash == b2_hash;
