@@ -88,9 +88,13 @@ inline double LinearContact::stored_energy(const Params& p, const State& s, doub
 inline std::vector<Problem> LinearContact::check(const Params& p)
 {
     std::vector<Problem> out;
-    if (!(p.k_n > 0.0)) out.push_back({"k_n", format_number(p.k_n), "must be > 0 [N/m]"});
-    if (!(p.k_s > 0.0)) out.push_back({"k_s", format_number(p.k_s), "must be > 0 [N/m]"});
-    if (!(p.mu >= 0.0)) out.push_back({"mu", format_number(p.mu), "must be >= 0 [-]"});
+    // a rigid wall enters through series(), so the pair's springs are always finite
+    if (!(p.k_n > 0.0) || !std::isfinite(p.k_n))
+        out.push_back({"k_n", format_number(p.k_n), "must be > 0 and finite [N/m]"});
+    if (!(p.k_s > 0.0) || !std::isfinite(p.k_s))
+        out.push_back({"k_s", format_number(p.k_s), "must be > 0 and finite [N/m]"});
+    if (!(p.mu >= 0.0) || !std::isfinite(p.mu))
+        out.push_back({"mu", format_number(p.mu), "must be >= 0 and finite [-]"});
     return out;
 }
 

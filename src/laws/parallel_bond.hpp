@@ -147,6 +147,9 @@ inline std::vector<Problem> ParallelBond::check(const Params& p)
     positive("k_n", p.k_n, "Pa/m");
     positive("k_s", p.k_s, "Pa/m");
     positive("radius", p.radius, "m");
+    positive("area", p.area, "m^2");        // divisors of seed Eqs. 6-7
+    positive("inertia", p.inertia, "m^4");
+    positive("polar", p.polar, "m^4");
     positive("sigma_c", p.sigma_c, "Pa");
     positive("tau_c", p.tau_c, "Pa");
     return out;
