@@ -577,7 +577,7 @@ TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
             EXPECT_EQ(conn[0] * (conn.size() > 1 ? conn[1] : 1), elements * per);   // Xdmf3: cells = size / per
             EXPECT_EQ(attr(g->get_child("Geometry"), "GeometryType"), "XYZ");
             const auto points = check_data_item(g->get_child("Geometry.DataItem"), xdmf.parent_path(), seen);
-            EXPECT_EQ(points, (std::vector<hsize_t>{s.position.size(), 3}));
+            ASSERT_EQ(points, (std::vector<hsize_t>{s.position.size(), 3}));
             std::set<std::string> names;
             for (const auto& [t, a] : *g) {
                 if (t != "Attribute") continue;
