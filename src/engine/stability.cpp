@@ -77,8 +77,14 @@ TimeStepEstimate estimate_critical_time_step(const World& w)
 Energies energies(const World& w)
 {
     Energies e;
-    for (const Ball& b : w.balls)
-        if (!b.fixed) e.kinetic += 0.5 * b.mass * b.velocity.squaredNorm() + 0.5 * b.inertia * b.spin.squaredNorm();
+    const bool synchronous = w.net_force.size() == w.balls.size();   // loads known: v^n
+    for (std::size_t i = 0; i < w.balls.size(); ++i) {
+        const Ball& b = w.balls[i];
+        if (b.fixed) continue;
+        const Vec3 v = synchronous ? synchronous_velocity(w, static_cast<BallId>(i)) : b.velocity;
+        const Vec3 s = synchronous ? synchronous_spin(w, static_cast<BallId>(i)) : b.spin;
+        e.kinetic += 0.5 * b.mass * v.squaredNorm() + 0.5 * b.inertia * s.squaredNorm();
+    }
     for (const auto& c : w.contacts) {
         const Ball& a = w.balls[c.a];
         const Ball& b = w.balls[c.b];
@@ -101,8 +107,10 @@ void check_energy(const World& w)
     const Energies e = energies(w);
     const double total = e.kinetic + e.stored;
     // Damping and slip only remove energy, so E_kin + E_stored <= E_0 + W_in. The
-    // leapfrog's half-step kinetic energy can exceed the invariant by 1/(1 - (w dt/2)^2)
-    // (about 10 at w dt = 1.9), hence the factor (1e3 by default) before calling it a blow-up.
+    // leapfrog conserves a modified energy; the plain one can exceed it by up to
+    // 1/(1 - (w dt/2)^2) (about 10 at w dt = 1.9, 1e3 at 1.999): hence the factor
+    // (1e3 by default) before calling it a blow-up. A true instability grows
+    // geometrically and passes any such factor within a few dozen steps.
     const double budget = w.energy.initial + w.energy.work_in_abs;
     const bool blown = !std::isfinite(total) || (budget > 0.0 && total > w.settings.blowup_factor * budget);
     if (!blown) return;

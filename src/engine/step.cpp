@@ -36,10 +36,9 @@ struct Scratch {
 // Stages 2-3 for one homogeneous ball-pair set, on threads into a result vector
 // (every pair writes its own slot, so the thread count cannot change the numbers).
 template <class Law>
-void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, Scratch<Law>& s)
+void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, Scratch<Law>& s, double dt)
 {
     s.resize(pairs.size());
-    const double dt = w.settings.dt;
     const auto n = static_cast<std::int64_t>(pairs.size());
 #pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (n > 2048)
     for (std::int64_t k = 0; k < n; ++k) {
@@ -51,10 +50,10 @@ void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, Scratch<Law>
     }
 }
 
-void contact_stage(World& w)
+void contact_stage(World& w, double dt)
 {
     static Scratch<LinearContact> s;
-    update_ball_pairs(w, w.contacts, s);
+    update_ball_pairs(w, w.contacts, s, dt);
     for (std::size_t k = 0; k < w.contacts.size(); ++k) {           // stage 4, in pair order
         auto& c = w.contacts[k];
         const auto& r = s.results[k];
@@ -63,10 +62,10 @@ void contact_stage(World& w)
     }
 }
 
-void bond_stage(World& w)
+void bond_stage(World& w, double dt)
 {
     static Scratch<ParallelBond> s;
-    update_ball_pairs(w, w.bonds, s);
+    update_ball_pairs(w, w.bonds, s, dt);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < w.bonds.size(); ++k) {
         auto& bond = w.bonds[k];
@@ -83,10 +82,9 @@ void bond_stage(World& w)
     w.bonds.resize(kept);
 }
 
-void wall_stage(World& w)
+void wall_stage(World& w, double dt)
 {
     for (Wall& wall : w.walls) wall.force = Vec3::Zero();
-    const double dt = w.settings.dt;
     for (auto& c : w.wall_contacts) {
         const Ball& ball = w.balls[c.ball];
         Wall& wall = w.walls[c.wall];
@@ -105,11 +103,36 @@ void wall_stage(World& w)
 
 double sign(double x) { return (x > 0.0) - (x < 0.0); }
 
-// Stage 5: body loads, local damping (physics.md §7.4), central difference (§7.1).
+// Stage 4b: add gravity and applied loads, then local damping (physics.md §7.4, with
+// the half-step velocity v^{n-1/2}); the result is what stage 5 integrates.
+void body_loads(World& w)
+{
+    const double alpha = w.settings.local_damping;
+    for (std::size_t i = 0; i < w.balls.size(); ++i) {
+        const Ball& b = w.balls[i];
+        if (b.fixed) {
+            w.net_force[i] = Vec3::Zero();
+            w.net_moment[i] = Vec3::Zero();
+            continue;
+        }
+        Vec3 f = w.force[i] + b.mass * w.settings.gravity + b.applied_force;
+        Vec3 m = w.moment[i] + b.applied_moment;
+        if (alpha > 0.0)
+            for (int d = 0; d < 3; ++d) {
+                f[d] -= alpha * std::abs(f[d]) * sign(b.velocity[d]);
+                m[d] -= alpha * std::abs(m[d]) * sign(b.spin[d]);
+            }
+        w.net_force[i] = f;
+        w.net_moment[i] = m;
+    }
+}
+
+// Stage 5: central difference (physics.md §7.1). The first step kicks by dt/2, so the
+// given initial velocity is v^0 and v^{1/2} = v^0 + dt/2 a^0 (physics.md §7.3).
 void integrate(World& w)
 {
     const double dt = w.settings.dt;
-    const double alpha = w.settings.local_damping;
+    const double kick = w.step == 0 ? 0.5 * dt : dt;
     double work = 0.0, work_abs = 0.0, damping = 0.0;
     for (std::size_t i = 0; i < w.balls.size(); ++i) {
         Ball& b = w.balls[i];
@@ -117,29 +140,19 @@ void integrate(World& w)
             const double dw = -(w.force[i].dot(b.velocity) + w.moment[i].dot(b.spin)) * dt;
             work += dw;
             work_abs += std::abs(dw);
-            b.position += dt * b.velocity;
-            b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
-            continue;
+        } else {
+            b.velocity += kick * w.net_force[i] / b.mass;
+            b.spin += kick * w.net_moment[i] / b.inertia;
+            const Vec3 external = b.mass * w.settings.gravity + b.applied_force;
+            const double dw = (external.dot(b.velocity) + b.applied_moment.dot(b.spin)) * dt;
+            work += dw;
+            work_abs += std::abs(dw);
+            const Vec3 f_damp = w.net_force[i] - w.force[i] - external;
+            const Vec3 m_damp = w.net_moment[i] - w.moment[i] - b.applied_moment;
+            damping -= (f_damp.dot(b.velocity) + m_damp.dot(b.spin)) * dt;
         }
-        const Vec3 external = b.mass * w.settings.gravity + b.applied_force;
-        Vec3 f = w.force[i] + external;
-        Vec3 m = w.moment[i] + b.applied_moment;
-        Vec3 f_damp = Vec3::Zero(), m_damp = Vec3::Zero();
-        if (alpha > 0.0)
-            for (int d = 0; d < 3; ++d) {
-                f_damp[d] = -alpha * std::abs(f[d]) * sign(b.velocity[d]);
-                m_damp[d] = -alpha * std::abs(m[d]) * sign(b.spin[d]);
-            }
-        f += f_damp;
-        m += m_damp;
-        b.velocity += dt * f / b.mass;
-        b.spin += dt * m / b.inertia;
         b.position += dt * b.velocity;
         b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
-        const double dw = (external.dot(b.velocity) + b.applied_moment.dot(b.spin)) * dt;
-        work += dw;
-        work_abs += std::abs(dw);
-        damping -= (f_damp.dot(b.velocity) + m_damp.dot(b.spin)) * dt;
         if (!std::isfinite(b.position.squaredNorm() + b.velocity.squaredNorm() + b.spin.squaredNorm())) {
             std::ostringstream msg;
             msg << "step " << w.step << " (t = " << w.time << " s): non-finite position or velocity of ball "
@@ -172,36 +185,62 @@ void check_time_step(const World& w)
     }
 }
 
-}  // namespace
-
-void prepare(World& w)
+// Stages 1-4 at the current positions x^n, with increments over `dt_increments`
+// (the step just taken; zero at the start, when nothing has moved yet).
+void compute_loads(World& w, double dt_increments)
 {
-    w.force.assign(w.balls.size(), Vec3::Zero());
-    w.moment.assign(w.balls.size(), Vec3::Zero());
-    w.needs_detection = true;
-    update_neighbour_lists(w);
-    check_time_step(w);
-    const Energies e = energies(w);
-    w.energy.initial = e.kinetic + e.stored;
-    w.prepared = true;
-}
-
-void advance(World& w)
-{
-    require(w.prepared, "advance() called before prepare()");
     if (detection_is_stale(w)) {                     // 1 detect: pairs in, pairs out
         update_neighbour_lists(w);
         check_time_step(w);
     }
     std::fill(w.force.begin(), w.force.end(), Vec3::Zero());
     std::fill(w.moment.begin(), w.moment.end(), Vec3::Zero());
-    if (w.ball_ball_law) contact_stage(w);           // 2-4 geometry, law, accumulate
-    if (!w.bonds.empty()) bond_stage(w);
-    if (w.ball_wall_law) wall_stage(w);
-    integrate(w);                                    // 5 integrate
+    const double dt = dt_increments;
+    if (w.ball_ball_law) contact_stage(w, dt);       // 2-4 geometry, law, accumulate
+    if (!w.bonds.empty()) bond_stage(w, dt);
+    if (w.ball_wall_law) wall_stage(w, dt);
+    body_loads(w);
+}
+
+}  // namespace
+
+void prepare(World& w)
+{
+    w.force.assign(w.balls.size(), Vec3::Zero());
+    w.moment.assign(w.balls.size(), Vec3::Zero());
+    w.net_force.assign(w.balls.size(), Vec3::Zero());
+    w.net_moment.assign(w.balls.size(), Vec3::Zero());
+    w.needs_detection = true;
+    update_neighbour_lists(w);
+    check_time_step(w);
+    compute_loads(w, 0.0);                           // loads at x^0: contacts exist, nothing moved
+    const Energies e = energies(w);
+    w.energy.initial = e.kinetic + e.stored;
+    w.prepared = true;
+}
+
+// After advance(): positions x^{n+1}, loads and contact states at t^{n+1}, velocities
+// v^{n+1/2} (synchronous_velocity() gives v^{n+1}).
+void advance(World& w)
+{
+    require(w.prepared, "advance() called before prepare()");
+    integrate(w);                                    // 5 integrate with the loads at t^n
     w.time += w.settings.dt;
     ++w.step;
+    compute_loads(w, w.settings.dt);                 // 1-4 at the new positions
     if (w.settings.energy_check_every > 0 && w.step % w.settings.energy_check_every == 0) check_energy(w);
+}
+
+Vec3 synchronous_velocity(const World& w, BallId i)
+{
+    const Ball& b = w.balls[i];   // at step 0 the stored value is the given v^0 itself
+    return b.fixed || w.step == 0 ? b.velocity : Vec3(b.velocity + 0.5 * w.settings.dt * w.net_force[i] / b.mass);
+}
+
+Vec3 synchronous_spin(const World& w, BallId i)
+{
+    const Ball& b = w.balls[i];
+    return b.fixed || w.step == 0 ? b.spin : Vec3(b.spin + 0.5 * w.settings.dt * w.net_moment[i] / b.inertia);
 }
 
 }  // namespace adem

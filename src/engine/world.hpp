@@ -76,9 +76,12 @@ struct World {
     std::int64_t step = 0;
     EnergyLedger energy;
 
-    // Per-step loads on each ball (stage 4), kept for measurement.
-    std::vector<Vec3> force;      // [N]
-    std::vector<Vec3> moment;     // [N m]
+    // Loads on each ball at t^n: from contacts and bonds (stage 4, measured), and the
+    // net load integrated (plus gravity, applied loads and local damping).
+    std::vector<Vec3> force;        // [N]
+    std::vector<Vec3> moment;       // [N m]
+    std::vector<Vec3> net_force;    // [N]
+    std::vector<Vec3> net_moment;   // [N m]
 
     // Neighbour-list bookkeeping (detect/).
     bool needs_detection = true;
