@@ -42,12 +42,19 @@ inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_n
 {
     Vec3 out = w;
     const Vec3 axis = n_old.cross(n_new);
-    const double s = axis.norm();
-    if (s > 0.0) {   // swing by atan2(|n_old x n_new|, n_old . n_new) about the common normal
-        const double angle = std::atan2(s, n_old.dot(n_new));
-        out = Eigen::AngleAxisd(angle, axis / s) * out;
+    const double s = axis.norm(), c = n_old.dot(n_new);
+    if (s > 0.0 && c > 0.0) {
+        // Swing by theta = atan2(s, c) about axis / s, Rodrigues' formula without trig:
+        // cos = c/r, sin = s/r, (1 - cos)/sin^2 = 1/(1 + cos), r = |(c, s)| (= 1 for unit normals).
+        const double r = std::sqrt(c * c + s * s);
+        out = (c * w + axis.cross(w) + axis * (axis.dot(w) / (r + c))) / r;
+    } else if (s > 0.0) {   // more than a quarter turn: not a contact, but stay exact
+        out = Eigen::AngleAxisd(std::atan2(s, c), axis / s) * out;
     }
-    if (psi != 0.0) out = Eigen::AngleAxisd(psi, n_new) * out;
+    if (psi != 0.0) {       // twist by psi about n_new, Rodrigues' formula
+        const double cos_psi = std::cos(psi), sin_psi = std::sin(psi);
+        out = cos_psi * out + sin_psi * n_new.cross(out) + ((1.0 - cos_psi) * n_new.dot(out)) * n_new;
+    }
     return out;
 }
 
