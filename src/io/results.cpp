@@ -1,6 +1,8 @@
 // io/results.cpp -- snapshots and the result files (layout in results.hpp, style.md §9).
 #include "io/results.hpp"
 
+#include "engine/step.hpp"
+
 #include "core/check.hpp"
 #include "io/csv_out.hpp"
 #include "io/hdf5_file.hpp"
@@ -24,8 +26,9 @@ Snapshot snapshot_of(const World& w)
     for (std::size_t i = 0; i < n; ++i) {
         const Ball& b = w.balls[i];
         s.position.push_back(b.position);
-        s.velocity.push_back(b.velocity);
-        s.spin.push_back(b.spin);
+        const auto id = static_cast<BallId>(i);   // v^n, at the time of the positions (physics.md §7.1)
+        s.velocity.push_back(loaded && w.net_force.size() == n ? synchronous_velocity(w, id) : b.velocity);
+        s.spin.push_back(loaded && w.net_moment.size() == n ? synchronous_spin(w, id) : b.spin);
         s.orientation.push_back(b.orientation);
         s.radius.push_back(b.radius);
         s.fixed.push_back(b.fixed ? 1 : 0);

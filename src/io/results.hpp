@@ -54,7 +54,8 @@ struct Snapshot {
     std::vector<Vec3> bond_force_s, bond_moment_s;
 };
 
-// Takes a snapshot of the world now (velocities are the half-step values).
+// Takes a snapshot of the world now; velocities and spins are the synchronous v^n
+// (the stored half-step values before prepare()).
 Snapshot snapshot_of(const World& w);
 
 // Writes NAME.h5.partial while the run goes on; finish() writes the history, the

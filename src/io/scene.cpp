@@ -460,6 +460,8 @@ void read_walls(Reader& r, const toml::table& root, World& w)
         Wall wall;
         wall.name = r.text(t, path, "name", false).value_or("wall" + std::to_string(i));
         if (!names.insert(wall.name).second) r.problem(path + ".name", "\"" + wall.name + "\"", "must be unique");
+        if (wall.name.empty() || wall.name.find_first_of("/,\" []") != std::string::npos)
+            r.problem(path + ".name", "\"" + wall.name + "\"", "must be non-empty without '/', ',', '\"', '[', ']' or spaces");
         if (*kind == "plane") {
             r.known_keys(t, path, {"kind", "name", "point", "normal", "velocity", "stiffness_n", "stiffness_s", "friction"});
             wall.kind = Wall::Kind::plane;

@@ -29,7 +29,7 @@ double draw_strength(const StrengthDistribution& d, std::uint64_t seed, std::int
 {
     if (d.kind == StrengthDistribution::Kind::constant) return d.value;
     const std::uint64_t s = mix(mix(mix(seed) ^ std::uint64_t(a)) ^ std::uint64_t(b)) ^ std::uint64_t(stream);
-    std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_mt19937));
+    std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_taus2));   // cheap to seed per bond
     gsl_rng_set(rng.get(), static_cast<unsigned long>(mix(s)));
     if (d.kind == StrengthDistribution::Kind::normal) {
         double x;

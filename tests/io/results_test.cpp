@@ -211,8 +211,9 @@ TEST(OutputSnapshot, CopiesTheWorldAndTheRimStressesOfEachBond)
     for (std::size_t i = 0; i < 4; ++i) {
         const Ball& b = w.balls[i];
         EXPECT_EQ(s.position[i], b.position);
-        EXPECT_EQ(s.velocity[i], b.velocity);   // half-step values, as held
-        EXPECT_EQ(s.spin[i], b.spin);
+        const auto id = static_cast<BallId>(i);   // synchronous v^n, at the time of the positions
+        EXPECT_EQ(s.velocity[i], synchronous_velocity(w, id));
+        EXPECT_EQ(s.spin[i], synchronous_spin(w, id));
         EXPECT_EQ(s.orientation[i].coeffs(), b.orientation.coeffs());
         EXPECT_EQ(s.radius[i], b.radius);
         EXPECT_EQ(s.fixed[i], b.fixed ? 1 : 0);
