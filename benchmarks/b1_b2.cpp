@@ -356,15 +356,16 @@ std::vector<int> parse_list(const std::string& text)
 int main(int argc, char** argv)
 {
     std::vector<int> threads{1, 2};
-    bool quick = false, trace = false, do_b1 = true, do_b2 = true;
+    bool quick = false, trace = false, do_b1 = true, do_b2 = true, checks = true;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--threads" && i + 1 < argc) threads = parse_list(argv[++i]);
         else if (arg == "--quick") quick = true;
         else if (arg == "--trace") trace = true;                  // per-step series, for study
+        else if (arg == "--no-check") checks = false;             // timing only, for profiling
         else if (arg == "--only" && i + 1 < argc) do_b1 = argv[++i] == std::string("B1"), do_b2 = !do_b1;
         else {
-            std::fprintf(stderr, "usage: b1_b2 [--threads 1,2] [--quick] [--only B1|B2] [--trace]\n");
+            std::fprintf(stderr, "usage: b1_b2 [--threads 1,2] [--quick] [--only B1|B2] [--trace] [--no-check]\n");
             return 2;
         }
     }
@@ -372,7 +373,7 @@ int main(int argc, char** argv)
     std::uint64_t b1_hash = 0, b2_hash = 0;
     for (std::size_t k = 0; k < threads.size(); ++k) {
         Outcome b1, b2;
-        const bool reference = k == 0;   // the others must match it bit for bit
+        const bool reference = k == 0 && checks;   // the others must match it bit for bit
         if (do_b1)   // the check runs on until the response is quasi-static (~7 transits)
             b1 = quick ? run_b1(16, 150, reference ? 600 : 0, threads[k], trace)
                        : run_b1(40, 300, reference ? 1200 : 0, threads[k], trace);
@@ -381,8 +382,9 @@ int main(int argc, char** argv)
         if (k == 0) b1_hash = b1.hash, b2_hash = b2.hash;
         const bool same = b1.hash == b1_hash && b2.hash == b2_hash;
         if (k > 0)
-            std::printf("threads=%d vs threads=%d: %s\n", threads[k], threads[0],
-                        same ? "bitwise identical" : "DIFFERENT results");
+            std::printf("threads=%d vs threads=%d: %s (state hashes B1 %016llx, B2 %016llx)\n", threads[k],
+                        threads[0], same ? "bitwise identical" : "DIFFERENT results",
+                        static_cast<unsigned long long>(b1.hash), static_cast<unsigned long long>(b2.hash));
         ok = ok && same;
     }
     std::printf("%s\n", ok ? "all checks passed" : "CHECK FAILED");

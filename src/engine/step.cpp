@@ -12,72 +12,90 @@ namespace {
 
 BodyMotion motion_of(const Ball& b) { return {b.position, b.velocity, b.spin}; }
 
-// Stage 4 for a ball pair: a gets F and branch_a x F + M; b gets -F and branch_b x (-F) - M.
-void accumulate(World& w, BallId a, BallId b, const ContactGeometry& g, const Vec3& f, const Vec3& m)
-{
-    w.force[a] += f;
-    w.moment[a] += g.branch_a.cross(f) + m;
-    w.force[b] -= f;
-    w.moment[b] += g.branch_b.cross(-f) - m;
-}
-
-// Scratch space for one law's results; reused every step, so the hot loop never allocates.
-template <class Law>
-struct Scratch {
-    std::vector<typename Law::Result> results;
-    std::vector<ContactGeometry> geometry;
-    void resize(std::size_t n)
-    {
-        results.resize(n);
-        geometry.resize(n);
-    }
+// One pair's loads on its two balls (stage 4 terms): a gets F and branch_a x F + M,
+// b gets -F and branch_b x (-F) - M.
+struct PairLoad {
+    Vec3 force = Vec3::Zero();      // on a [N]
+    Vec3 moment_a = Vec3::Zero();   // [N m]
+    Vec3 moment_b = Vec3::Zero();   // [N m]
+    bool active = false;            // carries load this step
+    bool broken = false;            // a bond that breaks this step (physics.md §2.3)
 };
 
-// Stages 2-3 for one homogeneous ball-pair set, on threads into a result vector
-// (every pair writes its own slot, so the thread count cannot change the numbers).
-template <class Law>
-void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, Scratch<Law>& s, double dt)
+PairLoad pair_load(const ContactGeometry& g, const Vec3& f, const Vec3& m)
 {
-    s.resize(pairs.size());
+    return {f, g.branch_a.cross(f) + m, g.branch_b.cross(-f) - m, true, false};
+}
+
+// Stages 2-3 for one homogeneous ball-pair set, on threads: every pair updates its own
+// state and writes its loads to its own slot; stage 4 then sums the slots in pair order,
+// so the thread count cannot change the numbers. A bond that breaks keeps its old state
+// here (bond_stage() re-evaluates it for the log and removes it).
+template <class Law>
+void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<PairLoad>& loads, double dt)
+{
+    loads.resize(pairs.size());
     const auto n = static_cast<std::int64_t>(pairs.size());
 #pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (n > 2048)
     for (std::int64_t k = 0; k < n; ++k) {
-        const BallPair<Law>& p = pairs[k];
+        BallPair<Law>& p = pairs[k];
         const Ball& a = w.balls[p.a];
         const Ball& b = w.balls[p.b];
-        s.geometry[k] = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
-        s.results[k] = Law::update(p.params, p.state, s.geometry[k], dt);
+        const ContactGeometry g = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
+        const auto r = Law::update(p.params, p.state, g, dt);
+        if constexpr (requires { r.broken; }) {
+            if (r.broken) {
+                loads[k] = PairLoad{};
+                loads[k].broken = true;
+                continue;
+            }
+            loads[k] = pair_load(g, r.force_on_a, r.couple_on_a);
+        } else {
+            loads[k] = r.active ? pair_load(g, r.force_on_a, r.couple_on_a) : PairLoad{};
+        }
+        p.state = r.state;
+    }
+}
+
+// Stage 4 for a ball-pair set, serially in pair order.
+template <class Pair>
+void accumulate(World& w, const std::vector<Pair>& pairs, const std::vector<PairLoad>& loads)
+{
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const PairLoad& l = loads[k];
+        if (!l.active) continue;
+        w.force[pairs[k].a] += l.force;
+        w.moment[pairs[k].a] += l.moment_a;
+        w.force[pairs[k].b] -= l.force;
+        w.moment[pairs[k].b] += l.moment_b;
     }
 }
 
 void contact_stage(World& w, double dt)
 {
-    static Scratch<LinearContact> s;
-    update_ball_pairs(w, w.contacts, s, dt);
-    for (std::size_t k = 0; k < w.contacts.size(); ++k) {           // stage 4, in pair order
-        auto& c = w.contacts[k];
-        const auto& r = s.results[k];
-        c.state = r.state;
-        if (r.active) accumulate(w, c.a, c.b, s.geometry[k], r.force_on_a, r.couple_on_a);
-    }
+    static std::vector<PairLoad> loads;   // reused every step: the hot loop never allocates
+    update_ball_pairs(w, w.contacts, loads, dt);
+    accumulate(w, w.contacts, loads);
 }
 
 void bond_stage(World& w, double dt)
 {
-    static Scratch<ParallelBond> s;
-    update_ball_pairs(w, w.bonds, s, dt);
+    static std::vector<PairLoad> loads;
+    update_ball_pairs(w, w.bonds, loads, dt);
+    accumulate(w, w.bonds, loads);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < w.bonds.size(); ++k) {
-        auto& bond = w.bonds[k];
-        const auto& r = s.results[k];
-        if (r.broken) {                                              // physics.md §2.3
-            w.breakages.push_back({w.step, w.time, bond.a, bond.b, s.geometry[k].point, r.mode,
-                                   r.sigma_max, r.tau_max});
+        const auto& bond = w.bonds[k];
+        if (loads[k].broken) {                                       // physics.md §2.3
+            const Ball& a = w.balls[bond.a];
+            const Ball& b = w.balls[bond.b];
+            const ContactGeometry g = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
+            const auto r = ParallelBond::update(bond.params, bond.state, g, dt);
+            w.breakages.push_back({w.step, w.time, bond.a, bond.b, g.point, r.mode, r.sigma_max, r.tau_max});
             continue;
         }
-        bond.state = r.state;
-        accumulate(w, bond.a, bond.b, s.geometry[k], r.force_on_a, r.couple_on_a);
-        w.bonds[kept++] = bond;
+        if (kept != k) w.bonds[kept] = bond;
+        ++kept;
     }
     w.bonds.resize(kept);
 }
