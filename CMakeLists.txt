@@ -29,6 +29,8 @@ find_package(Boost REQUIRED COMPONENTS iostreams system filesystem)  # gnuplot-i
 find_path(GNUPLOT_IOSTREAM_INCLUDE_DIR gnuplot-iostream.h REQUIRED)
 find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
 find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
+find_library(SUNDIALS_DENSE_LS_LIB sundials_sunlinsoldense REQUIRED)
+find_library(SUNDIALS_DENSE_MAT_LIB sundials_sunmatrixdense REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 # Scene files are TOML (toml++, header-only, Debian libtomlplusplus-dev): a
 # maintained parser that reports line and column, instead of a hand-written one.
@@ -41,6 +43,7 @@ if(ADEM_OPENMP)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(verification)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

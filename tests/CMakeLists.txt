@@ -6,7 +6,7 @@ file(GLOB_RECURSE ADEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 file(GLOB ADEM_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(adem_test_support STATIC ${ADEM_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp)
 target_include_directories(adem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(adem_test_support PUBLIC adem GTest::gtest)
+target_link_libraries(adem_test_support PUBLIC adem adem_oracles GTest::gtest)
 target_compile_definitions(adem_test_support PUBLIC
   ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ADEM_CLI="$<TARGET_FILE:asphalt-dem>")
 foreach(src ${ADEM_TEST_SOURCES})

@@ -23,6 +23,22 @@ namespace adem {
 
 enum class BreakMode : std::uint8_t { none = 0, tension = 1, shear = 2, both = 3 };
 
+// Extreme stresses on the rim of a bond disk (radius R_bar, area A, moments I and J),
+// shared by every bond law (seed Eqs. 6-7, moment factor 1; physics.md §2.3).
+inline double rim_sigma_max(double area, double inertia, double radius, double force_n, const Vec3& moment_s)
+{
+    return -force_n / area + moment_s.norm() * radius / inertia;   // seed Eq. 6, tension positive
+}
+inline double rim_tau_max(double area, double polar, double radius, const Vec3& force_s, double moment_n)
+{
+    return force_s.norm() / area + std::abs(moment_n) * radius / polar;   // seed Eq. 7
+}
+inline BreakMode break_mode(double sigma_max, double tau_max, double sigma_c, double tau_c)
+{
+    const bool tension = sigma_max >= sigma_c, shear = tau_max >= tau_c;
+    return tension && shear ? BreakMode::both : tension ? BreakMode::tension : shear ? BreakMode::shear : BreakMode::none;
+}
+
 struct ParallelBond {
     struct Params {
         double k_n = 0.0;       // normal stiffness per area K_nb = E_bar/(R_a+R_b)  [Pa/m]
@@ -61,11 +77,11 @@ struct ParallelBond {
     // Rim stresses of a load state (seed Eqs. 6-7).
     static double sigma_max(const Params& p, double force_n, const Vec3& moment_s)
     {
-        return -force_n / p.area + moment_s.norm() * p.radius / p.inertia;   // seed Eq. 6
+        return rim_sigma_max(p.area, p.inertia, p.radius, force_n, moment_s);
     }
     static double tau_max(const Params& p, const Vec3& force_s, double moment_n)
     {
-        return force_s.norm() / p.area + std::abs(moment_n) * p.radius / p.polar;   // seed Eq. 7
+        return rim_tau_max(p.area, p.polar, p.radius, force_s, moment_n);
     }
 };
 
@@ -112,11 +128,9 @@ ParallelBond::update(const Params& p, const State& s, const ContactGeometry& g, 
 
     r.sigma_max = sigma_max(p, next.force_n, next.moment_s);
     r.tau_max = tau_max(p, next.force_s, next.moment_n);
-    const bool tension = r.sigma_max >= p.sigma_c;
-    const bool shear = r.tau_max >= p.tau_c;
-    if (tension || shear) {                                 // physics.md §2.3: removed this step
+    r.mode = break_mode(r.sigma_max, r.tau_max, p.sigma_c, p.tau_c);
+    if (r.mode != BreakMode::none) {                        // physics.md §2.3: removed this step
         r.broken = true;
-        r.mode = tension && shear ? BreakMode::both : tension ? BreakMode::tension : BreakMode::shear;
         r.state = {};
         return r;
     }

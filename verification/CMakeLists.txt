@@ -1,0 +1,8 @@
+# Independent oracles: closed forms and the CVODE reference. They never include
+# src/laws, so they can disagree with the laws they judge.
+file(GLOB ADEM_ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracles/*.cpp)
+add_library(adem_oracles STATIC ${ADEM_ORACLE_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/oracles/empty.cpp)
+target_include_directories(adem_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adem_oracles PRIVATE ${SUNDIALS_INCLUDE_DIR})
+target_link_libraries(adem_oracles PUBLIC Eigen3::Eigen GSL::gsl ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB}
+  ${SUNDIALS_DENSE_LS_LIB} ${SUNDIALS_DENSE_MAT_LIB})

@@ -1,0 +1,1 @@
+// Keeps the oracle library non-empty before any oracle exists.
