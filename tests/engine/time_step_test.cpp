@@ -180,6 +180,31 @@ TEST(TimeStepEstimate, BelowTrueLimitForOneBondOrContact)
     EXPECT_GE(lo, 1.0);
 }
 
+// physics.md §7.3 per-body formula, exactly, for one free ball on one bond (plus a
+// touching contact): k_t = K_n + K_s, k_r = K_s rho^2 + k_b + k_t.
+TEST(TimeStepEstimate, PerBodyFormulaForOneBondAndContact)
+{
+    for (double ratio : {1.0, 10.0, 0.1})
+        for (double n_bar : {1.0, 100.0}) {
+            const double r_b = radius * ratio, overlap = 1e-6 * radius;
+            World w = test::world_from_positions({Vec3::Zero(), Vec3(radius + r_b - overlap, 0, 0)}, {radius, r_b},
+                                                 test::material(density, 1e8, 2.5, 0.5));
+            w.balls[0].fixed = true;
+            bond_pairs(w, test::bond_spec(modulus, n_bar, 0.5, 1e30, 1e30), {{0, 1}});
+            w.settings.dt = 1e-300;
+            const TimeStepEstimate est = [&] { prepare(w); return estimate_critical_time_step(w); }();
+            const PairStiffness b = ParallelBond::stiffness(w.bonds[0].params);
+            const LinearContact::Params c = linear_contact_params(w.springs_of(0), w.springs_of(1));
+            const double rho = r_b - 0.5 * overlap;   // arm of the free ball (b of the pair)
+            const double k_t = b.normal + b.shear + c.k_n + c.k_s;
+            const double k_r = (b.shear + c.k_s) * rho * rho + b.bending + b.twisting;
+            const Ball& free = w.balls[1];
+            const double want = std::min(std::sqrt(free.mass / k_t), std::sqrt(free.inertia / k_r));
+            EXPECT_NEAR(est.dt / want, 1.0, 1e-14) << ratio << " " << n_bar;
+            EXPECT_EQ(est.ball, 1);
+        }
+}
+
 // A random cluster of `n` balls, radii in [R, ratio R], each touching (gap in [0, 0.02 R_min])
 // or slightly overlapping an earlier one, bonded where the gap is below 0.02 R_min.
 World random_cluster(std::mt19937_64& rng, int n, double ratio, double lambda, double n_bar, double n_contact,
