@@ -247,7 +247,7 @@ TEST(ContactWall, SlidingWallDragsBallUpToFrictionLimit)
 
 TEST(ContactMemory, ForceIsContinuousAtFirstTouch)
 {
-    const double r = 2e-3, v = 0.1, omega = 30.0;
+    const double r = 2e-3, v = 0.1, omega = 20.0;   // one shear increment below mu F_n
     const LinearContact::Params p = pair_params(r, r, 2.5, 0.5);
     const test::TwoBalls balls{r, r, 3.6 * v * dt};   // touches 0.4 of a step into step 4
     test::TwoBallIncrements inc;
@@ -267,7 +267,9 @@ TEST(ContactMemory, ForceIsContinuousAtFirstTouch)
     EXPECT_LE(first.force_n, p.k_n * v * dt);
     // Shear memory starts at touch: one increment K_s rho omega dt, capped by mu F_n.
     const double one = p.k_s * run[3].geometry.branch_a.norm() * omega * dt;
-    EXPECT_LT(rel(first.state.shear_force.norm(), std::min(one, p.mu * first.force_n), one), 1e-9);   // as above
+    ASSERT_LT(one, p.mu * first.force_n);
+    EXPECT_LT(rel(first.state.shear_force.norm(), one, one), 1e-9);   // as above
+    EXPECT_FALSE(first.sliding);
 }
 
 TEST(ContactMemory, SeparationDropsShearMemory)
