@@ -1,0 +1,96 @@
+#include "support/burgers_support.hpp"
+
+#include <cmath>
+
+namespace adem::test {
+
+BurgersClosedForm::BurgersClosedForm(const BurgersConstants& constants) : c(constants)
+{
+    p1 = c.c_m / c.k_m + c.c_m / c.k_k + c.c_k / c.k_k;   // physics.md §5.1
+    p2 = c.c_m * c.c_k / (c.k_m * c.k_k);
+    const double delta = std::sqrt(p1 * p1 - 4.0 * p2);
+    r1 = 2.0 / (p1 + delta);                            // no cancellation
+    r2 = (p1 + delta) / (2.0 * p2);
+}
+
+double BurgersClosedForm::creep(double t) const
+{
+    return 1.0 / c.k_m + t / c.c_m - std::expm1(-t / c.tau_k()) / c.k_k;   // physics.md §5.2
+}
+
+double BurgersClosedForm::relaxation(double t) const
+{
+    const double tk = c.tau_k();
+    return c.c_m / (p2 * (r2 - r1)) * ((1.0 - r1 * tk) * std::exp(-r1 * t) + (r2 * tk - 1.0) * std::exp(-r2 * t));
+}
+
+double BurgersClosedForm::ramp(double t) const
+{
+    if (t <= 0.0) return 0.0;
+    const double tk = c.tau_k();
+    return c.c_m / (p2 * (r2 - r1))
+         * ((1.0 - r1 * tk) * (-std::expm1(-r1 * t)) / r1 + (r2 * tk - 1.0) * (-std::expm1(-r2 * t)) / r2);
+}
+
+Eigen::Matrix2d burgers_jacobian(const BurgersConstants& c)
+{
+    Eigen::Matrix2d j;   // physics.md §5.1, y = (F, u_k)
+    j << -c.k_m * (1.0 / c.c_m + 1.0 / c.c_k), c.k_m * c.k_k / c.c_k,
+         1.0 / c.c_k, -c.k_k / c.c_k;
+    return j;
+}
+
+Eigen::Vector2d trapezoid_step(const BurgersConstants& c, const Eigen::Vector2d& y, double du, double dt)
+{
+    const Eigen::Matrix2d j = burgers_jacobian(c);
+    const Eigen::Matrix2d id = Eigen::Matrix2d::Identity();
+    const Eigen::Vector2d rhs = (id + 0.5 * dt * j) * y + Eigen::Vector2d(c.k_m * du, 0.0);
+    return (id - 0.5 * dt * j).fullPivLu().solve(rhs);
+}
+
+Eigen::Matrix2d update_matrix(const BurgersChannel::Params& p, double dt)
+{
+    Eigen::Matrix2d m;
+    const BurgersChannel::State<double> e_f{1.0, 0.0}, e_k{0.0, 1.0};
+    const BurgersChannel::State<double> a = BurgersChannel::update(p, e_f, 0.0, dt);
+    const BurgersChannel::State<double> b = BurgersChannel::update(p, e_k, 0.0, dt);
+    m << a.force, b.force, a.u_kelvin, b.u_kelvin;
+    return m;
+}
+
+Eigen::Vector2d trapezoid_eigenvalues(const BurgersClosedForm& f, double dt)
+{
+    auto rho = [&](double r) { return (1.0 - 0.5 * r * dt) / (1.0 + 0.5 * r * dt); };   // physics.md §5.4
+    return {rho(f.r1), rho(f.r2)};
+}
+
+std::vector<double> channel_forces(const BurgersChannel::Params& p, BurgersChannel::State<double> s,
+                                   const std::function<double(int)>& du, int steps, double dt)
+{
+    std::vector<double> out;
+    out.reserve(static_cast<std::size_t>(steps));
+    for (int k = 1; k <= steps; ++k) {
+        s = BurgersChannel::update(p, s, du(k), dt);
+        out.push_back(s.force);
+    }
+    return out;
+}
+
+PairKinematics two_ball_kinematics(const TwoBalls& balls, double total_stretch, const TwoBallIncrements& inc,
+                                   double dt)
+{
+    const Vec3& n = balls.normal;
+    const Vec3& t = balls.tangent;
+    PairKinematics out;
+    out.a.centre = -total_stretch * n;
+    out.b.centre = balls.distance() * n;
+    out.a.velocity = -(inc.stretch / dt) * n;
+    const ContactGeometry g = geometry_of(out, balls.r_a, balls.r_b);
+    const double ratio = g.branch_a.norm() / g.branch_b.norm();    // rho_a / rho_b
+    const Vec3 bend_a = (inc.bending / dt / (1.0 + ratio)) * t;     // physics.md §3 case (c)
+    out.a.spin = ((inc.co_rotation + inc.a_rotation) / dt) * t + (inc.twist / dt) * n + bend_a;
+    out.b.spin = (inc.co_rotation / dt) * t - ratio * bend_a;
+    return out;
+}
+
+}  // namespace adem::test
