@@ -25,7 +25,8 @@ struct RotationSetup {
     Vec3 x_b() const { return x_a + (r_a + r_b - delta) * n; }
     Vec3 centre = Vec3(-2e-3, 0.5e-3, 1e-3);   // common rotation point, off the pair
     // Axis with components along n and in the plane (along n alone the carry is exact).
-    Vec3 axis() const { return (n + 0.9 * n.unitOrthogonal() + 0.4 * n.cross(n.unitOrthogonal())).normalized(); }
+    Vec3 axis_dir = (n + 0.9 * n.unitOrthogonal() + 0.4 * n.cross(n.unitOrthogonal())).normalized();
+    Vec3 axis() const { return axis_dir; }
 };
 
 struct RotationOutcome {
@@ -119,6 +120,22 @@ TEST(ObjectivityRigidRotation, BondForceAndMomentTurnWithThePairC14)
     s.moment_n = 0.3 * f * p.radius;
     s.moment_s = f * p.radius * (-0.8 * e1 + 0.2 * e2);
     expect_second_order_carry<ParallelBond>(su, p, s, 8e-3);
+}
+
+TEST(ObjectivityRigidRotation, AxisAlongOrAcrossTheNormalIsCarriedExactly)
+{
+    // Swing (axis across n) and twist (axis along n) are each exact rotations: the
+    // only error of the carry is the splitting of a general rotation into the two.
+    const LinearContact::Params p{2e6, 8e5, 0.5};
+    for (int along = 0; along < 2; ++along) {
+        RotationSetup su;
+        su.axis_dir = along ? su.n : Vec3(su.n.unitOrthogonal());
+        const Vec3 e1 = su.n.unitOrthogonal();
+        const Vec3 f_s = 0.6 * p.mu * p.k_n * su.delta * (e1 + 0.5 * su.n.cross(e1)).normalized();
+        const RotationOutcome o = rotate<LinearContact>(su, p, {f_s, su.n}, 1.0, 16);
+        EXPECT_LT(o.error, 1e-13) << (along ? "along n" : "across n");   // round-off of 16 rotations
+        EXPECT_LT(o.norm_drift, 1e-13);
+    }
 }
 
 // ---------------------------------------------------------------- C2.4
