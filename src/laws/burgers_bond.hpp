@@ -138,6 +138,9 @@ inline std::vector<Problem> BurgersBond::check(const Params& p)
         out.insert(out.end(), more.begin(), more.end());
     }
     if (!(p.radius > 0.0)) out.push_back({"radius", format_number(p.radius), "must be > 0 [m]"});
+    if (!(p.area > 0.0)) out.push_back({"area", format_number(p.area), "must be > 0 [m^2]"});   // divisors of seed Eqs. 6-7
+    if (!(p.inertia > 0.0)) out.push_back({"inertia", format_number(p.inertia), "must be > 0 [m^4]"});
+    if (!(p.polar > 0.0)) out.push_back({"polar", format_number(p.polar), "must be > 0 [m^4]"});
     if (!(p.sigma_c > 0.0)) out.push_back({"sigma_c", format_number(p.sigma_c), "must be > 0 [Pa]"});
     if (!(p.tau_c > 0.0)) out.push_back({"tau_c", format_number(p.tau_c), "must be > 0 [Pa]"});
     return out;
