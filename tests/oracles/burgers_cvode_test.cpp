@@ -73,6 +73,26 @@ double brent(F f, double lo, double hi)
     return root;
 }
 
+TEST(BurgersCvode, AnalyticJacobianEqualsFiniteDifferenceOfTheRates)
+{
+    // physics.md §9.1 Jacobian against central differences of the right-hand side. The rates are
+    // linear in y, so the difference is exact up to round-off ~ eps |f| / h ~ 1e-10 relative.
+    const Eigen::Vector2d y(3e3, 2e-3);
+    const Eigen::Vector2d h(1e-2 * y[0], 1e-2 * y[1]);
+    Eigen::Matrix2d fd_d, fd_f;
+    for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector2d dy = Eigen::Vector2d::Unit(k) * h[k];
+        fd_d.col(k) = (displacement_driven_rate(channel, 1e-4, y + dy) - displacement_driven_rate(channel, 1e-4, y - dy)) / (2.0 * h[k]);
+        fd_f.col(k) = (force_driven_rate(channel, 5e3, y + dy) - force_driven_rate(channel, 5e3, y - dy)) / (2.0 * h[k]);
+    }
+    const Eigen::Matrix2d jd = displacement_driven_jacobian(channel), jf = force_driven_jacobian(channel);
+    for (int i = 0; i < 2; ++i)
+        for (int k = 0; k < 2; ++k) {
+            EXPECT_NEAR(jd(i, k), fd_d(i, k), 1e-9 * std::abs(jd(i, k))) << i << k;
+            EXPECT_NEAR(jf(i, k), fd_f(i, k), 1e-9 * std::abs(jf(0, 0))) << i << k;
+        }
+}
+
 TEST(BurgersCvode, CreepUnderConstantForceMatchesCompliance)
 {
     // C5.1: u = F0 J(t), force-driven creep form of physics.md §9.1, t in 0 .. 10 tau_m.

@@ -259,6 +259,32 @@ Eigen::VectorXd pair(double a, double b)
 
 }  // namespace
 
+Eigen::Vector2d displacement_driven_rate(const BurgersConstants& c, double u_dot, const Eigen::Vector2d& y)
+{
+    const double kelvin_rate = (y[0] - c.k_kelvin * y[1]) / c.c_kelvin;                 // physics.md §5.1
+    return {c.k_maxwell * (u_dot - y[0] / c.c_maxwell - kelvin_rate), kelvin_rate};
+}
+
+Eigen::Matrix2d displacement_driven_jacobian(const BurgersConstants& c)
+{
+    Eigen::Matrix2d j;                                                                  // physics.md §9.1
+    j << -c.k_maxwell * (1.0 / c.c_maxwell + 1.0 / c.c_kelvin), c.k_maxwell * c.k_kelvin / c.c_kelvin,
+        1.0 / c.c_kelvin, -c.k_kelvin / c.c_kelvin;
+    return j;
+}
+
+Eigen::Vector2d force_driven_rate(const BurgersConstants& c, double force, const Eigen::Vector2d& y)
+{
+    return {(force - c.k_kelvin * y[0]) / c.c_kelvin, force / c.c_maxwell};            // physics.md §9.1, creep form
+}
+
+Eigen::Matrix2d force_driven_jacobian(const BurgersConstants& c)
+{
+    Eigen::Matrix2d j;
+    j << -c.k_kelvin / c.c_kelvin, 0.0, 0.0, 0.0;
+    return j;
+}
+
 std::vector<ChannelState> integrate_displacement_driven(const BurgersConstants& c,
                                                         const std::function<double(double)>& u_dot,
                                                         ChannelState initial, double t0,
@@ -267,18 +293,11 @@ std::vector<ChannelState> integrate_displacement_driven(const BurgersConstants& 
                                                         const CvodeTolerances& tol)
 {
     require_integrable(c, "integrate_displacement_driven");
-    const double k_m = c.k_maxwell, inv_c_m = 1.0 / c.c_maxwell, k_k = c.k_kelvin, inv_c_k = 1.0 / c.c_kelvin;
+    const Eigen::Matrix2d jac = displacement_driven_jacobian(c);
     auto rhs = [&](double t, const Eigen::VectorXd& y, Eigen::VectorXd& y_dot) {
-        const double kelvin_rate = (y[0] - k_k * y[1]) * inv_c_k;           // physics.md §5.1
-        y_dot[0] = k_m * (u_dot(t) - y[0] * inv_c_m - kelvin_rate);
-        y_dot[1] = kelvin_rate;
+        y_dot = displacement_driven_rate(c, u_dot(t), Eigen::Vector2d(y[0], y[1]));
     };
-    auto jacobian = [&](double, const Eigen::VectorXd&, Eigen::MatrixXd& j) {
-        j(0, 0) = -k_m * (inv_c_m + inv_c_k);                               // physics.md §9.1
-        j(0, 1) = k_m * k_k * inv_c_k;
-        j(1, 0) = inv_c_k;
-        j(1, 1) = -k_k * inv_c_k;
-    };
+    auto jacobian = [&](double, const Eigen::VectorXd&, Eigen::MatrixXd& j) { j = jac; };
     CvodeReference solver(rhs, jacobian, t0, pair(initial.force, initial.u_kelvin),
                           {.rtol = tol.rtol, .atol = pair(tol.atol_0, tol.atol_1), .breakpoints = breakpoints});
     std::vector<ChannelState> out;
@@ -295,18 +314,11 @@ std::vector<double> integrate_force_driven(const BurgersConstants& c, const std:
                                            const std::vector<double>& breakpoints, const CvodeTolerances& tol)
 {
     require_integrable(c, "integrate_force_driven");
-    const double inv_c_m = 1.0 / c.c_maxwell, k_k = c.k_kelvin, inv_c_k = 1.0 / c.c_kelvin;
+    const Eigen::Matrix2d jac = force_driven_jacobian(c);
     auto rhs = [&](double t, const Eigen::VectorXd& y, Eigen::VectorXd& y_dot) {
-        const double f = force(t);
-        y_dot[0] = (f - k_k * y[0]) * inv_c_k;                              // physics.md §9.1, creep form
-        y_dot[1] = f * inv_c_m;
+        y_dot = force_driven_rate(c, force(t), Eigen::Vector2d(y[0], y[1]));
     };
-    auto jacobian = [&](double, const Eigen::VectorXd&, Eigen::MatrixXd& j) {
-        j(0, 0) = -k_k * inv_c_k;
-        j(0, 1) = 0.0;
-        j(1, 0) = 0.0;
-        j(1, 1) = 0.0;
-    };
+    auto jacobian = [&](double, const Eigen::VectorXd&, Eigen::MatrixXd& j) { j = jac; };
     CvodeReference solver(rhs, jacobian, t0, pair(0.0, 0.0),
                           {.rtol = tol.rtol, .atol = pair(tol.atol_0, tol.atol_1), .breakpoints = breakpoints});
     std::vector<double> out;

@@ -62,6 +62,14 @@ struct CvodeTolerances {
     double atol_1 = 0.0;   // second state component (u_k, or u_v)
 };
 
+// The right-hand sides the drivers below integrate, and their analytic Jacobians (exposed so
+// a test can check one against the other). Displacement-driven y = (F, u_k) (physics.md §5.1,
+// §9.1); force-driven creep form y = (u_k, u_v).
+Eigen::Vector2d displacement_driven_rate(const BurgersConstants& c, double u_dot, const Eigen::Vector2d& y);
+Eigen::Matrix2d displacement_driven_jacobian(const BurgersConstants& c);
+Eigen::Vector2d force_driven_rate(const BurgersConstants& c, double force, const Eigen::Vector2d& y);
+Eigen::Matrix2d force_driven_jacobian(const BurgersConstants& c);
+
 // Displacement-driven channel (physics.md §5.1), state (F, u_k), analytic Jacobian of
 // §9.1. u_dot(t) is the prescribed displacement rate; the initial state is the caller's
 // (F = K_m u0, u_k = 0 just after a step u0). Returns (F, u_k) at each output time.
