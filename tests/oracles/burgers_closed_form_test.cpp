@@ -100,10 +100,12 @@ TEST(BurgersClosedForm, RelaxationStartsAtMaxwellSpringAndIntegratesToMaxwellDas
 TEST(BurgersClosedForm, InterconversionIntegralEqualsTime)
 {
     // physics.md §5.2: int_0^t G(s) J(t - s) ds = t (GSL QAG, relative target 1e-13).
+    double worst = 0.0;
     for (double t : {0.01, 0.3, 1.0, 4.0, 20.0}) {
         const double value =
             integrate([&](double s) { return relaxation_modulus(base, s) * creep_compliance(base, t - s); }, 0.0, t);
         EXPECT_LT(rel(value, t), 1e-12) << "t = " << t;   // quadrature target 1e-13, ~10 evaluations of round-off
+        worst = std::max(worst, rel(value, t));
     }
     // A fast Kelvin element (tau_k/tau_m = 1e-3) and a slow one (1e3).
     for (double ck : {1e-3, 1e3}) {
@@ -113,7 +115,9 @@ TEST(BurgersClosedForm, InterconversionIntegralEqualsTime)
         const double value =
             integrate([&](double s) { return relaxation_modulus(c, s) * creep_compliance(c, t - s); }, 0.0, t);
         EXPECT_LT(rel(value, t), 1e-11) << "c_kelvin = " << ck;   // sharp 1e-3 s layer: QAG still to 1e-12
+        worst = std::max(worst, rel(value, t));
     }
+    std::printf("interconversion int G J = t: worst relative error %.2e\n", worst);
 }
 
 TEST(BurgersClosedForm, RelaxationIntegralIsTheIntegralOfTheModulus)
@@ -156,8 +160,8 @@ TEST(ContinuumClosedForm, ExampleZeroStressTimeIsOnePointSixSixSevenSecondsAfter
     const double t1 = 3.0;
     const double t0 = zero_stress_time(m, t1);
     EXPECT_NEAR(t0 - t1, 1.667, 5e-4);   // the three decimals quoted in physics.md
-    // The material is the channel with renamed constants: the stress per unit strain rate of the
-    // channel scaled to 1 (moduli scale out of t0; times are unchanged).
+    // The material is the channel with renamed constants; dividing every constant by 1e9 scales
+    // stresses and leaves the times (hence t0) unchanged.
     EXPECT_EQ(t0, zero_force_time(as_constants(m), t1));
     EXPECT_LT(std::abs(zero_force_time(base, t1) - t0), 1e-12);   // base = m / 1e9: same times
     EXPECT_LT(rel(ramp_stress(m, 1e-4, 2.0), 1e9 * 1e-4 * relaxation_integral(base, 2.0)), 1e-14);
@@ -293,7 +297,7 @@ TEST(BurgersLimits, LockedDashpotsGiveSprings)
 TEST(BurgersLimits, StiffMaxwellSpringRemovesInstantaneousElasticity)
 {
     // K_m -> inf: creep starts from u = 0; the ramp force jumps to v C_m C_k/(C_m + C_k) (two
-    // dashpots in series) and relaxes like Maxwell (K_k, C_m + C_k)... checked against K_m = inf.
+    // dashpots in series) and the slow rate is K_k/(C_m + C_k); large finite K_m against K_m = inf.
     BurgersConstants rigid = base;
     rigid.k_maxwell = inf;
     EXPECT_EQ(creep_compliance(rigid, 0.0), 0.0);
