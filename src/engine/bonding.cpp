@@ -6,25 +6,46 @@
 
 namespace adem {
 
+namespace {
+
+template <class Pair>
+void sort_unique(std::vector<Pair>& set)
+{
+    std::sort(set.begin(), set.end(), [](const auto& x, const auto& y) { return std::pair(x.a, x.b) < std::pair(y.a, y.b); });
+    set.erase(std::unique(set.begin(), set.end(), [](const auto& x, const auto& y) { return x.a == y.a && x.b == y.b; }),
+              set.end());
+}
+
+}  // namespace
+
 void bond_pairs(World& w, const BondSpec& spec, const std::vector<std::pair<BallId, BallId>>& pairs)
 {
     for (auto [a, b] : pairs) {
         if (a > b) std::swap(a, b);
         require(a != b && a >= 0 && b < static_cast<BallId>(w.balls.size()), "bond between invalid balls");
-        BallPair<ParallelBond> bond;
-        bond.a = a;
-        bond.b = b;
-        bond.params = parallel_bond_params(spec.modulus, spec.stiffness_ratio, spec.radius_multiplier,
-                                           w.balls[a].radius, w.balls[b].radius,
-                                           draw_strength(spec.tensile, spec.seed, a, b, 0),
-                                           draw_strength(spec.shear, spec.seed, a, b, 1));
-        w.bonds.push_back(bond);
+        const double r_a = w.balls[a].radius, r_b = w.balls[b].radius;
+        const double sigma_c = draw_strength(spec.tensile, spec.seed, a, b, 0);
+        const double tau_c = draw_strength(spec.shear, spec.seed, a, b, 1);
+        if (spec.law == BondSpec::Law::parallel_bond) {
+            BallPair<ParallelBond> bond;
+            bond.a = a;
+            bond.b = b;
+            bond.params = parallel_bond_params(spec.modulus, spec.stiffness_ratio, spec.radius_multiplier, r_a, r_b,
+                                               sigma_c, tau_c);
+            w.bonds.push_back(bond);
+        } else {
+            const double length = r_a + r_b;                     // physics.md §6.2 rule 4 (as seed Eq. 2)
+            const BurgersFibre fibre{spec.burgers.maxwell_modulus / length, spec.burgers.maxwell_viscosity / length,
+                                     spec.burgers.kelvin_modulus / length, spec.burgers.kelvin_viscosity / length};
+            BallPair<BurgersBond> bond;
+            bond.a = a;
+            bond.b = b;
+            bond.params = burgers_bond_params(fibre, spec.stiffness_ratio, spec.radius_multiplier, r_a, r_b, sigma_c, tau_c);
+            w.burgers_bonds.push_back(bond);
+        }
     }
-    std::sort(w.bonds.begin(), w.bonds.end(),
-              [](const auto& x, const auto& y) { return std::pair(x.a, x.b) < std::pair(y.a, y.b); });
-    w.bonds.erase(std::unique(w.bonds.begin(), w.bonds.end(),
-                              [](const auto& x, const auto& y) { return x.a == y.a && x.b == y.b; }),
-                  w.bonds.end());
+    sort_unique(w.bonds);
+    sort_unique(w.burgers_bonds);
 }
 
 std::size_t bond_close_pairs(World& w, const BondSpec& spec, double gap_tolerance)
@@ -34,9 +55,9 @@ std::size_t bond_close_pairs(World& w, const BondSpec& spec, double gap_toleranc
         const double gap = (w.balls[b].position - w.balls[a].position).norm() - w.balls[a].radius - w.balls[b].radius;
         if (gap <= gap_tolerance) keep.emplace_back(a, b);
     }
-    const std::size_t before = w.bonds.size();
+    const std::size_t before = w.bond_count();
     bond_pairs(w, spec, keep);
-    return w.bonds.size() - before;
+    return w.bond_count() - before;
 }
 
 }  // namespace adem

@@ -9,10 +9,22 @@
 
 namespace adem {
 
-// What a scene says about its bonds (seed Eqs. 2, 4, 8 and physics.md §2.4).
+// Moduli of the mastic a Burger's bond stands for (uniaxial Burger's E1, eta1, E2, eta2).
+// Per-area fibre constants follow the rule of seed Eq. 2: k = E / (R_a + R_b) (physics.md §6.2).
+struct MasticBurgers {
+    double maxwell_modulus = 0.0;     // E1 [Pa]
+    double maxwell_viscosity = 0.0;   // eta1 [Pa s]
+    double kelvin_modulus = 0.0;      // E2 [Pa]
+    double kelvin_viscosity = 0.0;    // eta2 [Pa s]
+};
+
+// What a scene says about its bonds (seed Eqs. 2, 4, 8 and physics.md §2.4, §6).
 struct BondSpec {
-    double modulus = 0.0;             // E_bar [Pa]
-    double stiffness_ratio = 0.0;     // n_bar = K_nb / K_sb [-]
+    enum class Law { parallel_bond, burgers_bond };
+    Law law = Law::parallel_bond;
+    double modulus = 0.0;             // parallel bond: E_bar [Pa]
+    MasticBurgers burgers;            // Burger's bond: the mastic's moduli
+    double stiffness_ratio = 0.0;     // n_bar = K_nb / K_sb (Burger's: n_b, springs and dashpots) [-]
     double radius_multiplier = 0.0;   // lambda in (0, 1] [-]
     StrengthDistribution tensile;     // sigma_c [Pa]
     StrengthDistribution shear;       // tau_c [Pa]

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 namespace adem {
 
@@ -26,9 +27,11 @@ TimeStepEstimate estimate_critical_time_step(const World& w)
     for (const auto& c : w.contacts) {
         const Ball& a = w.balls[c.a];
         const Ball& b = w.balls[c.b];
+        // Every candidate pair (within the skin) counts: it may touch before the next
+        // rebuild, where the estimate is checked again; so touching balls whose gap
+        // turns negative by round-off cannot stop a run part-way.
         const double d = (b.position - a.position).norm();
-        const double gap = d - a.radius - b.radius;
-        if (gap >= 0.0) continue;                       // only touching pairs are springs now
+        const double gap = std::min(0.0, d - a.radius - b.radius);
         const PairStiffness k = LinearContact::stiffness(c.params);
         add(c.a, k, a.radius + 0.5 * gap);
         add(c.b, k, b.radius + 0.5 * gap);
@@ -38,17 +41,19 @@ TimeStepEstimate estimate_critical_time_step(const World& w)
         double h;
         Vec3 normal;
         w.walls[c.wall].surface(a.position, h, normal);
-        if (h >= a.radius) continue;
-        add(c.ball, LinearContact::stiffness(c.params), 0.5 * (a.radius + h));
+        add(c.ball, LinearContact::stiffness(c.params), 0.5 * (a.radius + std::min(h, a.radius)));
     }
-    for (const auto& bond : w.bonds) {
-        const Ball& a = w.balls[bond.a];
-        const Ball& b = w.balls[bond.b];
-        const double gap = (b.position - a.position).norm() - a.radius - b.radius;
-        const PairStiffness k = ParallelBond::stiffness(bond.params);
-        add(bond.a, k, a.radius + 0.5 * gap);
-        add(bond.b, k, b.radius + 0.5 * gap);
-    }
+    for_each_bond_set(w, [&](const auto& set) {
+        using Law = typename LawOf<std::decay_t<decltype(set.front())>>::type;
+        for (const auto& bond : set) {
+            const Ball& a = w.balls[bond.a];
+            const Ball& b = w.balls[bond.b];
+            const double gap = (b.position - a.position).norm() - a.radius - b.radius;
+            const PairStiffness k = Law::stiffness(bond.params);
+            add(bond.a, k, a.radius + 0.5 * gap);
+            add(bond.b, k, b.radius + 0.5 * gap);
+        }
+    });
 
     TimeStepEstimate est{std::numeric_limits<double>::infinity(), -1, false};
     for (std::size_t i = 0; i < n; ++i) {
@@ -98,7 +103,10 @@ Energies energies(const World& w)
         w.walls[c.wall].surface(a.position, h, normal);
         if (a.radius > h) e.stored += LinearContact::stored_energy(c.params, c.state, a.radius - h);
     }
-    for (const auto& bond : w.bonds) e.stored += ParallelBond::stored_energy(bond.params, bond.state);
+    for_each_bond_set(w, [&](const auto& set) {
+        using Law = typename LawOf<std::decay_t<decltype(set.front())>>::type;
+        for (const auto& bond : set) e.stored += Law::stored_energy(bond.params, bond.state);
+    });
     return e;
 }
 
@@ -109,7 +117,7 @@ void check_energy(const World& w)
     // Damping and slip only remove energy, so E_kin + E_stored <= E_0 + W_in. The
     // leapfrog conserves a modified energy; the plain one can exceed it by up to
     // 1/(1 - (w dt/2)^2) (about 10 at w dt = 1.9, 1e3 at 1.999): hence the factor
-    // (1e3 by default) before calling it a blow-up. A true instability grows
+    // (1e4 by default, bounded runs up to w dt = 1.9999) before calling it a blow-up. A true instability grows
     // geometrically and passes any such factor within a few dozen steps.
     const double budget = w.energy.initial + w.energy.work_in_abs;
     const bool blown = !std::isfinite(total) || (budget > 0.0 && total > w.settings.blowup_factor * budget);

@@ -78,26 +78,27 @@ void contact_stage(World& w, double dt)
     accumulate(w, w.contacts, loads);
 }
 
-void bond_stage(World& w, double dt)
+template <class Law>
+void bond_stage(World& w, std::vector<BallPair<Law>>& bonds, double dt)
 {
     static std::vector<PairLoad> loads;
-    update_ball_pairs(w, w.bonds, loads, dt);
-    accumulate(w, w.bonds, loads);
+    update_ball_pairs(w, bonds, loads, dt);
+    accumulate(w, bonds, loads);
     std::size_t kept = 0;
-    for (std::size_t k = 0; k < w.bonds.size(); ++k) {
-        const auto& bond = w.bonds[k];
-        if (loads[k].broken) {                                       // physics.md §2.3
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+        const auto& bond = bonds[k];
+        if (loads[k].broken) {                                       // physics.md §2.3, §6.3
             const Ball& a = w.balls[bond.a];
             const Ball& b = w.balls[bond.b];
             const ContactGeometry g = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
-            const auto r = ParallelBond::update(bond.params, bond.state, g, dt);
+            const auto r = Law::update(bond.params, bond.state, g, dt);
             w.breakages.push_back({w.step, w.time, bond.a, bond.b, g.point, r.mode, r.sigma_max, r.tau_max});
             continue;
         }
-        if (kept != k) w.bonds[kept] = bond;
+        if (kept != k) bonds[kept] = bond;
         ++kept;
     }
-    w.bonds.resize(kept);
+    bonds.resize(kept);
 }
 
 void wall_stage(World& w, double dt)
@@ -215,7 +216,8 @@ void compute_loads(World& w, double dt_increments)
     std::fill(w.moment.begin(), w.moment.end(), Vec3::Zero());
     const double dt = dt_increments;
     if (w.ball_ball_law) contact_stage(w, dt);       // 2-4 geometry, law, accumulate
-    if (!w.bonds.empty()) bond_stage(w, dt);
+    if (!w.bonds.empty()) bond_stage(w, w.bonds, dt);
+    if (!w.burgers_bonds.empty()) bond_stage(w, w.burgers_bonds, dt);
     if (w.ball_wall_law) wall_stage(w, dt);
     body_loads(w);
 }

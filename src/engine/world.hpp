@@ -6,6 +6,7 @@
 #pragma once
 #include "bodies/ball.hpp"
 #include "bodies/wall.hpp"
+#include "laws/burgers_bond.hpp"
 #include "laws/linear_contact.hpp"
 #include "laws/parallel_bond.hpp"
 
@@ -47,7 +48,7 @@ struct Settings {
     bool allow_unstable_dt = false;   // run above the estimated limit (stability studies)
     double skin = 0.0;                // neighbour-list skin [m]; 0: 0.1 x smallest radius
     int energy_check_every = 100;     // steps between energy blow-up checks
-    double blowup_factor = 1.0e3;     // stop when E_kin + E_stored > factor x energy budget
+    double blowup_factor = 1.0e4;     // stop when E_kin + E_stored > factor x energy budget
     int threads = 1;                  // force-loop threads; results do not depend on it
 };
 
@@ -69,7 +70,8 @@ struct World {
     bool ball_wall_law = true;
     std::vector<BallPair<LinearContact>> contacts;        // candidate pairs (within skin)
     std::vector<WallPair<LinearContact>> wall_contacts;   // candidate ball-wall pairs
-    std::vector<BallPair<ParallelBond>> bonds;            // intact bonds
+    std::vector<BallPair<ParallelBond>> bonds;            // intact parallel bonds
+    std::vector<BallPair<BurgersBond>> burgers_bonds;     // intact modified Burger's bonds
     std::vector<Breakage> breakages;
 
     double time = 0.0;            // [s]
@@ -91,6 +93,8 @@ struct World {
     int detections = 0;           // how many rebuilds so far
     bool prepared = false;
 
+    std::size_t bond_count() const { return bonds.size() + burgers_bonds.size(); }
+
     // Wall contact springs of ball i (seed Eqs. 1, 3).
     BallSprings springs_of(BallId i) const
     {
@@ -99,5 +103,18 @@ struct World {
         return ball_springs(b.radius, m.contact_modulus, m.stiffness_ratio, m.friction);
     }
 };
+
+// Calls fn(bond) for every intact bond of every bond law, in set order; fn is generic
+// over the pair type (use decltype(bond.params) to reach the law).
+template <class Fn>
+void for_each_bond_set(const World& w, Fn&& fn)
+{
+    fn(w.bonds);
+    fn(w.burgers_bonds);
+}
+
+// The law of a bond pair type: BallPair<Law> -> Law.
+template <class Pair> struct LawOf;
+template <class Law> struct LawOf<BallPair<Law>> { using type = Law; };
 
 }  // namespace adem

@@ -35,6 +35,20 @@ struct BodyMotion {
     Vec3 spin = Vec3::Zero();       // [rad/s]
 };
 
+// cos and sin of an angle; the per-step angles of a DEM run are tiny, and below 1e-3 rad
+// the Taylor polynomials are exact to round-off (next terms < 1e-3^8/8! ~ 2.5e-29).
+inline void cos_sin(double x, double& c, double& s)
+{
+    if (std::abs(x) < 1.0e-3) {
+        const double x2 = x * x;
+        c = 1.0 - 0.5 * x2 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0));
+        s = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+        return;
+    }
+    c = std::cos(x);
+    s = std::sin(x);
+}
+
 // Carry a stored in-plane vector w from the plane normal to n_old into the plane
 // normal to n_new, then twist it about n_new by psi [rad] (physics.md §0.4).
 // Exact rotations: |w| is kept to round-off.
@@ -52,7 +66,8 @@ inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_n
         out = Eigen::AngleAxisd(std::atan2(s, c), axis / s) * out;
     }
     if (psi != 0.0) {       // twist by psi about n_new, Rodrigues' formula
-        const double cos_psi = std::cos(psi), sin_psi = std::sin(psi);
+        double cos_psi, sin_psi;
+        cos_sin(psi, cos_psi, sin_psi);
         out = cos_psi * out + sin_psi * n_new.cross(out) + ((1.0 - cos_psi) * n_new.dot(out)) * n_new;
     }
     return out;

@@ -34,16 +34,19 @@ Snapshot snapshot_of(const World& w)
         s.fixed.push_back(b.fixed ? 1 : 0);
         s.force.push_back(loaded ? w.force[i] : Vec3::Zero());
     }
-    for (const auto& bond : w.bonds) {
-        const ParallelBond::State& st = bond.state;
-        s.bond_pair.emplace_back(bond.a, bond.b);
-        s.bond_force_n.push_back(st.force_n);
-        s.bond_force_s.push_back(st.force_s);
-        s.bond_moment_n.push_back(st.moment_n);
-        s.bond_moment_s.push_back(st.moment_s);
-        s.bond_sigma_max.push_back(ParallelBond::sigma_max(bond.params, st.force_n, st.moment_s));
-        s.bond_tau_max.push_back(ParallelBond::tau_max(bond.params, st.force_s, st.moment_n));
-    }
+    for_each_bond_set(w, [&](const auto& set) {   // every bond law, one set after the other
+        using Law = typename LawOf<typename std::decay_t<decltype(set)>::value_type>::type;
+        for (const auto& bond : set) {
+            const BondLoads l = Law::loads(bond.state);
+            s.bond_pair.emplace_back(bond.a, bond.b);
+            s.bond_force_n.push_back(l.force_n);
+            s.bond_force_s.push_back(l.force_s);
+            s.bond_moment_n.push_back(l.moment_n);
+            s.bond_moment_s.push_back(l.moment_s);
+            s.bond_sigma_max.push_back(Law::sigma_max(bond.params, bond.state));
+            s.bond_tau_max.push_back(Law::tau_max(bond.params, bond.state));
+        }
+    });
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <type_traits>
 #include <unistd.h>
 
 namespace adem {
@@ -17,11 +18,21 @@ void add_vector(std::vector<HistoryColumn>& c, const std::string& name, const st
 }
 void put(std::vector<double>& row, const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); }
 
-const BallPair<ParallelBond>* find_bond(const World& w, BallId a, BallId b)
+// The loads and rim stresses of the intact bond (a, b), whatever its law; false when broken.
+bool find_bond(const World& w, BallId a, BallId b, BondLoads& loads, double& sigma_max, double& tau_max)
 {
-    auto it = std::lower_bound(w.bonds.begin(), w.bonds.end(), std::pair(a, b),
-                               [](const auto& x, const auto& key) { return std::pair(x.a, x.b) < key; });
-    return it != w.bonds.end() && it->a == a && it->b == b ? &*it : nullptr;
+    bool found = false;
+    for_each_bond_set(w, [&](const auto& set) {
+        using Law = typename LawOf<typename std::decay_t<decltype(set)>::value_type>::type;
+        auto it = std::lower_bound(set.begin(), set.end(), std::pair(a, b),
+                                   [](const auto& x, const auto& key) { return std::pair(x.a, x.b) < key; });
+        if (found || it == set.end() || it->a != a || it->b != b) return;
+        found = true;
+        loads = Law::loads(it->state);
+        sigma_max = Law::sigma_max(it->params, it->state);
+        tau_max = Law::tau_max(it->params, it->state);
+    });
+    return found;
 }
 
 std::string bond_name(BallId a, BallId b) { return "bond." + std::to_string(a) + "-" + std::to_string(b); }
@@ -72,7 +83,7 @@ std::vector<double> history_row(const Scene& s, const World& w)
                                w.energy.work_in,
                                w.energy.damping,
                                static_cast<double>(active),
-                               static_cast<double>(w.bonds.size()),
+                               static_cast<double>(w.bond_count()),
                                static_cast<double>(w.breakages.size())};
     for (const Wall& wall : w.walls) {
         put(row, wall.force);
@@ -89,18 +100,18 @@ std::vector<double> history_row(const Scene& s, const World& w)
         put(row, w.moment[i]);
     }
     for (auto [a, b] : s.output.track_bonds) {
-        const auto* bond = find_bond(w, a, b);
-        if (!bond) {
+        BondLoads l;
+        double sigma_max = 0.0, tau_max = 0.0;
+        if (!find_bond(w, a, b, l, sigma_max, tau_max)) {
             row.insert(row.end(), 11, 0.0);   // broken: zero loads, intact = 0
             continue;
         }
-        const auto& st = bond->state;
-        row.push_back(st.force_n);
-        put(row, st.force_s);
-        row.push_back(st.moment_n);
-        put(row, st.moment_s);
-        row.push_back(ParallelBond::sigma_max(bond->params, st.force_n, st.moment_s));
-        row.push_back(ParallelBond::tau_max(bond->params, st.force_s, st.moment_n));
+        row.push_back(l.force_n);
+        put(row, l.force_s);
+        row.push_back(l.moment_n);
+        put(row, l.moment_s);
+        row.push_back(sigma_max);
+        row.push_back(tau_max);
         row.push_back(1.0);
     }
     return row;

@@ -532,13 +532,25 @@ void read_laws(Reader& r, const toml::table& root, Scene& s)
     }
     const toml::table* t = r.table(root, "", "bonds", false);
     if (!t) return;
-    r.known_keys(*t, "bonds", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
-                               "tensile_strength", "shear_strength"});
-    auto law = r.choice(*t, "bonds", "law", true, {"parallel_bond", "none"});
+    auto law = r.choice(*t, "bonds", "law", true, {"parallel_bond", "burgers_bond", "none"});
     if (!law || *law == "none") return;
     BondSpec spec;
     spec.seed = s.seed;
-    spec.modulus = r.number(*t, "bonds", "modulus", true, "Pa", positive).value_or(0.0);
+    if (*law == "parallel_bond") {
+        r.known_keys(*t, "bonds", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
+                                   "tensile_strength", "shear_strength"});
+        spec.law = BondSpec::Law::parallel_bond;
+        spec.modulus = r.number(*t, "bonds", "modulus", true, "Pa", positive).value_or(0.0);
+    } else {
+        r.known_keys(*t, "bonds", {"law", "maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity",
+                                   "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs", "tensile_strength",
+                                   "shear_strength"});
+        spec.law = BondSpec::Law::burgers_bond;   // physics.md §6: mastic moduli -> per-area fibres
+        spec.burgers.maxwell_modulus = r.number(*t, "bonds", "maxwell_modulus", true, "Pa", positive).value_or(0.0);
+        spec.burgers.maxwell_viscosity = r.number(*t, "bonds", "maxwell_viscosity", true, "Pa s", positive).value_or(0.0);
+        spec.burgers.kelvin_modulus = r.number(*t, "bonds", "kelvin_modulus", true, "Pa", positive).value_or(0.0);
+        spec.burgers.kelvin_viscosity = r.number(*t, "bonds", "kelvin_viscosity", true, "Pa s", positive).value_or(0.0);
+    }
     spec.stiffness_ratio = r.number(*t, "bonds", "stiffness_ratio", true, "-", positive).value_or(0.0);
     spec.radius_multiplier = r.number(*t, "bonds", "radius_multiplier", true, "-", [](double l) {
         return l > 0.0 && l <= 1.0 ? std::string() : std::string("must be in (0, 1]");
@@ -606,6 +618,8 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
             if (!good) break;
             const std::pair<BallId, BallId> key(static_cast<BallId>(std::min(*x, *y)), static_cast<BallId>(std::max(*x, *y)));
             good = std::any_of(s.world.bonds.begin(), s.world.bonds.end(),
+                               [&](const auto& b) { return b.a == key.first && b.b == key.second; })
+                || std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(),
                                [&](const auto& b) { return b.a == key.first && b.b == key.second; });
             if (good) s.output.track_bonds.emplace_back(key.first, key.second);
         }
@@ -688,7 +702,7 @@ std::string scene_reference()
                    gravity [m/s^2] (default [0, 0, 0]), allow_unstable_dt (default false: refuse dt above
                    the estimated limit), threads (default 1; results do not depend on it), skin [m]
                    (neighbour list; default 0.1 x smallest radius), energy_check_every (steps, default 100;
-                   0 = off)
+                   0 = off; a run stops when E_kin + E_stored exceeds 1e4 x (initial energy + all work done))
 [materials.NAME]   density [kg/m^3], contact_modulus E_c [Pa] (k_n = 4 R E_c, seed Eq. 1),
                    stiffness_ratio n = k_n/k_s [-] (seed Eq. 3), friction f [-]
 [[balls]]          position [m], radius [m], material, velocity [m/s], spin [rad/s], fixed (motion
@@ -705,8 +719,12 @@ std::string scene_reference()
                    stiffness_n, stiffness_s, friction
 [contacts]         ball_ball = "linear" | "none"; ball_wall = "linear" | "none" (default linear when
                    there are walls). "none" switches detection off: no cost.
-[bonds]            law = "parallel_bond" | "none"; modulus E_bar [Pa] (seed Eq. 2),
-                   stiffness_ratio n_bar [-] (seed Eq. 4), radius_multiplier lambda in (0, 1] (seed Eq. 8),
+[bonds]            law = "parallel_bond" | "burgers_bond" | "none"
+                   parallel_bond: modulus E_bar [Pa] (seed Eq. 2), stiffness_ratio n_bar [-] (seed Eq. 4)
+                   burgers_bond (physics.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity
+                   eta1 [Pa s], kelvin_modulus E2 [Pa], kelvin_viscosity eta2 [Pa s] (per-area fibres
+                   k = E/(R_a+R_b), c = eta/(R_a+R_b)); stiffness_ratio n_b [-] for springs and dashpots
+                   both: radius_multiplier lambda in (0, 1] (seed Eq. 8),
                    gap_tolerance [m] (bond every pair with gap <= it) and/or pairs = [[a, b], ...],
                    tensile_strength, shear_strength = { distribution = "constant", value [Pa] }
                                                     | { distribution = "normal", mean [Pa], std [Pa] }

@@ -51,6 +51,18 @@ struct BurgersBond {
     {
         return {p.normal.k_maxwell, p.shear.k_maxwell, p.bending.k_maxwell, p.twist.k_maxwell};
     }
+    static BondLoads loads(const State& s)
+    {
+        return {s.normal.force, s.shear.force, s.twist.force, s.bending.force};
+    }
+    static double sigma_max(const Params& p, const State& s)
+    {
+        return rim_sigma_max(p.area, p.inertia, p.radius, s.normal.force, s.bending.force);
+    }
+    static double tau_max(const Params& p, const State& s)
+    {
+        return rim_tau_max(p.area, p.polar, p.radius, s.shear.force, s.twist.force);
+    }
     static double stored_energy(const Params& p, const State& s)
     {
         return BurgersChannel::stored_energy(p.normal, s.normal.force * s.normal.force, s.normal.u_kelvin * s.normal.u_kelvin)

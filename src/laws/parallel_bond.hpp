@@ -23,6 +23,14 @@ namespace adem {
 
 enum class BreakMode : std::uint8_t { none = 0, tension = 1, shear = 2, both = 3 };
 
+// The loads a bond carries on a, whatever its law (for output and measurement).
+struct BondLoads {
+    double force_n = 0.0;            // compression positive [N]
+    Vec3 force_s = Vec3::Zero();     // [N]
+    double moment_n = 0.0;           // [N m]
+    Vec3 moment_s = Vec3::Zero();    // [N m]
+};
+
 // Extreme stresses on the rim of a bond disk (radius R_bar, area A, moments I and J),
 // shared by every bond law (seed Eqs. 6-7, moment factor 1; physics.md §2.3).
 inline double rim_sigma_max(double area, double inertia, double radius, double force_n, const Vec3& moment_s)
@@ -74,6 +82,7 @@ struct ParallelBond {
         return {p.k_n * p.area, p.k_s * p.area, p.k_n * p.inertia, p.k_s * p.polar};
     }
     static double stored_energy(const Params& p, const State& s);
+    static BondLoads loads(const State& s) { return {s.force_n, s.force_s, s.moment_n, s.moment_s}; }
     // Rim stresses of a load state (seed Eqs. 6-7).
     static double sigma_max(const Params& p, double force_n, const Vec3& moment_s)
     {
@@ -83,6 +92,8 @@ struct ParallelBond {
     {
         return rim_tau_max(p.area, p.polar, p.radius, force_s, moment_n);
     }
+    static double sigma_max(const Params& p, const State& s) { return sigma_max(p, s.force_n, s.moment_s); }
+    static double tau_max(const Params& p, const State& s) { return tau_max(p, s.force_s, s.moment_n); }
 };
 
 // Derived bond constants of one pair (seed Eqs. 2, 4, 8; physics.md §2.1).
