@@ -352,6 +352,46 @@ TEST(BurgersBondElastic, LockedDashpotsAreTheParallelBond)
     }, 400);
 }
 
+// ---------------------------------------------------------------- objectivity (physics.md §0.4, §6.1)
+
+TEST(BurgersBondObjectivity, RigidRotationCarriesForcesAndKelvinStates)
+{
+    // A loaded bond relaxing (no relative motion) while the pair turns rigidly about an axis
+    // across n: the swing of §0.4 is then the exact rotation, so the state must be the
+    // rotated state of the same relaxation without rotation, to round-off. Both vectors of
+    // each vector channel are carried (physics.md §6.1); u_k is set across F to see it.
+    const test::TwoBalls b = two_balls();
+    const Vec3 n0 = b.normal, t0 = b.tangent, w0 = n0.cross(t0);
+    BurgersBond::State s0;
+    s0.normal = {-0.2, -1e-7};
+    s0.twist = {3e-5, 2e-4};
+    s0.shear = {0.1 * t0 - 0.05 * w0, Vec3(-2e-7 * t0 + 3e-7 * w0)};
+    s0.bending = {Vec3(2e-5 * w0), Vec3(-1e-4 * t0 + 2e-4 * w0)};
+    s0.normal_dir = n0;
+    const BurgersBond::Params p = bond();
+    const Vec3 omega = 0.5 * (0.6 * t0 + 0.8 * w0);   // [rad/s], across n
+    const Vec3 xa0 = Vec3::Zero(), xb0 = b.distance() * n0;
+    BurgersBond::State turned = s0, still = s0;
+    ContactGeometry at_rest;
+    at_rest.normal = n0;
+    double e_f = 0.0, e_k = 0.0;
+    for (int k = 1; k <= 1000; ++k) {   // 0.5 rad in all
+        const ContactGeometry g = test::geometry_of(test::rigid_rotation_step(xa0, xb0, 0.5 * xb0, omega, k, dt), r_a, r_b);
+        turned = BurgersBond::update(p, turned, g, dt).state;
+        still = BurgersBond::update(p, still, at_rest, dt).state;
+        const Eigen::AngleAxisd rot(k * omega.norm() * dt, omega.normalized());
+        e_f = std::max({e_f, rel(turned.shear.force, Vec3(rot * still.shear.force), s0.shear.force.norm()),
+                        rel(turned.bending.force, Vec3(rot * still.bending.force), s0.bending.force.norm()),
+                        rel(turned.normal.force, still.normal.force, std::abs(s0.normal.force)),
+                        rel(turned.twist.force, still.twist.force, std::abs(s0.twist.force))});
+        e_k = std::max({e_k, rel(turned.shear.u_kelvin, Vec3(rot * still.shear.u_kelvin), s0.shear.u_kelvin.norm()),
+                        rel(turned.bending.u_kelvin, Vec3(rot * still.bending.u_kelvin), s0.bending.u_kelvin.norm())});
+    }
+    EXPECT_LT(e_f, 1e-12);   // exact rotations, 1000 steps of round-off
+    EXPECT_LT(e_k, 1e-12);
+    EXPECT_GT(rel(still.shear.force, s0.shear.force, s0.shear.force.norm()), 0.1);   // it did relax meanwhile
+}
+
 // ---------------------------------------------------------------- C6.4 rate-dependent breakage
 
 struct BreakRun {
