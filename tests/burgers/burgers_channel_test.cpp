@@ -3,6 +3,7 @@
 // constant-rate fixed point, C5.7 A-stability, C5.8 extremes of tau/dt, huge and tiny
 // viscosities, C5.4 locked elements, check().
 #include "laws/burgers_channel.hpp"
+#include "oracles/cvode_reference.hpp"
 #include "support/burgers_support.hpp"
 
 #include <gtest/gtest.h>
@@ -39,40 +40,32 @@ double max_error(const std::vector<double>& x, const std::function<double(double
 
 // ---------------------------------------------------------------- the local closed forms
 
-TEST(BurgersClosedForm, ConsistentWithPhysicsMdNumbers)
+TEST(BurgersReference, OracleEqualsTheFormulasOfPhysicsMdAndItsNumbers)
 {
+    // The formulas of physics.md §5.1-5.2 typed here a second time, against the oracle.
     const BurgersClosedForm f(mastic);
-    // G(0+) = K_m, Phi(inf) = C_m, rates bracket 1/tau_k (physics.md §5.1-5.2): round-off only.
-    EXPECT_LT(rel(f.relaxation(0.0), mastic.k_m, mastic.k_m), 1e-14);
-    EXPECT_LT(rel(f.ramp(1e3), mastic.c_m, mastic.c_m), 1e-14);
-    EXPECT_LT(f.r1, 1.0 / mastic.tau_k());
-    EXPECT_GT(f.r2, 1.0 / mastic.tau_k());
-    // Phi' = G, J(0) = 1/K_m: central difference, error h^2 r2^2/6 = 7e-10 of K_m at h = 1e-5 s
-    // (r2 = 6.3/s), round-off eps Phi/h ~ 1e-11.
-    for (double t : {0.1, 1.0, 4.0}) {
-        const double h = 1e-5;
-        EXPECT_LT(rel((f.ramp(t + h) - f.ramp(t - h)) / (2 * h), f.relaxation(t), mastic.k_m), 1e-8);
+    const BurgersConstants& c = mastic;
+    const double p1 = c.c_m / c.k_m + c.c_m / c.k_k + c.c_k / c.k_k, p2 = c.c_m * c.c_k / (c.k_m * c.k_k);
+    const double delta = std::sqrt(p1 * p1 - 4.0 * p2), r1 = 2.0 / (p1 + delta), r2 = (p1 + delta) / (2.0 * p2);
+    const double pre = c.c_m / (p2 * (r2 - r1)), a1 = 1.0 - r1 * c.tau_k(), a2 = r2 * c.tau_k() - 1.0;
+    EXPECT_LT(rel(f.r1, r1, r1), 1e-14);
+    EXPECT_LT(rel(f.r2, r2, r2), 1e-14);
+    for (double t : {1e-6, 0.01, 0.3, 1.0, 3.0, 10.0, 100.0}) {   // a few roundings each: 1e-13
+        const double j = 1.0 / c.k_m + t / c.c_m - std::expm1(-t / c.tau_k()) / c.k_k;
+        const double g = pre * (a1 * std::exp(-r1 * t) + a2 * std::exp(-r2 * t));
+        const double phi = pre * (-a1 * std::expm1(-r1 * t) / r1 - a2 * std::expm1(-r2 * t) / r2);
+        EXPECT_LT(rel(f.creep(t), j, j), 1e-13) << t;
+        EXPECT_LT(rel(f.relaxation(t), g, c.k_m), 1e-13) << t;
+        EXPECT_LT(rel(f.ramp(t), phi, phi), 1e-13) << t;
     }
-    EXPECT_EQ(f.creep(0.0), 1.0 / mastic.k_m);
+    // G(0+) = K_m, Phi(inf) = C_m, r1 < 1/tau_k < r2 (physics.md §5.1-5.2).
+    EXPECT_LT(rel(f.relaxation(0.0), c.k_m, c.k_m), 1e-14);
+    EXPECT_LT(rel(f.ramp(1e3), c.c_m, c.c_m), 1e-14);
+    EXPECT_LT(f.r1, 1.0 / c.tau_k());
+    EXPECT_GT(f.r2, 1.0 / c.tau_k());
     // physics.md §9.2: with these constants and t1 = 3 s the unloading force is zero at
     // t0 - t1 = 1.667 s (four digits given there: 5e-4 s).
-    const double t1 = 3.0;
-    double lo = t1, hi = 2 * t1;
-    for (int i = 0; i < 100; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (f.ramp_unload_force(1.0, t1, mid) > 0.0 ? lo : hi) = mid;
-    }
-    EXPECT_NEAR(lo - t1, 1.667, 5e-4);
-    // Interconversion int_0^t G(s) J(t - s) ds = t (physics.md §5.2), Simpson on 2000 panels
-    // of a smooth integrand: error ~ 1e-12.
-    const double t = 2.5;
-    const int n = 2000;
-    double sum = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        const double s = t * i / n, w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-        sum += w * f.relaxation(s) * f.creep(t - s);
-    }
-    EXPECT_LT(rel(sum * t / (3 * n), t, t), 1e-9);
+    EXPECT_NEAR(oracle::zero_force_time(f.o, 3.0) - 3.0, 1.667, 5e-4);
 }
 
 // ---------------------------------------------------------------- C5.5 trapezoidal rule
@@ -179,6 +172,31 @@ TEST(BurgersConvergence, RelaxationFromThePostJumpStateIsSecondOrder)
     }
     r.report("relaxation");
     r.expect_order(2.0, 0.2);
+}
+
+TEST(BurgersConvergence, SmoothInputAgainstCvodeIsSecondOrder)
+{
+    // u = U sin(omega t) has no closed form here: the reference is CVODE (BDF, rtol 1e-11) on
+    // the state equations of physics.md §5.1; each step is fed the exact increment of u.
+    const double amp = 1e-3, omega = 2.0, t_end = 3.0;   // [m], [rad/s], [s]
+    const oracle::BurgersConstants o{mastic.k_m, mastic.c_m, mastic.k_k, mastic.c_k};
+    const oracle::CvodeTolerances tol{1e-11, 1e-11 * mastic.k_m * amp, 1e-11 * amp};
+    Refinement r;
+    for (int n : {30, 60, 120, 240}) {
+        const double dt = t_end / n;
+        std::vector<double> times;
+        for (int k = 1; k <= n; ++k) times.push_back(k * dt);
+        const auto ref = oracle::integrate_displacement_driven(
+            o, [&](double t) { return amp * omega * std::cos(omega * t); }, {}, 0.0, times, {}, tol);
+        const auto forces = test::channel_forces(
+            mastic.params(), {}, [&](int k) { return amp * (std::sin(omega * k * dt) - std::sin(omega * (k - 1) * dt)); },
+            n, dt);
+        double e = 0.0;
+        for (int k = 0; k < n; ++k) e = std::max(e, std::abs(forces[k] - ref[k].force));
+        r.errors.push_back(e / (mastic.k_m * amp));
+    }
+    r.report("sine vs CVODE");
+    r.expect_order(2.0, 0.2);   // CVODE error ~1e-10, far below the 1e-5 of the finest run
 }
 
 TEST(BurgersConvergence, StepFedAsOneIncrementIsFirstOrder)

@@ -6,34 +6,6 @@
 
 namespace adem::test {
 
-BurgersClosedForm::BurgersClosedForm(const BurgersConstants& constants) : c(constants)
-{
-    p1 = c.c_m / c.k_m + c.c_m / c.k_k + c.c_k / c.k_k;   // physics.md §5.1
-    p2 = c.c_m * c.c_k / (c.k_m * c.k_k);
-    const double delta = std::sqrt(p1 * p1 - 4.0 * p2);
-    r1 = 2.0 / (p1 + delta);                            // no cancellation
-    r2 = (p1 + delta) / (2.0 * p2);
-}
-
-double BurgersClosedForm::creep(double t) const
-{
-    return 1.0 / c.k_m + t / c.c_m - std::expm1(-t / c.tau_k()) / c.k_k;   // physics.md §5.2
-}
-
-double BurgersClosedForm::relaxation(double t) const
-{
-    const double tk = c.tau_k();
-    return c.c_m / (p2 * (r2 - r1)) * ((1.0 - r1 * tk) * std::exp(-r1 * t) + (r2 * tk - 1.0) * std::exp(-r2 * t));
-}
-
-double BurgersClosedForm::ramp(double t) const
-{
-    if (t <= 0.0) return 0.0;
-    const double tk = c.tau_k();
-    return c.c_m / (p2 * (r2 - r1))
-         * ((1.0 - r1 * tk) * (-std::expm1(-r1 * t)) / r1 + (r2 * tk - 1.0) * (-std::expm1(-r2 * t)) / r2);
-}
-
 Eigen::Matrix2d burgers_jacobian(const BurgersConstants& c)
 {
     Eigen::Matrix2d j;   // physics.md §5.1, y = (F, u_k)

@@ -1,11 +1,12 @@
 // support/burgers_support.hpp -- builders for the Burger's law tests (tests/burgers/):
-// closed forms of one channel (physics.md §5.1-5.3), written here from the
-// specification and independent of src/laws, the channel's state equations
+// closed forms of one channel (physics.md §5.1-5.3) from verification/oracles,
+// independent of src/laws, the channel's state equations
 // (for the trapezoidal rule solved directly), its update matrix at du = 0,
 // drivers that feed a displacement history through BurgersChannel::update, and
 // two-ball kinematics with a per-step increment that may change every step.
 #pragma once
 #include "laws/burgers_channel.hpp"
+#include "oracles/burgers_closed_form.hpp"
 #include "support/law_support.hpp"
 
 #include <Eigen/Dense>
@@ -33,19 +34,23 @@ inline BurgersConstants burgers_from_times(double k_m, double tau_m, double tau_
     return {k_m, tau_m * k_m, kelvin_ratio * k_m, tau_k * kelvin_ratio * k_m};
 }
 
-// Closed forms of physics.md §5.2 (finite constants only).
+// Closed forms of physics.md §5.2 by the independent oracle (verification/oracles).
 struct BurgersClosedForm {
     BurgersConstants c;
-    double p1, p2, r1, r2;   // operator coefficients [s, s^2] and rates r1 < 1/tau_k < r2 [1/s]
-    explicit BurgersClosedForm(const BurgersConstants& constants);
-    double creep(double t) const;        // J(t) [m/N], t >= 0
-    double relaxation(double t) const;   // G(t) [N/m], t > 0
-    double ramp(double t) const;         // Phi(t) = int_0^t G [N s/m]; 0 for t <= 0
-    // Constant rate v from rest, reversed at t1 (physics.md §5.2): F = v [Phi(t) - 2 Phi(t - t1)].
-    double ramp_unload_force(double v, double t1, double t) const
+    oracle::BurgersConstants o;
+    double r1, r2;   // rates r1 < 1/tau_k < r2 [1/s]
+    explicit BurgersClosedForm(const BurgersConstants& constants)
+        : c(constants), o{constants.k_m, constants.c_m, constants.k_k, constants.c_k}
     {
-        return v * (ramp(t) - (t > t1 ? 2.0 * ramp(t - t1) : 0.0));
+        const oracle::BurgersRates r = oracle::rates(o);
+        r1 = r.r1;
+        r2 = r.r2;
     }
+    double creep(double t) const { return oracle::creep_compliance(o, t); }        // J(t) [m/N]
+    double relaxation(double t) const { return oracle::relaxation_modulus(o, t); }  // G(t) [N/m]
+    double ramp(double t) const { return t > 0.0 ? oracle::relaxation_integral(o, t) : 0.0; }   // Phi(t)
+    // Constant rate v from rest, reversed at t1 (physics.md §5.2): F = v [Phi(t) - 2 Phi(t - t1)].
+    double ramp_unload_force(double v, double t1, double t) const { return oracle::ramp_unload_force(o, v, t1, t); }
 };
 
 // State equations y' = Jac y + b u' of y = (F, u_k) (physics.md §5.1).
