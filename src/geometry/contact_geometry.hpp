@@ -55,14 +55,14 @@ inline void cos_sin(double x, double& c, double& s)
 inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_new, double psi)
 {
     Vec3 out = w;
-    const Vec3 axis = n_old.cross(n_new);
-    const double s = axis.norm(), c = n_old.dot(n_new);
-    if (s > 0.0 && c > 0.0) {
-        // Swing by theta = atan2(s, c) about axis / s, Rodrigues' formula without trig:
-        // cos = c/r, sin = s/r, (1 - cos)/sin^2 = 1/(1 + cos), r = |(c, s)| (= 1 for unit normals).
-        const double r = std::sqrt(c * c + s * s);
-        out = (c * w + axis.cross(w) + axis * (axis.dot(w) / (r + c))) / r;
-    } else if (s > 0.0) {   // more than a quarter turn: not a contact, but stay exact
+    const Vec3 axis = n_old.cross(n_new);          // |axis| = sin, n_old . n_new = cos of the swing
+    const double s2 = axis.squaredNorm(), c = n_old.dot(n_new);
+    if (s2 > 0.0 && c > 0.0) {
+        // Swing about axis/|axis| by the angle between the unit normals, Rodrigues' formula
+        // without trig or roots: (1 - cos)/sin^2 = 1/(1 + cos) since cos^2 + sin^2 = 1.
+        out = c * w + axis.cross(w) + axis * (axis.dot(w) / (1.0 + c));
+    } else if (s2 > 0.0) {   // more than a quarter turn: not a contact, but stay exact
+        const double s = std::sqrt(s2);
         out = Eigen::AngleAxisd(std::atan2(s, c), axis / s) * out;
     }
     if (psi != 0.0) {       // twist by psi about n_new, Rodrigues' formula
