@@ -13,6 +13,9 @@ target_include_directories(adem SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(adem PUBLIC Eigen3::Eigen GSL::gsl tomlplusplus::tomlplusplus
   ${HDF5_C_LIBRARIES} ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB}
   Boost::iostreams Boost::system Boost::filesystem)
+# Closed forms of verification/oracles: io/run.cpp writes them as reference history
+# columns ([output] reference) next to the simulated ones; benchmarks use them too.
+target_link_libraries(adem PUBLIC adem_oracles)
 target_compile_definitions(adem PUBLIC ADEM_VERSION="${PROJECT_VERSION}")
 if(ADEM_OPENMP)
   target_link_libraries(adem PUBLIC OpenMP::OpenMP_CXX)
