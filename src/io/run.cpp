@@ -1,6 +1,7 @@
 #include "io/run.hpp"
 
 #include "engine/step.hpp"
+#include "oracles/burgers_closed_form.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -37,6 +38,35 @@ bool find_bond(const World& w, BallId a, BallId b, BondLoads& loads, double& sig
 
 std::string bond_name(BallId a, BallId b) { return "bond." + std::to_string(a) + "-" + std::to_string(b); }
 
+// [output] reference: the closed form of the first tracked bond's normal channel
+// (physics.md §5.2, adem::oracle), F_n (compression +) and the stretch d - d0 [m].
+//  burgers_creep: constant pull T from the applied force on the free ball of the pair:
+//                 F_n = -T, stretch = T J(t) (C5.1, quasi-static: inertia ignored).
+//  burgers_rate:  both balls prescribed, approach rate v = (v_a - v_b) . n:
+//                 F_n = v Phi(t), stretch = -v t (C5.3).
+void put_reference(const Scene& s, const World& w, std::vector<double>& row)
+{
+    const auto [a, b] = s.output.track_bonds.front();
+    const auto it = std::find_if(w.burgers_bonds.begin(), w.burgers_bonds.end(),
+                                 [&](const auto& x) { return x.a == a && x.b == b; });
+    if (it == w.burgers_bonds.end()) {   // broken: zeros, as the bond's own columns
+        row.insert(row.end(), 2, 0.0);
+        return;
+    }
+    const auto& p = it->params.normal;
+    const oracle::BurgersConstants c{p.k_maxwell, p.c_maxwell, p.k_kelvin, p.c_kelvin};
+    const Vec3 n = (w.balls[b].position - w.balls[a].position).normalized();
+    if (s.output.reference == "burgers_creep") {
+        const double pull = !w.balls[a].fixed ? -w.balls[a].applied_force.dot(n) : w.balls[b].applied_force.dot(n);
+        row.push_back(-pull);
+        row.push_back(pull * oracle::creep_compliance(c, w.time));
+    } else {
+        const double v = (w.balls[a].velocity - w.balls[b].velocity).dot(n);
+        row.push_back(oracle::ramp_force(c, v, w.time));
+        row.push_back(-v * w.time);
+    }
+}
+
 }  // namespace
 
 std::vector<HistoryColumn> history_columns(const Scene& s)
@@ -67,6 +97,7 @@ std::vector<HistoryColumn> history_columns(const Scene& s)
         c.push_back({n + ".tau_max", "Pa"});
         c.push_back({n + ".intact", "-"});
     }
+    if (!s.output.reference.empty()) c.insert(c.end(), {{"reference.force_n", "N"}, {"reference.stretch", "m"}});
     return c;
 }
 
@@ -114,6 +145,7 @@ std::vector<double> history_row(const Scene& s, const World& w)
         row.push_back(tau_max);
         row.push_back(1.0);
     }
+    if (!s.output.reference.empty()) put_reference(s, w, row);
     return row;
 }
 

@@ -590,7 +590,8 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
     const toml::table* t = r.table(root, "", "output", false);
     s.output.stem = s.name;
     if (!t) return;
-    r.known_keys(*t, "output", {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds"});
+    r.known_keys(*t, "output",
+                 {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds", "reference"});
     if (auto v = r.text(*t, "output", "directory", false)) s.output.directory = *v;
     if (auto v = r.text(*t, "output", "stem", false)) s.output.stem = *v;
     if (auto v = r.integer(*t, "output", "history_every", false, 1)) s.output.history_every = static_cast<int>(*v);
@@ -624,6 +625,16 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
             if (good) s.output.track_bonds.emplace_back(key.first, key.second);
         }
         if (!good) r.problem("output.track_bonds", node_text(*p), "must be [[a, b], ...] naming bonds the scene creates");
+    }
+    // Closed-form columns next to the simulated ones (io/run.cpp): the first tracked bond
+    // must be a Burger's bond.
+    if (auto v = r.choice(*t, "output", "reference", false, {"burgers_creep", "burgers_rate"})) {
+        const bool burgers = !s.output.track_bonds.empty()
+                          && std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(), [&](const auto& b) {
+                                 return std::pair(b.a, b.b) == s.output.track_bonds.front();
+                             });
+        if (burgers) s.output.reference = *v;
+        else r.problem("output.reference", *v, "needs output.track_bonds whose first bond is a burgers_bond");
     }
 }
 
@@ -731,7 +742,8 @@ std::string scene_reference()
                                                     | { distribution = "weibull", shape [-], scale [Pa] }
 [output]           directory (default "out"), stem (default scene.name), history_every (steps, default 1),
                    snapshot_every (steps; 0 = first and last only), track_balls = [ids],
-                   track_bonds = [[a, b], ...]
+                   track_bonds = [[a, b], ...], reference = "burgers_creep" | "burgers_rate" (columns
+                   reference.* of the closed form, physics.md §5.2, for the first tracked Burger's bond)
 )";
 }
 

@@ -23,6 +23,7 @@ struct OutputSpec {
     int snapshot_every = 0;                    // steps between snapshots; 0: first and last only
     std::vector<BallId> track_balls;           // balls whose kinematics go into the history
     std::vector<std::pair<BallId, BallId>> track_bonds;   // bonds whose loads go into the history
+    std::string reference;   // "", "burgers_creep" or "burgers_rate": closed-form columns for track_bonds[0]
 };
 
 struct Scene {

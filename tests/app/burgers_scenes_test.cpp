@@ -1,0 +1,100 @@
+// The shipped Burger's bond scenes through `asphalt-dem run`: the simulated history next
+// to the closed-form columns reference.* that [output] reference adds (io/run.cpp,
+// adem::oracle), physics.md §5.2 and §6.
+#include "support/cli.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+namespace adem {
+namespace {
+
+using Columns = std::map<std::string, std::vector<double>>;
+
+// The history CSV: header "name [unit]," per column, then rows of numbers.
+Columns read_history(const std::filesystem::path& csv)
+{
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    std::stringstream header(line);
+    for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
+    Columns out;
+    while (std::getline(in, line)) {
+        std::stringstream row(line);
+        std::size_t k = 0;
+        for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k)
+            out[names[k]].push_back(std::stod(cell));
+    }
+    return out;
+}
+
+Columns run_scene(const std::string& name)
+{
+    const auto dir = test::scratch_dir("burgers_scene_" + name);
+    const auto scene = test::source_path("verification/scenes/" + name + ".toml");
+    const test::CliResult r = test::run_cli("run -q '" + scene.string() + "' -o out", dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return read_history(dir / "out" / (name + ".csv"));
+}
+
+// Constant stretch rate, both balls prescribed: F_n = v Phi(t) (C5.3). The trapezoidal
+// update is order 2 with error 0.59 (dt/tau_m)^2 of max |F| over a load/unload cycle
+// (benchmarks/README.md, burgers_bench (a)); dt = tau_m/400, tolerance (dt/tau_m)^2.
+TEST(BondBurgersScene, RateFollowsRampClosedForm)
+{
+    const Columns h = run_scene("two_ball_burgers_rate");
+    ASSERT_TRUE(h.count("reference.force_n")) << "reference columns missing";
+    const auto& f = h.at("bond.0-1.force_n");
+    const auto& ref = h.at("reference.force_n");
+    const double peak = std::abs(ref.back());
+    ASSERT_GT(peak, 1.0e-2);   // -2.0e-2 N at 2 tau_m (scene header)
+    double worst = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, std::abs(f[i] - ref[i]));
+    const double tol = std::pow(1.0 / 400.0, 2);   // (dt/tau_m)^2, order 2 (physics.md §5.4)
+    EXPECT_LT(worst / peak, tol) << "max relative error " << worst / peak;
+    // The stretch column is the prescribed motion: -(x_0 - x_0(0)) = -v t, round-off only.
+    const auto& x = h.at("ball.0.position_x");
+    const auto& s = h.at("reference.stretch");
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(-(x[i] - x[0]), s[i], 1e-12 * s.back());
+}
+
+// Creep of a free ball under a constant pull F0 (C5.1): stretch = F0 J(t). The sudden load
+// rings at T_n = 64 dt with amplitude F0/K_m about the creep curve; 4 rows span a period
+// exactly, so the period mean removes it. What is left of the ring in that mean:
+// leapfrog frequency shift (omega dt)^2/24 = 4e-4, decay over a period T_n K_m/(2 C_k)
+// = 2e-3/(2 pi), Maxwell drift of the ring 1/(omega tau_m) = 1.4e-4, all relative to
+// F0/K_m; inertia lag (T_n/tau)^2 and trapezoid error (dt/tau)^2 < 1e-6. Tolerance 2e-3 F0/K_m.
+TEST(BondBurgersScene, CreepFollowsComplianceClosedForm)
+{
+    const Columns h = run_scene("two_ball_burgers_creep");
+    ASSERT_TRUE(h.count("reference.stretch")) << "reference columns missing";
+    const auto& x = h.at("ball.0.position_x");
+    const auto& s = h.at("reference.stretch");
+    const auto& f = h.at("bond.0-1.force_n");
+    const auto& ref_f = h.at("reference.force_n");
+    const double f0 = 1.0e-2, k_m = 1.0e8 / 2.0e-3 * std::numbers::pi * 0.25e-6;   // scene header: E1/(2R) A
+    const double amplitude = f0 / k_m, per_period = 4;
+    ASSERT_GT(s.back(), 3.0 * amplitude);   // the creep is well above the elastic part
+    for (double fraction : {0.25, 0.5, 1.0}) {
+        const std::size_t end = static_cast<std::size_t>(fraction * (x.size() - 1));
+        const std::size_t begin = end - per_period;
+        double mean_stretch = 0.0, mean_force = 0.0;
+        for (std::size_t i = begin; i < end; ++i) {
+            mean_stretch += (-(x[i] - x[0]) - s[i]) / per_period;
+            mean_force += (f[i] - ref_f[i]) / per_period;
+        }
+        EXPECT_LT(std::abs(mean_stretch), 2.0e-3 * amplitude) << "t = " << h.at("time")[end];
+        // Bond force: the ring's force amplitude is F0; the same residual fractions apply.
+        EXPECT_LT(std::abs(mean_force), 2.0e-3 * f0) << "t = " << h.at("time")[end];
+    }
+}
+
+}  // namespace
+}  // namespace adem
