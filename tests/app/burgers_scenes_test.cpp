@@ -1,6 +1,7 @@
 // The shipped Burger's bond scenes through `asphalt-dem run`: the simulated history next
 // to the closed-form columns reference.* that [output] reference adds (io/run.cpp,
 // adem::oracle), physics.md §5.2 and §6.
+#include "oracles/burgers_closed_form.hpp"
 #include "support/cli.hpp"
 
 #include <algorithm>
@@ -54,6 +55,13 @@ TEST(BondBurgersScene, RateFollowsRampClosedForm)
     const auto& f = h.at("bond.0-1.force_n");
     const auto& ref = h.at("reference.force_n");
     const double peak = std::abs(ref.back());
+    // The columns' constants are the scene's moduli: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2
+    // (physics.md §6.2 rule 4); closed form recomputed here, round-off only.
+    const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
+    const oracle::BurgersMaterial mastic{1.0e8, 1.0e8, 5.0e7, 2.5e7};   // scene [bonds]
+    const oracle::BurgersConstants c{mastic.e1 * a_over_l, mastic.eta1 * a_over_l, mastic.e2 * a_over_l,
+                                     mastic.eta2 * a_over_l};
+    EXPECT_NEAR(ref.back(), oracle::ramp_force(c, -1.0e-6, h.at("time").back()), 1e-12 * peak);
     ASSERT_GT(peak, 1.0e-2);   // -2.0e-2 N at 2 tau_m (scene header)
     double worst = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, std::abs(f[i] - ref[i]));
@@ -82,6 +90,11 @@ TEST(BondBurgersScene, CreepFollowsComplianceClosedForm)
     const double f0 = 1.0e-2, k_m = 1.0e8 / 2.0e-3 * std::numbers::pi * 0.25e-6;   // scene header: E1/(2R) A
     const double amplitude = f0 / k_m, per_period = 4;
     ASSERT_GT(s.back(), 3.0 * amplitude);   // the creep is well above the elastic part
+    // The columns' constants are the scene's moduli (physics.md §6.2 rule 4), round-off only.
+    const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
+    const oracle::BurgersConstants c{1.0e8 * a_over_l, 1.2e7 * a_over_l, 5.0e7 * a_over_l, 3.0e6 * a_over_l};
+    EXPECT_NEAR(s.back(), f0 * oracle::creep_compliance(c, h.at("time").back()), 1e-12 * s.back());
+    EXPECT_NEAR(ref_f.back(), -f0, 1e-15);
     for (double fraction : {0.25, 0.5, 1.0}) {
         const std::size_t end = static_cast<std::size_t>(fraction * (x.size() - 1));
         const std::size_t begin = end - per_period;
