@@ -199,6 +199,29 @@ public:
         return v;
     }
 
+    // A list of ball pairs [[a, b], ...] with distinct ids in [0, n); nullopt (and a problem) when malformed.
+    std::optional<std::vector<std::pair<BallId, BallId>>> ball_pairs(const toml::table& t, const std::string& path,
+                                                                     const char* key, std::int64_t n,
+                                                                     const std::string& allowed)
+    {
+        const toml::node* p = t.get(key);
+        if (!p) return std::vector<std::pair<BallId, BallId>>{};
+        std::vector<std::pair<BallId, BallId>> out;
+        const toml::array* a = p->as_array();
+        bool good = a != nullptr;
+        for (std::size_t k = 0; good && k < a->size(); ++k) {
+            const toml::array* pair = a->get(k)->as_array();
+            good = pair && pair->size() == 2;
+            if (!good) break;
+            auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
+            good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
+            if (good) out.emplace_back(static_cast<BallId>(*x), static_cast<BallId>(*y));
+        }
+        if (good) return out;
+        problem(join(path, key), node_text(*p), allowed);
+        return std::nullopt;
+    }
+
     const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required)
     {
         const toml::node* n = t.get(key);
@@ -558,23 +581,10 @@ void read_laws(Reader& r, const toml::table& root, Scene& s)
     auto tensile = read_strength(r, *t, "bonds", "tensile_strength");
     auto shear = read_strength(r, *t, "bonds", "shear_strength");
     auto gap = r.number(*t, "bonds", "gap_tolerance", false, "m", non_negative);
-    std::vector<std::pair<BallId, BallId>> pairs;
-    if (const toml::node* p = t->get("pairs")) {
-        const toml::array* a = p->as_array();
-        bool good = a != nullptr;
-        for (std::size_t k = 0; good && k < a->size(); ++k) {
-            const toml::array* pair = a->get(k)->as_array();
-            good = pair && pair->size() == 2;
-            if (!good) break;
-            auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
-            const auto n = static_cast<std::int64_t>(w.balls.size());
-            good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
-            if (good) pairs.emplace_back(static_cast<BallId>(*x), static_cast<BallId>(*y));
-        }
-        if (!good)
-            r.problem("bonds.pairs", node_text(*p),
-                      "must be [[a, b], ...] with distinct ball ids in [0, " + std::to_string(w.balls.size()) + ")");
-    }
+    const auto n_balls = static_cast<std::int64_t>(w.balls.size());
+    const auto pairs = r.ball_pairs(*t, "bonds", "pairs", n_balls,
+                                    "must be [[a, b], ...] with distinct ball ids in [0, " + std::to_string(n_balls) + ")")
+                           .value_or(std::vector<std::pair<BallId, BallId>>{});
     if (!gap && !t->get("pairs") && !t->get("gap_tolerance"))
         r.problem("bonds.gap_tolerance", "", "give bonds.gap_tolerance [m] (bond every pair closer) and/or bonds.pairs");
     if (!r.ok() || !tensile || !shear) return;
@@ -607,24 +617,21 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
         }
         if (!good) r.problem("output.track_balls", node_text(*p), "must be ball ids in [0, " + std::to_string(n) + ")");
     }
-    if (const toml::node* p = t->get("track_bonds")) {
-        const toml::array* a = p->as_array();
-        bool good = a != nullptr;
-        for (std::size_t k = 0; good && k < a->size(); ++k) {
-            const toml::array* pair = a->get(k)->as_array();
-            good = pair && pair->size() == 2;
-            if (!good) break;
-            auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
-            good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
-            if (!good) break;
-            const std::pair<BallId, BallId> key(static_cast<BallId>(std::min(*x, *y)), static_cast<BallId>(std::max(*x, *y)));
-            good = std::any_of(s.world.bonds.begin(), s.world.bonds.end(),
-                               [&](const auto& b) { return b.a == key.first && b.b == key.second; })
-                || std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(),
-                               [&](const auto& b) { return b.a == key.first && b.b == key.second; });
-            if (good) s.output.track_bonds.emplace_back(key.first, key.second);
+    const auto is_bond = [&](BallId a, BallId b) {
+        const auto same = [&](const auto& bond) { return bond.a == a && bond.b == b; };
+        return std::any_of(s.world.bonds.begin(), s.world.bonds.end(), same)
+            || std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(), same);
+    };
+    const std::string not_bonds = "must be [[a, b], ...] naming bonds the scene creates";
+    if (auto pairs = r.ball_pairs(*t, "output", "track_bonds", n, not_bonds)) {
+        for (auto [x, y] : *pairs) {
+            const BallId a = std::min(x, y), b = std::max(x, y);
+            if (!is_bond(a, b)) {
+                r.problem("output.track_bonds", node_text(*t->get("track_bonds")), not_bonds);
+                break;
+            }
+            s.output.track_bonds.emplace_back(a, b);
         }
-        if (!good) r.problem("output.track_bonds", node_text(*p), "must be [[a, b], ...] naming bonds the scene creates");
     }
     // Closed-form columns next to the simulated ones (io/run.cpp): the first tracked bond
     // must be a Burger's bond.

@@ -85,11 +85,11 @@ inline BurgersBond::Params burgers_bond_params(const BurgersFibre& f, double she
                                                double r_a, double r_b, double sigma_c, double tau_c)
 {
     BurgersBond::Params p;
-    p.radius = radius_multiplier * std::min(r_a, r_b);        // seed Eq. 8
-    const double r2 = p.radius * p.radius;
-    p.area = std::numbers::pi * r2;
-    p.inertia = std::numbers::pi * r2 * r2 / 4.0;
-    p.polar = std::numbers::pi * r2 * r2 / 2.0;
+    const BondDisk disk = bond_disk(radius_multiplier, r_a, r_b);   // seed Eq. 8
+    p.radius = disk.radius;
+    p.area = disk.area;
+    p.inertia = disk.inertia;
+    p.polar = disk.polar;
     auto scaled = [](const BurgersFibre& q, double factor) {
         return BurgersChannel::Params{q.k_maxwell * factor, q.c_maxwell * factor, q.k_kelvin * factor, q.c_kelvin * factor};
     };

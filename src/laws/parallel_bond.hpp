@@ -31,6 +31,24 @@ struct BondLoads {
     Vec3 moment_s = Vec3::Zero();    // [N m]
 };
 
+// The disk a bond occupies, shared by every bond law (physics.md §2.1).
+struct BondDisk {
+    double radius = 0.0;    // R_bar = lambda min(R_a, R_b)  [m]
+    double area = 0.0;      // A = pi R_bar^2                [m^2]
+    double inertia = 0.0;   // I = pi R_bar^4 / 4            [m^4]
+    double polar = 0.0;     // J = pi R_bar^4 / 2            [m^4]
+};
+inline BondDisk bond_disk(double radius_multiplier, double r_a, double r_b)
+{
+    BondDisk d;
+    d.radius = radius_multiplier * std::min(r_a, r_b);     // seed Eq. 8
+    const double r2 = d.radius * d.radius;
+    d.area = std::numbers::pi * r2;
+    d.inertia = std::numbers::pi * r2 * r2 / 4.0;
+    d.polar = std::numbers::pi * r2 * r2 / 2.0;
+    return d;
+}
+
 // Extreme stresses on the rim of a bond disk (radius R_bar, area A, moments I and J),
 // shared by every bond law (seed Eqs. 6-7, moment factor 1; physics.md §2.3).
 inline double rim_sigma_max(double area, double inertia, double radius, double force_n, const Vec3& moment_s)
@@ -104,11 +122,11 @@ inline ParallelBond::Params parallel_bond_params(double modulus, double stiffnes
     ParallelBond::Params p;
     p.k_n = modulus / (r_a + r_b);                          // seed Eq. 2
     p.k_s = p.k_n / stiffness_ratio;                        // seed Eq. 4
-    p.radius = radius_multiplier * std::min(r_a, r_b);      // seed Eq. 8
-    const double r2 = p.radius * p.radius;
-    p.area = std::numbers::pi * r2;                         // physics.md §2.1
-    p.inertia = std::numbers::pi * r2 * r2 / 4.0;
-    p.polar = std::numbers::pi * r2 * r2 / 2.0;
+    const BondDisk disk = bond_disk(radius_multiplier, r_a, r_b);
+    p.radius = disk.radius;
+    p.area = disk.area;
+    p.inertia = disk.inertia;
+    p.polar = disk.polar;
     p.sigma_c = sigma_c;
     p.tau_c = tau_c;
     return p;
