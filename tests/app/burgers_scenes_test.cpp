@@ -15,35 +15,9 @@
 namespace adem {
 namespace {
 
-using Columns = std::map<std::string, std::vector<double>>;
+using test::Columns;
 
-// The history CSV: header "name [unit]," per column, then rows of numbers.
-Columns read_history(const std::filesystem::path& csv)
-{
-    std::ifstream in(csv);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::stringstream header(line);
-    for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
-    Columns out;
-    while (std::getline(in, line)) {
-        std::stringstream row(line);
-        std::size_t k = 0;
-        for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k)
-            out[names[k]].push_back(std::stod(cell));
-    }
-    return out;
-}
-
-Columns run_scene(const std::string& name)
-{
-    const auto dir = test::scratch_dir("burgers_scene_" + name);
-    const auto scene = test::source_path("verification/scenes/" + name + ".toml");
-    const test::CliResult r = test::run_cli("run -q '" + scene.string() + "' -o out", dir);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return read_history(dir / "out" / (name + ".csv"));
-}
+Columns run_scene(const std::string& name) { return test::run_shipped_scene(name); }
 
 // Constant stretch rate, both balls prescribed: F_n = v Phi(t) (C5.3). The trapezoidal
 // update is order 2 with error 0.59 (dt/tau_m)^2 of max |F| over a load/unload cycle

@@ -12,39 +12,9 @@
 namespace adem {
 namespace {
 
-using Columns = std::map<std::string, std::vector<double>>;
+using test::Columns;
 
-// The history CSV: header "name [unit]," per column, then rows of numbers.
-Columns read_history(const std::filesystem::path& csv)
-{
-    std::ifstream in(csv);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::stringstream header(line);
-    for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
-    Columns out;
-    while (std::getline(in, line)) {
-        std::stringstream row(line);
-        std::size_t k = 0;
-        for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k)
-            out[names[k]].push_back(std::stod(cell));
-    }
-    return out;
-}
-
-// Runs a shipped scene in a scratch directory; checks the three files exist.
-Columns run_scene(const std::string& name)
-{
-    const auto dir = test::scratch_dir("scene_" + name);
-    const auto scene = test::source_path("verification/scenes/" + name + ".toml");
-    const test::CliResult r = test::run_cli("run -q '" + scene.string() + "' -o out", dir);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    for (const char* ext : {".h5", ".csv", ".xdmf"})
-        EXPECT_TRUE(std::filesystem::exists(dir / "out" / (name + ext))) << name << ext << "\n" << test::list_files(dir);
-    EXPECT_EQ(test::list_files(dir).find(".partial"), std::string::npos);
-    return read_history(dir / "out" / (name + ".csv"));
-}
+Columns run_scene(const std::string& name) { return test::run_shipped_scene(name); }
 
 // The two-ball scenes share: R = 1 mm, E_bar = 1e9 Pa, n_bar = 2.5, lambda = 0.5 (physics.md §2.1).
 constexpr double radius = 1.0e-3, k_nb = 1.0e9 / (2.0 * radius), k_sb = k_nb / 2.5, r_bar = 0.5e-3;

@@ -1,6 +1,9 @@
 #include "support/cli.hpp"
 
 #include <array>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
 #include <cstdio>
 #include <stdexcept>
 #include <sys/wait.h>
@@ -31,6 +34,36 @@ std::filesystem::path scratch_dir(const std::string& name)
 }
 
 std::filesystem::path source_path(const std::string& relative) { return std::filesystem::path(ADEM_SOURCE_DIR) / relative; }
+
+Columns read_history(const std::filesystem::path& csv)
+{
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    std::stringstream header(line);
+    for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
+    Columns out;
+    while (std::getline(in, line)) {
+        std::stringstream row(line);
+        std::size_t k = 0;
+        for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k)
+            out[names[k]].push_back(std::stod(cell));
+    }
+    return out;
+}
+
+Columns run_shipped_scene(const std::string& name)
+{
+    const auto dir = scratch_dir("scene_" + name);
+    const auto scene = source_path("verification/scenes/" + name + ".toml");
+    const CliResult r = run_cli("run -q '" + scene.string() + "' -o out", dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    for (const char* ext : {".h5", ".csv", ".xdmf"})
+        EXPECT_TRUE(std::filesystem::exists(dir / "out" / (name + ext))) << name << ext << "\n" << list_files(dir);
+    EXPECT_EQ(list_files(dir).find(".partial"), std::string::npos);
+    return read_history(dir / "out" / (name + ".csv"));
+}
 
 std::string list_files(const std::filesystem::path& dir)
 {

@@ -1,7 +1,9 @@
 // support/cli.hpp -- run the asphalt-dem program as a user would, in a scratch directory.
 #pragma once
 #include <filesystem>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace adem::test {
 
@@ -18,6 +20,15 @@ std::filesystem::path scratch_dir(const std::string& name);
 
 // Path of a shipped file, e.g. source_path("verification/scenes/cantilever.toml").
 std::filesystem::path source_path(const std::string& relative);
+
+// A history CSV (header "name [unit]," per column) as columns keyed by name.
+using Columns = std::map<std::string, std::vector<double>>;
+Columns read_history(const std::filesystem::path& csv);
+
+// Runs verification/scenes/NAME.toml through `asphalt-dem run -q` in a fresh scratch
+// directory; checks the exit code and that NAME.h5, .csv and .xdmf were written and
+// no .partial is left; returns the history.
+Columns run_shipped_scene(const std::string& name);
 
 // Every regular file below dir, as paths relative to it.
 std::string list_files(const std::filesystem::path& dir);
