@@ -197,4 +197,185 @@ void write_attribute(hid_t object, const std::string& name, const std::string& v
     write_scalar_attribute(object, name, type.get(), type.get(), &text);
 }
 
+void write_attribute(hid_t object, const std::string& name, std::uint64_t value)
+{
+    write_scalar_attribute(object, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &value);
+}
+
+void write_scalar(hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
+                  const void* value, const std::optional<std::string>& units)
+{
+    const std::string where = child_path(parent, name);
+    Id space(check_id(H5Screate(H5S_SCALAR), "H5Screate", where), H5Sclose);
+    Id set(check_id(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                               H5P_DEFAULT),
+                    "H5Dcreate2", where),
+           H5Dclose);
+    check_status(H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value), "H5Dwrite", where);
+    if (units) write_attribute(set.get(), "units", *units);
+    set.close("H5Dclose", where);
+}
+
+namespace {
+
+Id utf8_string_type(const std::string& where)
+{
+    Id type(check_id(H5Tcopy(H5T_C_S1), "H5Tcopy", where), H5Tclose);
+    check_status(H5Tset_size(type.get(), H5T_VARIABLE), "H5Tset_size", where);
+    check_status(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset", where);
+    return type;
+}
+
+}  // namespace
+
+void write_strings(hid_t parent, const std::string& name, const std::vector<std::string>& values,
+                   const std::optional<std::string>& units)
+{
+    const std::string where = child_path(parent, name);
+    Id type = utf8_string_type(where);
+    std::vector<const char*> text;
+    text.reserve(values.size());
+    for (const std::string& v : values) text.push_back(v.c_str());
+    const hsize_t dims[1] = {values.size()};
+    Id space(check_id(H5Screate_simple(1, dims, nullptr), "H5Screate_simple", where), H5Sclose);
+    Id set(check_id(H5Dcreate2(parent, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                               H5P_DEFAULT),
+                    "H5Dcreate2", where),
+           H5Dclose);
+    if (!text.empty())
+        check_status(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), "H5Dwrite",
+                     where);
+    if (units) write_attribute(set.get(), "units", *units);
+    set.close("H5Dclose", where);
+}
+
+Id open_group(hid_t parent, const std::string& name)
+{
+    const std::string where = child_path(parent, name);
+    return Id(check_id(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), "H5Gopen2", where), H5Gclose);
+}
+
+bool exists(hid_t parent, const std::string& path)
+{
+    // Each prefix "a", "a/b", ... in turn: H5Lexists fails on a missing intermediate group.
+    for (std::size_t end = path.find('/');; end = path.find('/', end + 1)) {
+        const std::string prefix = path.substr(0, end);
+        const htri_t e = H5Lexists(parent, prefix.c_str(), H5P_DEFAULT);
+        if (e < 0) fail("H5Lexists", child_path(parent, prefix));
+        if (e == 0) return false;
+        if (end == std::string::npos) return true;
+    }
+}
+
+bool has_attribute(hid_t object, const std::string& name)
+{
+    const htri_t e = H5Aexists(object, name.c_str());
+    if (e < 0) fail("H5Aexists", path_of(object) + "@" + name);
+    return e > 0;
+}
+
+DatasetInfo dataset_info(hid_t parent, const std::string& name)
+{
+    const std::string where = child_path(parent, name);
+    Id set(check_id(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen2", where), H5Dclose);
+    Id space(check_id(H5Dget_space(set.get()), "H5Dget_space", where), H5Sclose);
+    Id type(check_id(H5Dget_type(set.get()), "H5Dget_type", where), H5Tclose);
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 0) fail("H5Sget_simple_extent_ndims", where);
+    DatasetInfo info;
+    info.dims.resize(static_cast<std::size_t>(rank));
+    if (rank > 0 && H5Sget_simple_extent_dims(space.get(), info.dims.data(), nullptr) < 0)
+        fail("H5Sget_simple_extent_dims", where);
+    info.type_class = H5Tget_class(type.get());
+    if (info.type_class == H5T_NO_CLASS) fail("H5Tget_class", where);
+    info.type_size = H5Tget_size(type.get());
+    return info;
+}
+
+void read_dataset(hid_t parent, const std::string& name, hid_t memory_type, void* data, std::size_t count)
+{
+    const std::string where = child_path(parent, name);
+    const DatasetInfo info = dataset_info(parent, name);
+    std::size_t stored = 1;
+    for (hsize_t d : info.dims) stored *= static_cast<std::size_t>(d);
+    if (stored != count)
+        throw Hdf5Error("dataset " + where + " holds " + std::to_string(stored) + " values, expected "
+                        + std::to_string(count));
+    const H5T_class_t want = H5Tget_class(memory_type);
+    if (info.type_class != want)
+        throw Hdf5Error("dataset " + where + " has the wrong element type (class "
+                        + std::to_string(static_cast<int>(info.type_class)) + ", expected "
+                        + std::to_string(static_cast<int>(want)) + ")");
+    if (count == 0) return;
+    Id set(check_id(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen2", where), H5Dclose);
+    check_status(H5Dread(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "H5Dread", where);
+}
+
+std::vector<std::string> read_strings(hid_t parent, const std::string& name)
+{
+    const std::string where = child_path(parent, name);
+    const DatasetInfo info = dataset_info(parent, name);
+    if (info.dims.size() != 1 || info.type_class != H5T_STRING)
+        throw Hdf5Error("dataset " + where + " is not a one-dimensional string dataset");
+    std::vector<char*> text(static_cast<std::size_t>(info.dims[0]), nullptr);
+    std::vector<std::string> out;
+    if (text.empty()) return out;
+    Id set(check_id(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen2", where), H5Dclose);
+    Id type = utf8_string_type(where);
+    Id space(check_id(H5Dget_space(set.get()), "H5Dget_space", where), H5Sclose);
+    check_status(H5Dread(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), "H5Dread", where);
+    out.reserve(text.size());
+    for (const char* t : text) out.emplace_back(t ? t : "");
+    check_status(H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, text.data()), "H5Dvlen_reclaim", where);
+    return out;
+}
+
+namespace {
+
+void read_scalar_attribute(hid_t object, const std::string& name, hid_t memory_type, void* value)
+{
+    const std::string where = path_of(object) + "@" + name;
+    Id attr(check_id(H5Aopen(object, name.c_str(), H5P_DEFAULT), "H5Aopen", where), H5Aclose);
+    Id space(check_id(H5Aget_space(attr.get()), "H5Aget_space", where), H5Sclose);
+    Id type(check_id(H5Aget_type(attr.get()), "H5Aget_type", where), H5Tclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1 || H5Tget_class(type.get()) != H5Tget_class(memory_type))
+        throw Hdf5Error("attribute " + where + " is not a scalar of the expected type");
+    check_status(H5Aread(attr.get(), memory_type, value), "H5Aread", where);
+}
+
+}  // namespace
+
+double read_double_attribute(hid_t object, const std::string& name)
+{
+    double v = 0.0;
+    read_scalar_attribute(object, name, H5T_NATIVE_DOUBLE, &v);
+    return v;
+}
+
+std::int64_t read_int_attribute(hid_t object, const std::string& name)
+{
+    std::int64_t v = 0;
+    read_scalar_attribute(object, name, H5T_NATIVE_INT64, &v);
+    return v;
+}
+
+std::uint64_t read_uint_attribute(hid_t object, const std::string& name)
+{
+    std::uint64_t v = 0;
+    read_scalar_attribute(object, name, H5T_NATIVE_UINT64, &v);
+    return v;
+}
+
+std::string read_string_attribute(hid_t object, const std::string& name)
+{
+    const std::string where = path_of(object) + "@" + name;
+    Id type = utf8_string_type(where);
+    char* text = nullptr;
+    read_scalar_attribute(object, name, type.get(), &text);
+    std::string out = text ? text : "";
+    Id space(check_id(H5Screate(H5S_SCALAR), "H5Screate", where), H5Sclose);
+    check_status(H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, &text), "H5Dvlen_reclaim", where);
+    return out;
+}
+
 }  // namespace adem::h5

@@ -75,6 +75,10 @@ template <> struct Element<std::int64_t> {
     static hid_t file() { return H5T_STD_I64LE; }
     static hid_t memory() { return H5T_NATIVE_INT64; }
 };
+template <> struct Element<std::uint64_t> {
+    static hid_t file() { return H5T_STD_U64LE; }
+    static hid_t memory() { return H5T_NATIVE_UINT64; }
+};
 template <> struct Element<std::uint8_t> {
     static hid_t file() { return H5T_STD_U8LE; }
     static hid_t memory() { return H5T_NATIVE_UINT8; }
@@ -98,5 +102,59 @@ void write_dataset(hid_t parent, const std::string& name, std::span<const T> dat
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, std::int64_t value);
 void write_attribute(hid_t object, const std::string& name, const std::string& value);
+
+void write_attribute(hid_t object, const std::string& name, std::uint64_t value);
+
+// A scalar (rank-0) dataset holding one value; `units` as for write_dataset.
+void write_scalar(hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
+                  const void* value, const std::optional<std::string>& units);
+
+// A one-dimensional dataset of variable-length UTF-8 strings.
+void write_strings(hid_t parent, const std::string& name, const std::vector<std::string>& values,
+                   const std::optional<std::string>& units = std::nullopt);
+
+// --- Reading ---------------------------------------------------------------------------
+
+// Opens a group (relative paths "a/b" allowed).
+Id open_group(hid_t parent, const std::string& name);
+
+// Whether the relative path "a/b/c" names an object below parent (every link is checked,
+// so a missing intermediate group gives false, not an error).
+bool exists(hid_t parent, const std::string& path);
+bool has_attribute(hid_t object, const std::string& name);
+
+// Shape (empty for a scalar) and stored element type of a dataset.
+struct DatasetInfo {
+    std::vector<hsize_t> dims;
+    H5T_class_t type_class = H5T_NO_CLASS;
+    std::size_t type_size = 0;     // bytes per element in the file
+};
+DatasetInfo dataset_info(hid_t parent, const std::string& name);
+
+// Reads the whole dataset into `data`, which holds `count` elements of memory_type;
+// count must equal the number of stored elements, and the stored type must be of the
+// memory type's class (no silent float <-> integer conversion).
+void read_dataset(hid_t parent, const std::string& name, hid_t memory_type, void* data, std::size_t count);
+
+template <class T>
+std::vector<T> read_dataset(hid_t parent, const std::string& name, std::vector<hsize_t>* dims = nullptr)
+{
+    const DatasetInfo info = dataset_info(parent, name);
+    std::size_t count = 1;
+    for (hsize_t d : info.dims) count *= static_cast<std::size_t>(d);
+    std::vector<T> out(count);
+    read_dataset(parent, name, Element<T>::memory(), out.data(), count);
+    if (dims) *dims = info.dims;
+    return out;
+}
+
+// A one-dimensional dataset of strings (as written by write_strings).
+std::vector<std::string> read_strings(hid_t parent, const std::string& name);
+
+// Scalar attributes (as written by write_attribute).
+double read_double_attribute(hid_t object, const std::string& name);
+std::int64_t read_int_attribute(hid_t object, const std::string& name);
+std::uint64_t read_uint_attribute(hid_t object, const std::string& name);
+std::string read_string_attribute(hid_t object, const std::string& name);
 
 }  // namespace adem::h5
