@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <type_traits>
 #include <unistd.h>
 
@@ -43,7 +44,20 @@ std::string bond_name(BallId a, BallId b) { return "bond." + std::to_string(a) +
 //  burgers_creep: constant pull T from the applied force on the free ball of the pair:
 //                 F_n = -T, stretch = T J(t) (C5.1, quasi-static: inertia ignored).
 //  burgers_rate:  both balls prescribed, approach rate v = (v_a - v_b) . n:
-//                 F_n = v Phi(t), stretch = -v t (C5.3).
+//                 F_n = v Phi(t), stretch = -v t (C5.3); after the one [[schedule]] reversal
+//                 (checked by the scene reader) applied at the step boundary t1:
+//                 F_n = v [Phi(t) - 2 Phi(t - t1)], stretch = -v (2 t1 - t) (physics.md §5.2).
+// The scheduled change of the bond's balls, if any (at most one under burgers_rate).
+std::optional<std::size_t> bond_change(const Schedule& schedule, BallId a, BallId b)
+{
+    for (std::size_t k = 0; k < schedule.changes.size(); ++k) {
+        const auto& balls = schedule.changes[k].balls;
+        if (std::find(balls.begin(), balls.end(), a) != balls.end() || std::find(balls.begin(), balls.end(), b) != balls.end())
+            return k;
+    }
+    return std::nullopt;
+}
+
 void put_reference(const Scene& s, const World& w, std::vector<double>& row)
 {
     const auto [a, b] = s.output.track_bonds.front();
@@ -61,9 +75,16 @@ void put_reference(const Scene& s, const World& w, std::vector<double>& row)
         row.push_back(-pull);
         row.push_back(pull * oracle::creep_compliance(c, w.time));
     } else {
-        const double v = (w.balls[a].velocity - w.balls[b].velocity).dot(n);
-        row.push_back(oracle::ramp_force(c, v, w.time));
-        row.push_back(-v * w.time);
+        const double rate = (w.balls[a].velocity - w.balls[b].velocity).dot(n);
+        const auto k = bond_change(s.schedule, a, b);
+        if (k && s.schedule.next > *k) {   // reversed: the rate now is -v
+            const double t1 = application_time(s.schedule.changes[*k].time, w.settings.dt);
+            row.push_back(oracle::ramp_unload_force(c, -rate, t1, w.time));
+            row.push_back(rate * (2.0 * t1 - w.time));
+        } else {
+            row.push_back(oracle::ramp_force(c, rate, w.time));
+            row.push_back(-rate * w.time);
+        }
     }
 }
 
@@ -173,6 +194,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     const auto start = clock::now();
     auto last_print = start;
     for (std::int64_t k = 1; k <= s.steps; ++k) {
+        apply_due(s.schedule, w);   // changes due at t^{k-1}: motion over the coming step
         advance(w);
         if (k % s.output.history_every == 0 || k == s.steps) history.rows.push_back(history_row(s, w));
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)

@@ -410,14 +410,16 @@ void read_balls(Reader& r, const toml::table& root, World& w, const std::map<std
 }
 
 // ---- [[boundary]]: prescribe motion or loads on a selection -------------------------------
-void read_boundaries(Reader& r, const toml::table& root, World& w)
+// Returns each entry's selection (empty when the entry is in error), for [[schedule]].
+std::vector<std::vector<BallId>> read_boundaries(Reader& r, const toml::table& root, World& w)
 {
+    std::vector<std::vector<BallId>> selections;
     const auto bounds = r.tables(root, "", "boundary");
     for (std::size_t i = 0; i < bounds.size(); ++i) {
         const toml::table& t = *bounds[i];
         const std::string path = index_path("boundary", i);
         r.known_keys(t, path, {"ids", "axis", "below", "above", "fixed", "velocity", "spin", "force", "moment"});
-        std::vector<BallId> chosen;
+        std::vector<BallId>& chosen = selections.emplace_back();
         if (const toml::node* ids = t.get("ids")) {
             const toml::array* a = ids->as_array();
             bool good = a != nullptr;
@@ -429,6 +431,7 @@ void read_boundaries(Reader& r, const toml::table& root, World& w)
             if (!good) {
                 r.problem(path + ".ids", node_text(*ids),
                           "must be ball ids in [0, " + std::to_string(w.balls.size()) + ")");
+                chosen.clear();
                 continue;
             }
         } else {
@@ -468,6 +471,7 @@ void read_boundaries(Reader& r, const toml::table& root, World& w)
             if (m) b.applied_moment = *m;
         }
     }
+    return selections;
 }
 
 // ---- [[walls]] ---------------------------------------------------------------------------
@@ -645,6 +649,137 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
     }
 }
 
+// ---- [[schedule]]: timed changes (engine/schedule.hpp) ------------------------------------
+// The [output] reference columns follow closed forms of one load history: "burgers_creep"
+// a constant pull (no change of the tracked bond's balls), "burgers_rate" a constant rate,
+// optionally reversed once at the same speed (physics.md §5.2). Checked here, in time order.
+std::string vector_text(const Vec3& v)
+{
+    return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+}
+
+void check_reference_schedule(Reader& r, const Scene& s, const std::vector<std::size_t>& file_index)
+{
+    if (s.output.reference.empty() || s.output.track_bonds.empty()) return;
+    const auto [a, b] = s.output.track_bonds.front();
+    const std::string bond = "bond " + std::to_string(a) + "-" + std::to_string(b);
+    Vec3 va = s.world.balls[a].velocity, vb = s.world.balls[b].velocity;
+    std::optional<std::size_t> reversal;
+    for (std::size_t k = 0; k < s.schedule.changes.size(); ++k) {
+        const ScheduledChange& c = s.schedule.changes[k];
+        const bool has_a = std::find(c.balls.begin(), c.balls.end(), a) != c.balls.end();
+        const bool has_b = std::find(c.balls.begin(), c.balls.end(), b) != c.balls.end();
+        if (!has_a && !has_b) continue;
+        const std::string path = index_path("schedule", file_index[k]);
+        if (s.output.reference == "burgers_creep") {
+            r.problem(path, "", "changes a ball of the tracked " + bond
+                                    + "; output.reference = \"burgers_creep\" follows a constant pull from t = 0");
+            return;
+        }
+        if (reversal) {
+            r.problem(path, "", "a second change of the tracked " + bond + " (the first is "
+                                    + index_path("schedule", file_index[*reversal])
+                                    + "); output.reference = \"burgers_rate\" follows one reversal");
+            return;
+        }
+        if (c.spin || c.force || c.moment || !c.velocity) {
+            r.problem(path, "", "changes spin or loads of the tracked " + bond
+                                    + "; output.reference = \"burgers_rate\" follows only a reversal of its velocity");
+            return;
+        }
+        const Vec3 before = va - vb;
+        if (has_a) va = *c.velocity;
+        if (has_b) vb = *c.velocity;
+        const Vec3 after = va - vb;
+        if ((after + before).norm() > 1e-12 * before.norm()) {
+            r.problem(path + ".velocity", vector_text(*c.velocity),
+                      "output.reference = \"burgers_rate\" follows a reversal at the same speed: the relative "
+                      "velocity of the tracked " + bond + " must become " + vector_text(Vec3((-before).array() + 0.0)) + " [m/s]");
+            return;
+        }
+        reversal = k;
+    }
+}
+
+void read_schedule(Reader& r, const toml::table& root, Scene& s,
+                   const std::vector<std::vector<BallId>>& boundaries)
+{
+    const auto entries = r.tables(root, "", "schedule");
+    const World& w = s.world;
+    std::vector<std::size_t> file_index;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const toml::table& t = *entries[i];
+        const std::string path = index_path("schedule", i);
+        r.known_keys(t, path, {"at", "boundary", "wall", "velocity", "spin", "force", "moment"});
+        ScheduledChange c;
+        auto at = r.number(t, path, "at", true, "s", non_negative);
+        c.velocity = r.vector3(t, path, "velocity", false, "m/s");
+        c.spin = r.vector3(t, path, "spin", false, "rad/s");
+        c.force = r.vector3(t, path, "force", false, "N");
+        c.moment = r.vector3(t, path, "moment", false, "N m");
+        if (!t.get("velocity") && !t.get("spin") && !t.get("force") && !t.get("moment"))
+            r.problem(path, "", "give at least one of velocity [m/s], spin [rad/s], force [N], moment [N m]");
+        const bool by_boundary = t.get("boundary") != nullptr, by_wall = t.get("wall") != nullptr;
+        if (by_boundary == by_wall) {
+            r.problem(path + ".boundary", "",
+                      "give exactly one of boundary (index of a [[boundary]] entry) and wall (index of a [[walls]] entry)");
+            continue;
+        }
+        if (by_boundary) {
+            const auto n = static_cast<std::int64_t>(boundaries.size());
+            auto k = r.integer(t, path, "boundary", true, 0);
+            if (k && *k >= n) {
+                r.problem(path + ".boundary", std::to_string(*k),
+                          n == 0 ? "the scene has no [[boundary]] entry"
+                                 : "must be the index of a [[boundary]] entry, in [0, " + std::to_string(n) + ")");
+                k.reset();
+            }
+            if (!k) continue;
+            c.balls = boundaries[*k];
+            if (c.velocity || c.spin)
+                for (BallId id : c.balls)
+                    if (!w.balls[id].fixed) {
+                        r.problem(path + (c.velocity ? ".velocity" : ".spin"), node_text(*t.get(c.velocity ? "velocity" : "spin")),
+                                  "velocity and spin act on prescribed balls only: ball " + std::to_string(id)
+                                      + " of boundary[" + std::to_string(*k) + "] is free (set fixed = true)");
+                        break;
+                    }
+        } else {
+            const auto n = static_cast<std::int64_t>(w.walls.size());
+            auto k = r.integer(t, path, "wall", true, 0);
+            if (k && *k >= n) {
+                r.problem(path + ".wall", std::to_string(*k),
+                          n == 0 ? "the scene has no [[walls]] entry"
+                                 : "must be the index of a [[walls]] entry, in [0, " + std::to_string(n) + ")");
+                k.reset();
+            }
+            if (!k) continue;
+            c.wall = static_cast<int>(*k);
+            for (const char* key : {"spin", "force", "moment"})
+                if (const toml::node* v = t.get(key))
+                    r.problem(path + "." + key, node_text(*v), "a wall takes velocity only [m/s]");
+        }
+        if (!at) continue;
+        c.time = *at;
+        s.schedule.changes.push_back(c);
+        file_index.push_back(i);
+    }
+    // Applied in time order; equal times in file order.
+    std::vector<std::size_t> order(file_index.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+        return s.schedule.changes[x].time < s.schedule.changes[y].time;
+    });
+    Schedule sorted;
+    std::vector<std::size_t> sorted_index;
+    for (std::size_t k : order) {
+        sorted.changes.push_back(s.schedule.changes[k]);
+        sorted_index.push_back(file_index[k]);
+    }
+    s.schedule = std::move(sorted);
+    if (r.ok()) check_reference_schedule(r, s, sorted_index);
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::string& path)
@@ -662,7 +797,7 @@ Scene parse_scene(const std::string& text, const std::string& path)
     }
     Reader r(path);
     r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
-                            "bonds", "output"});
+                            "bonds", "output", "schedule"});
     if (const toml::table* t = r.table(root, "", "scene", true)) {
         r.known_keys(*t, "scene", {"name", "description"});
         s.name = r.text(*t, "scene", "name", true).value_or("");
@@ -673,10 +808,12 @@ Scene parse_scene(const std::string& text, const std::string& path)
     const RunInput run = read_run(r, root, s);
     const auto materials = read_materials(r, root, s.world);
     if (r.ok()) read_balls(r, root, s.world, materials);
-    if (r.ok()) read_boundaries(r, root, s.world);
+    std::vector<std::vector<BallId>> boundaries;
+    if (r.ok()) boundaries = read_boundaries(r, root, s.world);
     read_walls(r, root, s.world);
     if (r.ok()) read_laws(r, root, s);
     if (r.ok()) read_output(r, root, s);
+    if (r.ok()) read_schedule(r, root, s, boundaries);
     r.finish();
 
     // The time step: given, or a fraction of the estimate at the initial configuration.
@@ -735,6 +872,11 @@ std::string scene_reference()
                    stiffness_n, stiffness_s [N/m] (absent = rigid), friction f_w
                    kind = "cylinder": name, point, axis, radius [m] (balls inside), velocity,
                    stiffness_n, stiffness_s, friction
+[[schedule]]       timed changes: at [s] (>= 0; applies at the first step boundary t^n >= at, between
+                   steps), boundary = i (the balls [[boundary]] entry i selects) | wall = i ([[walls]]
+                   entry i) -- exactly one; velocity [m/s], spin [rad/s] (prescribed balls; walls:
+                   velocity only), force [N], moment [N m] (applied loads of any ball). Entries are
+                   sorted by at (equal times keep file order).
 [contacts]         ball_ball = "linear" | "none"; ball_wall = "linear" | "none" (default linear when
                    there are walls). "none" switches detection off: no cost.
 [bonds]            law = "parallel_bond" | "burgers_bond" | "none"
@@ -750,7 +892,9 @@ std::string scene_reference()
 [output]           directory (default "out"), stem (default scene.name), history_every (steps, default 1),
                    snapshot_every (steps; 0 = first and last only), track_balls = [ids],
                    track_bonds = [[a, b], ...], reference = "burgers_creep" | "burgers_rate" (columns
-                   reference.* of the closed form, physics.md §5.2, for the first tracked Burger's bond)
+                   reference.* of the closed form, physics.md §5.2, for the first tracked Burger's bond;
+                   burgers_rate follows at most one [[schedule]] reversal of its balls' relative velocity
+                   at the same speed: F = v [Phi(t) - 2 Phi(t - t1)]; burgers_creep no change of them)
 )";
 }
 

@@ -8,6 +8,7 @@
 // The accepted keys and their meaning are listed in scene.cpp's schema and in
 // `asphalt-dem help-scene`.
 #pragma once
+#include "engine/schedule.hpp"
 #include "engine/world.hpp"
 
 #include <filesystem>
@@ -34,6 +35,7 @@ struct Scene {
     std::uint64_t seed = 1;
     std::int64_t steps = 0;
     World world;               // built, not yet prepared
+    Schedule schedule;         // [[schedule]]: timed changes; run_scene applies them before each step
     OutputSpec output;
 };
 

@@ -19,32 +19,55 @@ using test::Columns;
 
 Columns run_scene(const std::string& name) { return test::run_shipped_scene(name); }
 
-// Constant stretch rate, both balls prescribed: F_n = v Phi(t) (C5.3). The trapezoidal
-// update is order 2 with error 0.59 (dt/tau_m)^2 of max |F| over a load/unload cycle
-// (benchmarks/README.md, burgers_bench (a)); dt = tau_m/400, tolerance (dt/tau_m)^2.
-TEST(BondBurgersScene, RateFollowsRampClosedForm)
+// Constant stretch rate, both balls prescribed, reversed at the same speed at t1 = 2 s by a
+// [[schedule]] change on a step boundary: F_n = v Phi(t), then v [Phi(t) - 2 Phi(t - t1)]
+// (C5.3, physics.md §5.2). The trapezoidal update is order 2 with error 0.59 (dt/tau_m)^2
+// of max |F| over this very cycle (benchmarks/README.md, burgers_bench (a)); dt = tau_m/400,
+// tolerance (dt/tau_m)^2.
+TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
 {
     const Columns h = run_scene("two_ball_burgers_rate");
     ASSERT_TRUE(h.count("reference.force_n")) << "reference columns missing";
+    const auto& t = h.at("time");
     const auto& f = h.at("bond.0-1.force_n");
     const auto& ref = h.at("reference.force_n");
-    const double peak = std::abs(ref.back());
     // The columns' constants are the scene's moduli: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2
-    // (physics.md §6.2 rule 4); closed form recomputed here, round-off only.
+    // (physics.md §6.2 rule 4); closed form recomputed here at every row, round-off only.
     const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
     const oracle::BurgersMaterial mastic{1.0e8, 1.0e8, 5.0e7, 2.5e7};   // scene [bonds]
     const oracle::BurgersConstants c{mastic.e1 * a_over_l, mastic.eta1 * a_over_l, mastic.e2 * a_over_l,
                                      mastic.eta2 * a_over_l};
-    EXPECT_NEAR(ref.back(), oracle::ramp_force(c, -1.0e-6, h.at("time").back()), 1e-12 * peak);
-    ASSERT_GT(peak, 1.0e-2);   // -2.0e-2 N at 2 tau_m (scene header)
+    const double v = -1.0e-6, t1 = 2.0, dt = 2.5e-3;   // scene: approach rate, [[schedule]] at, run.dt
+    ASSERT_NEAR(t.back(), 2.0 * t1, 1e-9);              // loads to t1, unloads to 2 t1
+    double peak = 0.0;
+    for (double x : ref) peak = std::max(peak, std::abs(x));
+    ASSERT_GT(peak, 1.0e-2);   // -2.0e-2 N at t1 (scene header)
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const double exact = t[i] <= t1 + 0.5 * dt ? oracle::ramp_force(c, v, t[i]) : oracle::ramp_unload_force(c, v, t1, t[i]);
+        ASSERT_NEAR(ref[i], exact, 1e-12 * peak) << "t = " << t[i];
+    }
     double worst = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, std::abs(f[i] - ref[i]));
-    const double tol = std::pow(1.0 / 400.0, 2);   // (dt/tau_m)^2, order 2 (physics.md §5.4)
+    const double tol = std::pow(dt / 1.0, 2);   // (dt/tau_m)^2, order 2 (physics.md §5.4)
     EXPECT_LT(worst / peak, tol) << "max relative error " << worst / peak;
-    // The stretch column is the prescribed motion: -(x_0 - x_0(0)) = -v t, round-off only.
+    // The zero-force time: the simulated crossing (rows one step apart, linear in between)
+    // within one step of the closed form's t0, and t0 in (t1, 2 t1) (C5.2b). The force error
+    // (< 6.3e-6 peak) over the slope |dF/dt| ~ 2e-2 N/s there moves it by ~1e-8 s << dt.
+    const double t0 = oracle::zero_force_time(c, t1);
+    std::size_t k = 1;
+    while (k < f.size() && !(t[k - 1] > t1 && f[k - 1] < 0.0 && f[k] >= 0.0)) ++k;
+    ASSERT_LT(k, f.size()) << "the simulated force never crosses zero after t1";
+    const double t0_sim = t[k - 1] + (t[k] - t[k - 1]) * -f[k - 1] / (f[k] - f[k - 1]);
+    EXPECT_NEAR(t0_sim, t0, dt) << "closed form t0 = " << t0;
+    EXPECT_GT(t0_sim, t1);
+    EXPECT_LT(t0_sim, 2.0 * t1);
+    EXPECT_GT(f.back(), 0.0);   // compression at zero stretch (Phi concave, physics.md §5.2)
+    // The stretch column is the prescribed motion: -(x_0 - x_0(0)) = -v t, then -v (2 t1 - t),
+    // round-off of the stretch at t1.
     const auto& x = h.at("ball.0.position_x");
     const auto& s = h.at("reference.stretch");
-    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(-(x[i] - x[0]), s[i], 1e-12 * s.back());
+    const double max_stretch = -v * t1;
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(-(x[i] - x[0]), s[i], 1e-12 * max_stretch);
 }
 
 // Creep of a free ball under a constant pull F0 (C5.1): stretch = F0 J(t). The sudden load
