@@ -42,7 +42,7 @@ int check_command(const std::string& path)
     const adem::TimeStepEstimate est = adem::estimate_critical_time_step(scene.world);
     std::cout << "scene " << scene.name << " is valid: " << scene.world.balls.size() << " balls, "
               << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "
-              << scene.world.contacts.size() << " candidate contacts\n"
+              << scene.world.contact_candidates() << " candidate contacts\n"
               << "  dt = " << scene.world.settings.dt << " s, estimated stable limit " << est.dt << " s ("
               << est.describe() << "), " << scene.steps << " steps\n";
     return 0;

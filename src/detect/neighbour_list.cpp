@@ -73,7 +73,7 @@ bool detection_is_stale(const World& w)
     for (std::size_t i = 0; i < w.balls.size(); ++i)
         ball_move2 = std::max(ball_move2, (w.balls[i].position - w.positions_at_detection[i]).squaredNorm());
     const double ball_move = std::sqrt(ball_move2);
-    if (w.ball_ball_law && 2.0 * ball_move >= w.skin) return true;
+    if (w.detects_ball_pairs() && 2.0 * ball_move >= w.skin) return true;
     if (w.ball_wall_law)
         for (std::size_t k = 0; k < w.walls.size(); ++k)
             if (ball_move + (w.walls[k].point - w.wall_points_at_detection[k]).norm() >= w.skin) return true;
@@ -108,7 +108,7 @@ void update_neighbour_lists(World& w)
         w.skin = w.settings.skin > 0.0 ? w.settings.skin : 0.1 * r_min;
     }
 
-    if (w.ball_ball_law) {
+    if (w.ball_ball_law == BallBallLaw::linear) {
         const auto keys = find_close_pairs(w.balls, w.skin);
         w.contacts = merge_pairs(
             w.contacts, keys, [](const BallPair<LinearContact>& c) { return std::pair(c.a, c.b); },
@@ -117,6 +117,18 @@ void update_neighbour_lists(World& w)
                 c.a = k.first;
                 c.b = k.second;
                 c.params = linear_contact_params(w.springs_of(k.first), w.springs_of(k.second));
+                return c;
+            });
+    } else if (w.ball_ball_law == BallBallLaw::burgers) {
+        const auto keys = find_close_pairs(w.balls, w.skin);
+        w.burgers_contacts = merge_pairs(
+            w.burgers_contacts, keys, [](const BallPair<BurgersContact>& c) { return std::pair(c.a, c.b); },
+            [&](const std::pair<BallId, BallId>& k) {
+                BallPair<BurgersContact> c;
+                c.a = k.first;
+                c.b = k.second;
+                const double mu = std::min(w.springs_of(k.first).friction, w.springs_of(k.second).friction);
+                c.params = burgers_contact_params(w.burgers_contact.normal, w.burgers_contact.shear_ratio, mu);
                 return c;
             });
     }

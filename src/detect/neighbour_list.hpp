@@ -19,7 +19,7 @@ std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>&
 // True when the list of `w` may have missed a pair since its last rebuild.
 bool detection_is_stale(const World& w);
 
-// Rebuild w.contacts and w.wall_contacts, keeping the state of pairs that stay.
+// Rebuild the ball-ball set of the scene's law (w.contacts or w.burgers_contacts) and w.wall_contacts, keeping the state of pairs that stay.
 void update_neighbour_lists(World& w);
 
 }  // namespace adem

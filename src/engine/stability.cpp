@@ -24,18 +24,21 @@ TimeStepEstimate estimate_critical_time_step(const World& w)
         k_t[i] += k.normal + k.shear;
         k_r[i] += k.shear * arm * arm + k.bending + k.twisting;
     };
-    for (const auto& c : w.contacts) {
-        const Ball& a = w.balls[c.a];
-        const Ball& b = w.balls[c.b];
-        // Every candidate pair (within the skin) counts: it may touch before the next
-        // rebuild, where the estimate is checked again; so touching balls whose gap
-        // turns negative by round-off cannot stop a run part-way.
-        const double d = (b.position - a.position).norm();
-        const double gap = std::min(0.0, d - a.radius - b.radius);
-        const PairStiffness k = LinearContact::stiffness(c.params);
-        add(c.a, k, a.radius + 0.5 * gap);
-        add(c.b, k, b.radius + 0.5 * gap);
-    }
+    for_each_contact_set(w, [&](const auto& set) {
+        using Law = typename LawOf<std::decay_t<decltype(set.front())>>::type;
+        for (const auto& c : set) {
+            const Ball& a = w.balls[c.a];
+            const Ball& b = w.balls[c.b];
+            // Every candidate pair (within the skin) counts: it may touch before the next
+            // rebuild, where the estimate is checked again; so touching balls whose gap
+            // turns negative by round-off cannot stop a run part-way.
+            const double d = (b.position - a.position).norm();
+            const double gap = std::min(0.0, d - a.radius - b.radius);
+            const PairStiffness k = Law::stiffness(c.params);
+            add(c.a, k, a.radius + 0.5 * gap);
+            add(c.b, k, b.radius + 0.5 * gap);
+        }
+    });
     for (const auto& c : w.wall_contacts) {
         const Ball& a = w.balls[c.ball];
         double h;
@@ -60,12 +63,18 @@ TimeStepEstimate estimate_critical_time_step(const World& w)
         const Ball& b = w.balls[i];
         if (b.fixed) continue;
         double kt = k_t[i], kr = k_r[i];
-        if (kt == 0.0 && kr == 0.0 && w.ball_ball_law) {
+        if (kt == 0.0 && kr == 0.0 && w.detects_ball_pairs()) {
             // A free ball: bound it by one contact against a rigid wall (the stiffest
             // single contact it can meet), so a scene that starts apart is still checked.
             const BallSprings s = w.springs_of(static_cast<BallId>(i));
             kt = s.k_n + s.k_s;
             kr = s.k_s * b.radius * b.radius;
+            if (w.ball_ball_law == BallBallLaw::burgers) {   // or one Burger's contact, if stiffer
+                const BurgersContact::Params p = burgers_contact_params(w.burgers_contact.normal,
+                                                                        w.burgers_contact.shear_ratio, 0.0);
+                kt = std::max(kt, p.normal.k_maxwell + p.shear.k_maxwell);
+                kr = std::max(kr, p.shear.k_maxwell * b.radius * b.radius);
+            }
         }
         if (kt > 0.0) {
             const double dt = std::sqrt(b.mass / kt);
@@ -96,6 +105,7 @@ Energies energies(const World& w)
         const double overlap = a.radius + b.radius - (b.position - a.position).norm();
         if (overlap > 0.0) e.stored += LinearContact::stored_energy(c.params, c.state, overlap);
     }
+    for (const auto& c : w.burgers_contacts) e.stored += BurgersContact::stored_energy(c.params, c.state);
     for (const auto& c : w.wall_contacts) {
         const Ball& a = w.balls[c.ball];
         double h;

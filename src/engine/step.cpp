@@ -71,11 +71,12 @@ void accumulate(World& w, const std::vector<Pair>& pairs, const std::vector<Pair
     }
 }
 
-void contact_stage(World& w, double dt)
+template <class Law>
+void contact_stage(World& w, std::vector<BallPair<Law>>& contacts, double dt)
 {
     static std::vector<PairLoad> loads;   // reused every step: the hot loop never allocates
-    update_ball_pairs(w, w.contacts, loads, dt);
-    accumulate(w, w.contacts, loads);
+    update_ball_pairs(w, contacts, loads, dt);
+    accumulate(w, contacts, loads);
 }
 
 template <class Law>
@@ -215,7 +216,8 @@ void compute_loads(World& w, double dt_increments)
     std::fill(w.force.begin(), w.force.end(), Vec3::Zero());
     std::fill(w.moment.begin(), w.moment.end(), Vec3::Zero());
     const double dt = dt_increments;
-    if (w.ball_ball_law) contact_stage(w, dt);       // 2-4 geometry, law, accumulate
+    if (w.ball_ball_law == BallBallLaw::linear) contact_stage(w, w.contacts, dt);   // 2-4 geometry, law, accumulate
+    if (w.ball_ball_law == BallBallLaw::burgers) contact_stage(w, w.burgers_contacts, dt);
     if (!w.bonds.empty()) bond_stage(w, w.bonds, dt);
     if (!w.burgers_bonds.empty()) bond_stage(w, w.burgers_bonds, dt);
     if (w.ball_wall_law) wall_stage(w, dt);

@@ -7,6 +7,7 @@
 #include "bodies/ball.hpp"
 #include "bodies/wall.hpp"
 #include "laws/burgers_bond.hpp"
+#include "laws/burgers_contact.hpp"
 #include "laws/linear_contact.hpp"
 #include "laws/parallel_bond.hpp"
 
@@ -60,15 +61,26 @@ struct EnergyLedger {
     double damping = 0.0;        // work removed by local damping (>= 0) [J]
 };
 
+// The law of ball-ball contacts (scene [contacts] ball_ball). Bonds act in parallel with it.
+enum class BallBallLaw { none, linear, burgers };
+
+// What a new Burger's point contact is built from (the pair's friction comes from its balls).
+struct BurgersContactSpec {
+    BurgersChannel::Params normal;   // K_m [N/m], C_m [N s/m], K_k [N/m], C_k [N s/m]
+    double shear_ratio = 1.0;        // n_b: shear constants = normal / n_b [-]
+};
+
 struct World {
     std::vector<Material> materials;
     std::vector<Ball> balls;
     std::vector<Wall> walls;
     Settings settings;
 
-    bool ball_ball_law = true;    // "linear" (true) or "none"
-    bool ball_wall_law = true;
-    std::vector<BallPair<LinearContact>> contacts;        // candidate pairs (within skin)
+    BallBallLaw ball_ball_law = BallBallLaw::linear;
+    BurgersContactSpec burgers_contact;                   // used when ball_ball_law is burgers
+    bool ball_wall_law = true;    // linear contact with the walls, or none
+    std::vector<BallPair<LinearContact>> contacts;        // candidate pairs (within skin), law linear
+    std::vector<BallPair<BurgersContact>> burgers_contacts;   // candidate pairs, law burgers
     std::vector<WallPair<LinearContact>> wall_contacts;   // candidate ball-wall pairs
     std::vector<BallPair<ParallelBond>> bonds;            // intact parallel bonds
     std::vector<BallPair<BurgersBond>> burgers_bonds;     // intact modified Burger's bonds
@@ -94,6 +106,8 @@ struct World {
     bool prepared = false;
 
     std::size_t bond_count() const { return bonds.size() + burgers_bonds.size(); }
+    std::size_t contact_candidates() const { return contacts.size() + burgers_contacts.size(); }
+    bool detects_ball_pairs() const { return ball_ball_law != BallBallLaw::none; }
 
     // Wall contact springs of ball i (seed Eqs. 1, 3).
     BallSprings springs_of(BallId i) const
@@ -111,6 +125,14 @@ void for_each_bond_set(const World& w, Fn&& fn)
 {
     fn(w.bonds);
     fn(w.burgers_bonds);
+}
+
+// Calls fn(contact_set) for each ball-ball contact set (only one is in use in a scene).
+template <class Fn>
+void for_each_contact_set(const World& w, Fn&& fn)
+{
+    fn(w.contacts);
+    fn(w.burgers_contacts);
 }
 
 // The law of a bond pair type: BallPair<Law> -> Law.

@@ -127,6 +127,7 @@ std::vector<double> history_row(const Scene& s, const World& w)
     const Energies e = energies(w);
     std::size_t active = 0;
     for (const auto& c : w.contacts) active += !c.state.normal.isZero();
+    for (const auto& c : w.burgers_contacts) active += !c.state.normal_dir.isZero();
     for (const auto& c : w.wall_contacts) active += !c.state.normal.isZero();
     std::vector<double> row = {w.time,
                                static_cast<double>(w.step),

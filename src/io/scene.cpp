@@ -552,8 +552,23 @@ void read_laws(Reader& r, const toml::table& root, Scene& s)
 {
     World& w = s.world;
     if (const toml::table* t = r.table(root, "", "contacts", true)) {
-        r.known_keys(*t, "contacts", {"ball_ball", "ball_wall"});
-        if (auto v = r.choice(*t, "contacts", "ball_ball", true, {"linear", "none"})) w.ball_ball_law = *v == "linear";
+        r.known_keys(*t, "contacts", {"ball_ball", "ball_wall", "burgers"});
+        if (auto v = r.choice(*t, "contacts", "ball_ball", true, {"linear", "burgers", "none"}))
+            w.ball_ball_law = *v == "linear" ? BallBallLaw::linear : *v == "burgers" ? BallBallLaw::burgers : BallBallLaw::none;
+        const bool burgers = w.ball_ball_law == BallBallLaw::burgers;
+        if (const toml::table* b = r.table(*t, "contacts", "burgers", burgers)) {
+            // Per-contact constants of the point contact's normal channel (physics.md §5, §6.2).
+            const std::string path = "contacts.burgers";
+            r.known_keys(*b, path, {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"});
+            if (!burgers && r.ok())
+                r.problem(path, "", "is used only with contacts.ball_ball = \"burgers\"");
+            BurgersContactSpec& c = w.burgers_contact;
+            c.normal.k_maxwell = r.number(*b, path, "k_maxwell", true, "N/m", positive).value_or(0.0);
+            c.normal.c_maxwell = r.number(*b, path, "c_maxwell", true, "N s/m", positive).value_or(0.0);
+            c.normal.k_kelvin = r.number(*b, path, "k_kelvin", true, "N/m", positive).value_or(0.0);
+            c.normal.c_kelvin = r.number(*b, path, "c_kelvin", true, "N s/m", positive).value_or(0.0);
+            c.shear_ratio = r.number(*b, path, "shear_ratio", true, "-", positive).value_or(0.0);
+        }
         if (auto v = r.choice(*t, "contacts", "ball_wall", false, {"linear", "none"})) w.ball_wall_law = *v == "linear";
         else if (!t->get("ball_wall")) w.ball_wall_law = !w.walls.empty();
     }
@@ -877,8 +892,12 @@ std::string scene_reference()
                    entry i) -- exactly one; velocity [m/s], spin [rad/s] (prescribed balls; walls:
                    velocity only), force [N], moment [N m] (applied loads of any ball). Entries are
                    sorted by at (equal times keep file order).
-[contacts]         ball_ball = "linear" | "none"; ball_wall = "linear" | "none" (default linear when
-                   there are walls). "none" switches detection off: no cost.
+[contacts]         ball_ball = "linear" | "burgers" | "none"; ball_wall = "linear" | "none" (default
+                   linear when there are walls). "none" switches detection off: no cost.
+[contacts.burgers] Burger's point contact (physics.md §5; required with ball_ball = "burgers"):
+                   per-contact normal channel k_maxwell K_m [N/m], c_maxwell C_m [N s/m], k_kelvin K_k
+                   [N/m], c_kelvin C_k [N s/m]; shear_ratio n_b [-] (shear constants = normal / n_b);
+                   friction = min of the two balls' f. Active while the balls overlap, no tension.
 [bonds]            law = "parallel_bond" | "burgers_bond" | "none"
                    parallel_bond: modulus E_bar [Pa] (seed Eq. 2), stiffness_ratio n_bar [-] (seed Eq. 4)
                    burgers_bond (physics.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity

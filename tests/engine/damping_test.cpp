@@ -35,7 +35,7 @@ Oscillator oscillator(double alpha, double omega_dt)
     Oscillator o;
     o.w = test::world_from_positions({Vec3::Zero(), Vec3(2.0 * radius, 0, 0)}, radius,
                                      test::material(2650.0, 1e9, 2.5, 0.0));
-    o.w.ball_ball_law = false;
+    o.w.ball_ball_law = BallBallLaw::none;
     o.w.balls[0].fixed = true;
     bond_pairs(o.w, test::bond_spec(1e9, 2.5, 0.5, 1e30, 1e30), {{0, 1}});
     const double k = ParallelBond::stiffness(o.w.bonds[0].params).normal;
@@ -117,7 +117,7 @@ TEST(DampingLocal, FreeFallAcceleratesAtOneMinusAlphaG)
 {
     for (double alpha : {0.0, 0.1, 0.3, 0.7}) {
         World w = test::world_from_positions({Vec3::Zero()}, radius, test::material(2650.0, 1e9, 2.5, 0.0));
-        w.ball_ball_law = false;
+        w.ball_ball_law = BallBallLaw::none;
         w.settings.gravity = Vec3(0, 0, -9.81);
         w.settings.local_damping = alpha;
         w.settings.dt = 1e-6;

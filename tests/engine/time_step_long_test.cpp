@@ -39,7 +39,7 @@ TEST(TimeStepEstimateLong, BelowTrueLimitForManyRandomClusters)
         }
         World w = test::world_from_positions(x, r, test::material(2650.0, 1e8 * std::pow(10.0, u(rng)),
                                                                   std::pow(100.0, u(rng)), 0.5));
-        w.ball_ball_law = contacts;
+        w.ball_ball_law = contacts ? BallBallLaw::linear : BallBallLaw::none;
         bond_close_pairs(w, test::bond_spec(1e9, std::pow(100.0, u(rng)), 0.1 + 0.9 * u(rng), 1e30, 1e30),
                          0.021 * radius);
         if (u(rng) < 0.5) w.balls[0].fixed = true;

@@ -39,7 +39,7 @@ Spring bonded_spring(double omega_dt, double lambda = 0.5, double n_bar = 2.5)
     Spring s;
     s.w = test::world_from_positions({Vec3::Zero(), Vec3(2.0 * radius, 0, 0)}, radius,
                                      test::material(density, 1e9, 2.5, 0.0));
-    s.w.ball_ball_law = false;   // the bond alone: one linear spring in the axial mode
+    s.w.ball_ball_law = BallBallLaw::none;   // the bond alone: one linear spring in the axial mode
     s.w.balls[0].fixed = true;
     const double unbreakable = std::numeric_limits<double>::infinity();   // divergence tests overflow
     bond_pairs(s.w, test::bond_spec(modulus, n_bar, lambda, unbreakable, unbreakable), {{0, 1}});
@@ -166,7 +166,7 @@ TEST(TimeStepEstimate, BelowTrueLimitForOneBondOrContact)
                                                          {radius, r_b}, test::material(density, 1e8, n_bar, 0.5));
                     w.balls[0].fixed = true;
                     if (bonded) {
-                        w.ball_ball_law = false;
+                        w.ball_ball_law = BallBallLaw::none;
                         bond_pairs(w, test::bond_spec(modulus, n_bar, lambda, 1e30, 1e30), {{0, 1}});
                     }
                     w.settings.dt = 1e-300;
@@ -230,7 +230,7 @@ World random_cluster(std::mt19937_64& rng, int n, double ratio, double lambda, d
         r.push_back(rn);
     }
     World w = test::world_from_positions(x, r, test::material(density, 2e8, n_contact, 0.5));
-    w.ball_ball_law = contacts;
+    w.ball_ball_law = contacts ? BallBallLaw::linear : BallBallLaw::none;
     bond_close_pairs(w, test::bond_spec(modulus, n_bar, lambda, 1e30, 1e30), 0.021 * radius);
     if (u(rng) < 0.5) w.balls[0].fixed = true;
     return w;

@@ -160,7 +160,7 @@ LinearModel linear_model(const World& w)
         const PairStiffness s = ParallelBond::stiffness(bond.params);
         add_pair(m.stiffness, block, w, bond.a, bond.b, s.normal, s.shear, s.bending, s.twisting);
     }
-    if (w.ball_ball_law)
+    if (w.ball_ball_law == BallBallLaw::linear)
         for (BallId a = 0; a < static_cast<BallId>(w.balls.size()); ++a)
             for (BallId b = a + 1; b < static_cast<BallId>(w.balls.size()); ++b) {
                 const double d = (w.balls[b].position - w.balls[a].position).norm();

@@ -1,0 +1,115 @@
+// laws/burgers_contact.hpp -- Burger's point contact: normal and shear Burger's channels
+// at a contact point (physics.md §5; the point-contact counterpart of the modified
+// Burger's bond of §6, per-contact constants in N/m, N s/m, §6.2 last paragraph).
+//
+//   normal  input  dU_n (change of overlap)   output F_n (compression +)   K_m, C_m, K_k, C_k
+//   shear   input -du_s (in plane)            output F_s                   the same / n_b
+// Choices (a demanding PFC user's expectations, stated):
+// - Active while the balls overlap (U_n > 0); on separation all memory is dropped,
+//   as for the linear contact. The first step of a contact feeds its whole overlap as
+//   one increment (a ramp over that step).
+// - The normal channel is driven by the change of overlap, so the elastic limit
+//   (C_m = C_k = inf) is the linear contact with k_n = K_m, k_s = K_m / n_b exactly.
+// - No tension: a point contact cannot pull. When the update gives F_n < 0 (unloading
+//   faster than the Maxwell dashpot relaxes, physics.md §5.2), F_n is set to 0 (the
+//   dashpot takes up the difference) and the Kelvin state is kept.
+// - Coulomb slip |F_s| <= mu F_n, as seed Eq. 1 / physics.md §1.2; on slip F_s is scaled
+//   back and the shear Kelvin state is kept.
+// In-plane vectors (F_s and the shear u_k) are carried into the new plane (physics.md §0.4).
+#pragma once
+#include "laws/burgers_channel.hpp"
+#include "laws/law.hpp"
+
+#include <algorithm>
+
+namespace adem {
+
+struct BurgersContact {
+    struct Params {
+        BurgersChannel::Params normal;   // K_m [N/m], C_m [N s/m], K_k [N/m], C_k [N s/m]
+        BurgersChannel::Params shear;    // the normal ones / n_b
+        double mu = 0.0;                 // friction coefficient: min(f_a, f_b) [-]
+    };
+    struct State {
+        BurgersChannel::State<double> normal;   // F_n [N], u_k [m]
+        BurgersChannel::State<Vec3> shear;      // F_s [N], u_k [m] in plane
+        double overlap = 0.0;                   // U_n at the last update [m]
+        Vec3 normal_dir = Vec3::Zero();         // plane of the stored vectors; zero: no memory
+    };
+    struct Result {
+        State state;
+        Vec3 force_on_a = Vec3::Zero();    // [N]
+        Vec3 couple_on_a = Vec3::Zero();   // always zero: a point contact  [N m]
+        double force_n = 0.0;              // [N], compression positive
+        bool sliding = false;
+        bool active = false;               // U_n > 0
+    };
+
+    static Result update(const Params& p, const State& s, const ContactGeometry& g, double dt);
+    static std::vector<Problem> check(const Params& p);
+    static PairStiffness stiffness(const Params& p)   // instantaneous springs K_m (physics.md §7.3)
+    {
+        return {p.normal.k_maxwell, p.shear.k_maxwell, 0.0, 0.0};
+    }
+    static double stored_energy(const Params& p, const State& s)
+    {
+        return BurgersChannel::stored_energy(p.normal, s.normal.force * s.normal.force, s.normal.u_kelvin * s.normal.u_kelvin)
+             + BurgersChannel::stored_energy(p.shear, s.shear.force.squaredNorm(), s.shear.u_kelvin.squaredNorm());
+    }
+};
+
+// Normal channel constants and the normal-to-shear ratio n_b (as physics.md §6.1) -> pair params.
+inline BurgersContact::Params burgers_contact_params(const BurgersChannel::Params& normal, double shear_ratio,
+                                                     double mu)
+{
+    BurgersContact::Params p;
+    p.normal = normal;
+    p.shear = {normal.k_maxwell / shear_ratio, normal.c_maxwell / shear_ratio, normal.k_kelvin / shear_ratio,
+               normal.c_kelvin / shear_ratio};
+    p.mu = mu;
+    return p;
+}
+
+inline BurgersContact::Result
+BurgersContact::update(const Params& p, const State& s, const ContactGeometry& g, double dt)
+{
+    Result r;
+    if (g.overlap <= 0.0) return r;                               // apart: no force, no memory
+    State next = s;
+    if (!s.normal_dir.isZero()) {                                 // physics.md §0.4
+        const double psi = g.mean_spin_n * dt;
+        next.shear.force = carried_into_plane(s.shear.force, s.normal_dir, g.normal, psi);
+        next.shear.u_kelvin = carried_into_plane(s.shear.u_kelvin, s.normal_dir, g.normal, psi);
+    }
+    next.normal_dir = g.normal;
+    next.overlap = g.overlap;
+    next.normal = BurgersChannel::update(p.normal, next.normal, g.overlap - s.overlap, dt);   // physics.md §5.4
+    if (next.normal.force < 0.0) next.normal.force = 0.0;       // no tension at a point contact
+    next.shear = BurgersChannel::update<Vec3>(p.shear, next.shear, Vec3(-dt * g.shear_velocity()), dt);
+    const double f_n = next.normal.force;
+    const double f_s_max = p.mu * f_n;                            // Coulomb slip, physics.md §1.2
+    const double f_s_norm = next.shear.force.norm();
+    if (f_s_norm > f_s_max) {
+        r.sliding = true;
+        next.shear.force = f_s_norm > 0.0 ? Vec3(next.shear.force * (f_s_max / f_s_norm)) : Vec3::Zero();
+    }
+    r.state = next;
+    r.force_n = f_n;
+    r.force_on_a = -f_n * g.normal + next.shear.force;
+    r.active = true;
+    return r;
+}
+
+inline std::vector<Problem> BurgersContact::check(const Params& p)
+{
+    std::vector<Problem> out = BurgersChannel::check(p.normal, "normal.");
+    auto more = BurgersChannel::check(p.shear, "shear.");
+    out.insert(out.end(), more.begin(), more.end());
+    if (!(p.mu >= 0.0) || !std::isfinite(p.mu))
+        out.push_back({"mu", format_number(p.mu), "must be >= 0 and finite [-]"});
+    return out;
+}
+
+static_assert(ContactLaw<BurgersContact>);
+
+}  // namespace adem
