@@ -1,0 +1,785 @@
+// io/checkpoint.cpp -- World <-> HDF5 (see checkpoint.hpp for the layout).
+//
+// Every struct has one field list, Fields<T>::visit(obj, sink, prefix), calling
+// sink(name, units, member[, meaning]) per member; the same list writes and reads,
+// for const and non-const objects. A pair set is written by the generic table code
+// from the field lists of its law's Params and State, so a new set is one line in
+// for_each_pair_set() plus the field lists of its law.
+#include "io/checkpoint.hpp"
+
+#include "io/hdf5_file.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <limits>
+#include <map>
+#include <type_traits>
+
+namespace adem {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- Field lists --------------------------------------------------------------------
+
+template <class T> struct Fields;
+
+// A Burger's channel (physics.md §5): translational (N/m, N s/m; N, m) or rotational.
+template <class P, class F>
+void channel_params(P& p, F& f, const std::string& pre, bool rotational)
+{
+    const char* k = rotational ? "N m/rad" : "N/m";
+    const char* c = rotational ? "N m s/rad" : "N s/m";
+    f(pre + "k_maxwell", k, p.k_maxwell);
+    f(pre + "c_maxwell", c, p.c_maxwell);
+    f(pre + "k_kelvin", k, p.k_kelvin);
+    f(pre + "c_kelvin", c, p.c_kelvin);
+}
+template <class S, class F>
+void channel_state(S& s, F& f, const std::string& pre, bool rotational)
+{
+    f(pre + "force", rotational ? "N m" : "N", s.force);
+    f(pre + "u_kelvin", rotational ? "rad" : "m", s.u_kelvin);
+}
+
+template <> struct Fields<Material> {
+    template <class O, class F> static void visit(O& m, F& f, const std::string& pre)
+    {
+        f(pre + "name", "-", m.name);
+        f(pre + "density", "kg/m^3", m.density);
+        f(pre + "contact_modulus", "Pa", m.contact_modulus);
+        f(pre + "stiffness_ratio", "-", m.stiffness_ratio);
+        f(pre + "friction", "-", m.friction);
+    }
+};
+
+template <> struct Fields<Ball> {
+    template <class O, class F> static void visit(O& b, F& f, const std::string& pre)
+    {
+        f(pre + "position", "m", b.position);
+        f(pre + "velocity", "m/s", b.velocity, "v at the half step n - 1/2");
+        f(pre + "spin", "rad/s", b.spin, "omega at the half step n - 1/2");
+        f(pre + "orientation", "-", b.orientation, "unit quaternion w, x, y, z; body frame -> space frame");
+        f(pre + "radius", "m", b.radius);
+        f(pre + "mass", "kg", b.mass);
+        f(pre + "inertia", "kg m^2", b.inertia);
+        f(pre + "material", "-", b.material, "row of /materials");
+        f(pre + "fixed", "-", b.fixed, "1: motion prescribed");
+        f(pre + "applied_force", "N", b.applied_force);
+        f(pre + "applied_moment", "N m", b.applied_moment);
+    }
+};
+
+template <> struct Fields<Wall> {
+    template <class O, class F> static void visit(O& w, F& f, const std::string& pre)
+    {
+        f(pre + "name", "-", w.name);
+        f(pre + "kind", "-", w.kind, "0 plane, 1 cylinder");
+        f(pre + "point", "m", w.point);
+        f(pre + "direction", "-", w.direction);
+        f(pre + "radius", "m", w.radius);
+        f(pre + "velocity", "m/s", w.velocity);
+        f(pre + "k_n", "N/m", w.k_n);
+        f(pre + "k_s", "N/m", w.k_s);
+        f(pre + "friction", "-", w.friction);
+        f(pre + "force", "N", w.force, "exerted on the wall by the balls, last step");
+    }
+};
+
+template <> struct Fields<Settings> {
+    template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
+    {
+        f(pre + "dt", "s", s.dt);
+        f(pre + "local_damping", "-", s.local_damping);
+        f(pre + "gravity", "m/s^2", s.gravity);
+        f(pre + "allow_unstable_dt", "-", s.allow_unstable_dt);
+        f(pre + "skin", "m", s.skin);
+        f(pre + "energy_check_every", "-", s.energy_check_every);
+        f(pre + "blowup_factor", "-", s.blowup_factor);
+        f(pre + "threads", "-", s.threads);
+    }
+};
+
+template <> struct Fields<EnergyLedger> {
+    template <class O, class F> static void visit(O& e, F& f, const std::string& pre)
+    {
+        f(pre + "initial", "J", e.initial);
+        f(pre + "work_in", "J", e.work_in);
+        f(pre + "work_in_abs", "J", e.work_in_abs);
+        f(pre + "damping", "J", e.damping);
+    }
+};
+
+template <> struct Fields<BurgersContactSpec> {
+    template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
+    {
+        channel_params(s.normal, f, pre + "normal.", false);
+        f(pre + "shear_ratio", "-", s.shear_ratio);
+    }
+};
+
+template <> struct Fields<Breakage> {
+    template <class O, class F> static void visit(O& b, F& f, const std::string& pre)
+    {
+        f(pre + "step", "-", b.step);
+        f(pre + "time", "s", b.time);
+        f(pre + "a", "-", b.a);
+        f(pre + "b", "-", b.b);
+        f(pre + "point", "m", b.point);
+        f(pre + "mode", "-", b.mode, "0 none, 1 tension, 2 shear, 3 both");
+        f(pre + "sigma_max", "Pa", b.sigma_max);
+        f(pre + "tau_max", "Pa", b.tau_max);
+    }
+};
+
+// The World's own scalars (a view: World is not one record).
+struct WorldScalars {};
+template <> struct Fields<WorldScalars> {
+    template <class O, class F> static void visit(O& w, F& f, const std::string& pre)
+    {
+        f(pre + "time", "s", w.time);
+        f(pre + "step", "-", w.step);
+        f(pre + "prepared", "-", w.prepared);
+        f(pre + "ball_ball_law", "-", w.ball_ball_law, "0 none, 1 linear, 2 burgers");
+        f(pre + "ball_wall_law", "-", w.ball_wall_law, "0 none, 1 linear");
+    }
+};
+struct DetectionScalars {};
+template <> struct Fields<DetectionScalars> {
+    template <class O, class F> static void visit(O& w, F& f, const std::string& pre)
+    {
+        f(pre + "needs_detection", "-", w.needs_detection);
+        f(pre + "skin", "m", w.skin, "in use");
+        f(pre + "detections", "-", w.detections, "rebuilds so far");
+    }
+};
+
+// Laws: Params and State.
+template <> struct Fields<LinearContact::Params> {
+    template <class O, class F> static void visit(O& p, F& f, const std::string& pre)
+    {
+        f(pre + "k_n", "N/m", p.k_n);
+        f(pre + "k_s", "N/m", p.k_s);
+        f(pre + "mu", "-", p.mu);
+    }
+};
+template <> struct Fields<LinearContact::State> {
+    template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
+    {
+        f(pre + "shear_force", "N", s.shear_force);
+        f(pre + "normal", "-", s.normal, "plane of shear_force; zero: no memory");
+    }
+};
+
+template <> struct Fields<ParallelBond::Params> {
+    template <class O, class F> static void visit(O& p, F& f, const std::string& pre)
+    {
+        f(pre + "k_n", "Pa/m", p.k_n);
+        f(pre + "k_s", "Pa/m", p.k_s);
+        f(pre + "radius", "m", p.radius);
+        f(pre + "area", "m^2", p.area);
+        f(pre + "inertia", "m^4", p.inertia);
+        f(pre + "polar", "m^4", p.polar);
+        f(pre + "sigma_c", "Pa", p.sigma_c);
+        f(pre + "tau_c", "Pa", p.tau_c);
+    }
+};
+template <> struct Fields<ParallelBond::State> {
+    template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
+    {
+        f(pre + "force_n", "N", s.force_n, "compression positive");
+        f(pre + "force_s", "N", s.force_s);
+        f(pre + "moment_n", "N m", s.moment_n);
+        f(pre + "moment_s", "N m", s.moment_s);
+        f(pre + "normal", "-", s.normal, "plane of the stored vectors; zero: new");
+    }
+};
+
+template <> struct Fields<BurgersBond::Params> {
+    template <class O, class F> static void visit(O& p, F& f, const std::string& pre)
+    {
+        channel_params(p.normal, f, pre + "normal.", false);
+        channel_params(p.shear, f, pre + "shear.", false);
+        channel_params(p.twist, f, pre + "twist.", true);
+        channel_params(p.bending, f, pre + "bending.", true);
+        f(pre + "radius", "m", p.radius);
+        f(pre + "area", "m^2", p.area);
+        f(pre + "inertia", "m^4", p.inertia);
+        f(pre + "polar", "m^4", p.polar);
+        f(pre + "sigma_c", "Pa", p.sigma_c);
+        f(pre + "tau_c", "Pa", p.tau_c);
+    }
+};
+template <> struct Fields<BurgersBond::State> {
+    template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
+    {
+        channel_state(s.normal, f, pre + "normal.", false);
+        channel_state(s.shear, f, pre + "shear.", false);
+        channel_state(s.twist, f, pre + "twist.", true);
+        channel_state(s.bending, f, pre + "bending.", true);
+        f(pre + "normal_dir", "-", s.normal_dir, "plane of the stored vectors; zero: new");
+    }
+};
+
+template <> struct Fields<BurgersContact::Params> {
+    template <class O, class F> static void visit(O& p, F& f, const std::string& pre)
+    {
+        channel_params(p.normal, f, pre + "normal.", false);
+        channel_params(p.shear, f, pre + "shear.", false);
+        f(pre + "mu", "-", p.mu);
+    }
+};
+template <> struct Fields<BurgersContact::State> {
+    template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
+    {
+        channel_state(s.normal, f, pre + "normal.", false);
+        channel_state(s.shear, f, pre + "shear.", false);
+        f(pre + "overlap", "m", s.overlap, "U_n at the last update");
+        f(pre + "normal_dir", "-", s.normal_dir, "plane of the stored vectors; zero: no memory");
+    }
+};
+
+// A field added to a law without a line above would silently restart from zero: the
+// sizes below fail to compile first (all members are doubles and Vec3s).
+static_assert(sizeof(LinearContact::Params) == 3 * sizeof(double), "update Fields<LinearContact::Params>");
+static_assert(sizeof(LinearContact::State) == 6 * sizeof(double), "update Fields<LinearContact::State>");
+static_assert(sizeof(ParallelBond::Params) == 8 * sizeof(double), "update Fields<ParallelBond::Params>");
+static_assert(sizeof(ParallelBond::State) == 11 * sizeof(double), "update Fields<ParallelBond::State>");
+static_assert(sizeof(BurgersChannel::Params) == 4 * sizeof(double), "update channel_params()");
+static_assert(sizeof(BurgersBond::Params) == 22 * sizeof(double), "update Fields<BurgersBond::Params>");
+static_assert(sizeof(BurgersBond::State) == 19 * sizeof(double), "update Fields<BurgersBond::State>");
+static_assert(sizeof(BurgersContact::Params) == 9 * sizeof(double), "update Fields<BurgersContact::Params>");
+static_assert(sizeof(BurgersContact::State) == 12 * sizeof(double), "update Fields<BurgersContact::State>");
+static_assert(sizeof(EnergyLedger) == 4 * sizeof(double), "update Fields<EnergyLedger>");
+
+template <class Law> struct Fields<BallPair<Law>> {
+    template <class O, class F> static void visit(O& p, F& f, const std::string& pre)
+    {
+        f(pre + "a", "-", p.a, "ball, a < b");
+        f(pre + "b", "-", p.b, "ball");
+        Fields<typename Law::Params>::visit(p.params, f, pre + "params/");
+        Fields<typename Law::State>::visit(p.state, f, pre + "state/");
+    }
+};
+template <class Law> struct Fields<WallPair<Law>> {
+    template <class O, class F> static void visit(O& p, F& f, const std::string& pre)
+    {
+        f(pre + "wall", "-", p.wall, "row of /walls");
+        f(pre + "ball", "-", p.ball, "row of /balls");
+        Fields<typename Law::Params>::visit(p.params, f, pre + "params/");
+        Fields<typename Law::State>::visit(p.state, f, pre + "state/");
+    }
+};
+
+// Every pair set of the World, each under its own group: one line per set.
+template <class W, class Fn>
+void for_each_pair_set(W& w, Fn&& fn)
+{
+    fn("contacts", w.contacts);
+    fn("burgers_contacts", w.burgers_contacts);
+    fn("wall_contacts", w.wall_contacts);
+    fn("bonds", w.bonds);
+    fn("burgers_bonds", w.burgers_bonds);
+}
+
+// ---- Element kinds ------------------------------------------------------------------
+
+template <class E> constexpr int enum_values = 0;   // how many values; a new enum must say
+template <> constexpr int enum_values<Wall::Kind> = 2;
+template <> constexpr int enum_values<BreakMode> = 4;
+template <> constexpr int enum_values<BallBallLaw> = 3;
+
+enum class Kind { real, integer, text };
+
+template <class T> struct Element {
+    static_assert(std::is_integral_v<T> || std::is_enum_v<T>, "no checkpoint element for this type");
+    static_assert(!std::is_enum_v<T> || enum_values<T> > 0, "set enum_values<> for this enum");
+    static constexpr Kind kind = Kind::integer;
+    static constexpr int width = 1;
+    static hid_t file()
+    {
+        if constexpr (std::is_same_v<T, bool> || std::is_enum_v<T>) return H5T_STD_U8LE;
+        else if constexpr (sizeof(T) == 4) return H5T_STD_I32LE;
+        else return H5T_STD_I64LE;
+    }
+    static std::int64_t to_int(const T& v) { return static_cast<std::int64_t>(v); }
+    static bool from_int(std::int64_t i, T& v)   // false: out of range
+    {
+        if constexpr (std::is_same_v<T, bool>) {
+            if (i != 0 && i != 1) return false;
+        } else if constexpr (std::is_enum_v<T>) {
+            if (i < 0 || i >= enum_values<T>) return false;
+        } else {
+            if (i < std::numeric_limits<T>::min() || i > std::numeric_limits<T>::max()) return false;
+        }
+        v = static_cast<T>(i);
+        return true;
+    }
+};
+template <> struct Element<double> {
+    static constexpr Kind kind = Kind::real;
+    static constexpr int width = 1;
+    static void put(const double& v, std::vector<double>& out) { out.push_back(v); }
+    static void get(double& v, const double* in) { v = in[0]; }
+};
+template <> struct Element<Vec3> {
+    static constexpr Kind kind = Kind::real;
+    static constexpr int width = 3;
+    static void put(const Vec3& v, std::vector<double>& out) { out.insert(out.end(), {v.x(), v.y(), v.z()}); }
+    static void get(Vec3& v, const double* in) { v = Vec3(in[0], in[1], in[2]); }
+};
+template <> struct Element<Quat> {
+    static constexpr Kind kind = Kind::real;
+    static constexpr int width = 4;
+    static void put(const Quat& q, std::vector<double>& out) { out.insert(out.end(), {q.w(), q.x(), q.y(), q.z()}); }
+    static void get(Quat& q, const double* in) { q = Quat(in[0], in[1], in[2], in[3]); }
+};
+template <> struct Element<std::string> {
+    static constexpr Kind kind = Kind::text;
+    static constexpr int width = 1;
+};
+
+// ---- Errors -------------------------------------------------------------------------
+
+[[noreturn]] void bad(const fs::path& file, const std::string& dataset, const std::string& what)
+{
+    throw CheckpointError("checkpoint " + file.string() + ": " + (dataset.empty() ? "" : dataset + ": ") + what);
+}
+
+// ---- Tables: one dataset per column -------------------------------------------------
+
+struct Column {
+    std::string name, units, meaning;
+    Kind kind = Kind::real;
+    int width = 1;
+    hid_t file_type = H5I_INVALID_HID;   // integers
+    std::vector<double> real;
+    std::vector<std::int64_t> integer;
+    std::vector<std::string> text;
+};
+
+struct Registrar {   // the columns of a record type, from a default-constructed one
+    std::vector<Column>& cols;
+    template <class T>
+    void operator()(const std::string& name, const char* units, const T&, const char* meaning = "")
+    {
+        using E = Element<std::remove_cv_t<T>>;
+        for (const Column& c : cols) require(c.name != name, "checkpoint field " + name + " listed twice");
+        Column c;
+        c.name = name;
+        c.units = units;
+        c.meaning = meaning;
+        c.kind = E::kind;
+        c.width = E::width;
+        if constexpr (E::kind == Kind::integer) c.file_type = E::file();
+        cols.push_back(std::move(c));
+    }
+};
+
+template <class Rec>
+std::vector<Column> columns_of()
+{
+    std::vector<Column> cols;
+    Registrar r{cols};
+    const Rec proto{};
+    Fields<Rec>::visit(proto, r, "");
+    return cols;
+}
+
+struct Appender {    // one row into the columns
+    std::vector<Column>& cols;
+    std::size_t j = 0;
+    template <class T>
+    void operator()(const std::string&, const char*, const T& v, const char* = "")
+    {
+        using E = Element<std::remove_cv_t<T>>;
+        Column& c = cols[j++];
+        if constexpr (E::kind == Kind::real) E::put(v, c.real);
+        else if constexpr (E::kind == Kind::integer) c.integer.push_back(E::to_int(v));
+        else c.text.push_back(v);
+    }
+};
+
+struct Assigner {    // row i of the columns into a record
+    const std::vector<Column>& cols;
+    std::size_t i;
+    const fs::path& file;
+    const std::string& group;
+    std::size_t j = 0;
+    template <class T>
+    void operator()(const std::string&, const char*, T& v, const char* = "")
+    {
+        using E = Element<T>;
+        const Column& c = cols[j++];
+        if constexpr (E::kind == Kind::real) E::get(v, c.real.data() + i * static_cast<std::size_t>(c.width));
+        else if constexpr (E::kind == Kind::integer) {
+            if (!E::from_int(c.integer[i], v))
+                bad(file, group + "/" + c.name, "row " + std::to_string(i) + ": value " + std::to_string(c.integer[i])
+                                                + " out of range");
+        } else v = c.text[i];
+    }
+};
+
+// Writes the meaning attribute of a just-written dataset.
+void write_meaning(hid_t parent, const std::string& name, const std::string& meaning)
+{
+    if (meaning.empty()) return;
+    h5::Id set(h5::check_id(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "H5Dopen2", name), H5Dclose);
+    h5::write_attribute(set.get(), "meaning", meaning);
+    set.close("H5Dclose", name);
+}
+
+// The group holding `name` ("params/k_n" -> the params subgroup), created on first use.
+struct Subgroups {
+    hid_t root;
+    std::map<std::string, h5::Id> open;
+    std::pair<hid_t, std::string> locate(const std::string& name)
+    {
+        const std::size_t slash = name.rfind('/');
+        if (slash == std::string::npos) return {root, name};
+        const std::string dir = name.substr(0, slash);
+        auto it = open.find(dir);
+        if (it == open.end()) it = open.emplace(dir, h5::create_group(root, dir)).first;
+        return {it->second.get(), name.substr(slash + 1)};
+    }
+    void close()
+    {
+        for (auto& [dir, id] : open) id.close("H5Gclose", dir);
+    }
+};
+
+template <class Rec>
+void write_table(hid_t parent, const std::string& group, const std::vector<Rec>& rows)
+{
+    std::vector<Column> cols = columns_of<Rec>();
+    for (const Rec& r : rows) {
+        Appender a{cols};
+        Fields<Rec>::visit(r, a, "");
+    }
+    const hsize_t n = rows.size();
+    h5::Id g = h5::create_group(parent, group, /*track_order=*/true);
+    h5::write_attribute(g.get(), "rows", static_cast<std::int64_t>(n));
+    Subgroups sub{g.get(), {}};
+    for (const Column& c : cols) {
+        const auto [where, leaf] = sub.locate(c.name);
+        if (c.kind == Kind::real) {
+            std::vector<hsize_t> dims{n};
+            if (c.width > 1) dims.push_back(static_cast<hsize_t>(c.width));
+            h5::write_dataset(where, leaf, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c.real.data(), c.real.size(), dims,
+                              c.units);
+        } else if (c.kind == Kind::integer) {
+            h5::write_dataset(where, leaf, c.file_type, H5T_NATIVE_INT64, c.integer.data(), c.integer.size(), {n},
+                              c.units);
+        } else {
+            h5::write_strings(where, leaf, c.text, c.units);
+        }
+        write_meaning(where, leaf, c.meaning);
+    }
+    sub.close();
+    g.close("H5Gclose", group);
+}
+
+// Reads from one file; every failure names the file and the dataset.
+struct Reader {
+    hid_t root;
+    fs::path file;
+
+    void require_dataset(const std::string& path) const
+    {
+        if (!h5::exists(root, path)) bad(file, "/" + path, "missing dataset (not a complete checkpoint of this format)");
+    }
+
+    // Shape check: {rows} for width 1, {rows, width} otherwise; returns rows.
+    std::size_t rows_of(const std::string& path, int width, bool scalar_ok = false) const
+    {
+        require_dataset(path);
+        const h5::DatasetInfo info = h5::dataset_info(root, path);
+        if (scalar_ok && info.dims.empty()) return 1;
+        const bool ok = width == 1 ? info.dims.size() == 1
+                                   : info.dims.size() == 2 && info.dims[1] == static_cast<hsize_t>(width);
+        if (!ok) bad(file, "/" + path, "wrong shape (expected " + std::string(width == 1 ? "N" : "N x ")
+                                           + (width == 1 ? "" : std::to_string(width)) + ")");
+        return static_cast<std::size_t>(info.dims[0]);
+    }
+
+    template <class Rec>
+    std::vector<Rec> table(const std::string& group) const
+    {
+        std::vector<Column> cols = columns_of<Rec>();
+        std::size_t n = 0;
+        for (std::size_t j = 0; j < cols.size(); ++j) {
+            Column& c = cols[j];
+            const std::string path = group + "/" + c.name;
+            const std::size_t rows = rows_of(path, c.width);
+            if (j == 0) n = rows;
+            else if (rows != n)
+                bad(file, "/" + path, std::to_string(rows) + " rows, /" + group + "/" + cols[0].name + " has "
+                                         + std::to_string(n));
+            if (c.kind == Kind::real) {
+                c.real.resize(rows * static_cast<std::size_t>(c.width));
+                h5::read_dataset(root, path, H5T_NATIVE_DOUBLE, c.real.data(), c.real.size());
+            } else if (c.kind == Kind::integer) {
+                c.integer.resize(rows);
+                h5::read_dataset(root, path, H5T_NATIVE_INT64, c.integer.data(), rows);
+            } else {
+                c.text = h5::read_strings(root, path);
+            }
+        }
+        std::vector<Rec> out(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            Assigner a{cols, i, file, "/" + group};
+            Fields<Rec>::visit(out[i], a, "");
+        }
+        return out;
+    }
+
+    std::vector<Vec3> vectors(const std::string& path) const
+    {
+        const std::size_t n = rows_of(path, 3);
+        std::vector<double> flat(3 * n);
+        h5::read_dataset(root, path, H5T_NATIVE_DOUBLE, flat.data(), flat.size());
+        std::vector<Vec3> out(n);
+        for (std::size_t i = 0; i < n; ++i) out[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+        return out;
+    }
+};
+
+void write_vectors(hid_t parent, const std::string& name, const std::vector<Vec3>& v, const std::string& units)
+{
+    std::vector<double> flat;
+    flat.reserve(3 * v.size());
+    for (const Vec3& x : v) Element<Vec3>::put(x, flat);
+    h5::write_dataset<double>(parent, name, flat, {v.size(), 3}, units);
+}
+
+// ---- Records: one scalar dataset per field ------------------------------------------
+
+struct ScalarWriter {
+    hid_t group;
+    template <class T>
+    void operator()(const std::string& name, const char* units, const T& v, const char* meaning = "")
+    {
+        using E = Element<std::remove_cv_t<T>>;
+        if constexpr (E::kind == Kind::real) {
+            std::vector<double> flat;
+            E::put(v, flat);
+            if (E::width == 1) h5::write_scalar(group, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, flat.data(), units);
+            else h5::write_dataset<double>(group, name, flat, {flat.size()}, units);
+        } else if constexpr (E::kind == Kind::integer) {
+            const std::int64_t i = E::to_int(v);
+            h5::write_scalar(group, name, E::file(), H5T_NATIVE_INT64, &i, units);
+        } else {
+            static_assert(E::kind != Kind::text, "no string scalars");
+        }
+        write_meaning(group, name, meaning);
+    }
+};
+
+struct ScalarReader {
+    const Reader& r;
+    std::string group;
+    template <class T>
+    void operator()(const std::string& name, const char*, T& v, const char* = "")
+    {
+        using E = Element<T>;
+        const std::string path = group + "/" + name;
+        r.require_dataset(path);
+        const h5::DatasetInfo info = h5::dataset_info(r.root, path);
+        const bool shape_ok = E::width == 1 ? info.dims.empty()
+                                            : info.dims.size() == 1 && info.dims[0] == static_cast<hsize_t>(E::width);
+        if (!shape_ok) bad(r.file, "/" + path, "wrong shape");
+        if constexpr (E::kind == Kind::real) {
+            double flat[4];
+            h5::read_dataset(r.root, path, H5T_NATIVE_DOUBLE, flat, E::width);
+            E::get(v, flat);
+        } else if constexpr (E::kind == Kind::integer) {
+            std::int64_t i = 0;
+            h5::read_dataset(r.root, path, H5T_NATIVE_INT64, &i, 1);
+            if (!E::from_int(i, v)) bad(r.file, "/" + path, "value " + std::to_string(i) + " out of range");
+        }
+    }
+};
+
+template <class Rec, class O>
+void write_record(hid_t parent, const std::string& group, const O& obj)
+{
+    h5::Id g = h5::create_group(parent, group, /*track_order=*/true);
+    ScalarWriter s{g.get()};
+    Fields<Rec>::visit(obj, s, "");
+    g.close("H5Gclose", group);
+}
+
+template <class Rec, class O>
+void read_record(const Reader& r, const std::string& group, O& obj)
+{
+    ScalarReader s{r, group};
+    Fields<Rec>::visit(obj, s, "");
+}
+
+// ---- Consistency --------------------------------------------------------------------
+
+// What the engine indexes without checking; a file that breaks it would crash a run.
+void check_consistency(const World& w, const fs::path& file)
+{
+    const auto n = static_cast<std::int64_t>(w.balls.size());
+    auto ball_ok = [&](std::int64_t i) { return i >= 0 && i < n; };
+    for (std::size_t i = 0; i < w.balls.size(); ++i)
+        if (w.balls[i].material < 0 || static_cast<std::size_t>(w.balls[i].material) >= w.materials.size())
+            bad(file, "/balls/material", "row " + std::to_string(i) + ": no such material");
+    auto pairs = [&](const char* name, const auto& set) {
+        for (std::size_t k = 0; k < set.size(); ++k) {
+            const auto& p = set[k];
+            bool ok;
+            if constexpr (requires { p.wall; })
+                ok = ball_ok(p.ball) && p.wall >= 0 && static_cast<std::size_t>(p.wall) < w.walls.size();
+            else ok = ball_ok(p.a) && ball_ok(p.b) && p.a < p.b;
+            if (!ok) bad(file, std::string("/") + name, "row " + std::to_string(k) + ": invalid pair key");
+        }
+    };
+    for_each_pair_set(w, pairs);
+    for (std::size_t k = 0; k < w.breakages.size(); ++k)
+        if (!ball_ok(w.breakages[k].a) || !ball_ok(w.breakages[k].b))
+            bad(file, "/breakages", "row " + std::to_string(k) + ": invalid pair key");
+    const std::size_t nb = w.balls.size();
+    const std::size_t loads = w.force.size();
+    if ((loads != 0 && loads != nb) || w.moment.size() != loads || w.net_force.size() != loads
+        || w.net_moment.size() != loads || (w.prepared && loads != nb))
+        bad(file, "/loads", "per-ball load arrays do not match the " + std::to_string(nb) + " balls");
+    if (!w.needs_detection
+        && (w.positions_at_detection.size() != nb || w.wall_points_at_detection.size() != w.walls.size()))
+        bad(file, "/detection", "positions at detection do not match the balls and walls");
+}
+
+std::string utc_now()
+{
+    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+constexpr const char* format_name = "asphalt-dem checkpoint";
+
+void write_world(hid_t root, const World& w, const CheckpointInfo& info)
+{
+    h5::write_attribute(root, "format", std::string(format_name));
+    h5::write_attribute(root, "format_version", checkpoint_format_version);
+    h5::write_attribute(root, "adem_version", std::string(ADEM_VERSION));
+    h5::write_attribute(root, "created", utc_now());
+    h5::write_attribute(root, "scene", info.scene);
+    h5::write_attribute(root, "seed", info.seed);
+    h5::write_attribute(root, "note", info.note);
+
+    write_record<WorldScalars>(root, "world", w);
+    write_record<Settings>(root, "settings", w.settings);
+    write_record<EnergyLedger>(root, "energy", w.energy);
+    write_record<BurgersContactSpec>(root, "burgers_contact", w.burgers_contact);
+    write_table(root, "materials", w.materials);
+    write_table(root, "balls", w.balls);
+    write_table(root, "walls", w.walls);
+    {
+        h5::Id g = h5::create_group(root, "loads", true);
+        write_vectors(g.get(), "force", w.force, "N");
+        write_vectors(g.get(), "moment", w.moment, "N m");
+        write_vectors(g.get(), "net_force", w.net_force, "N");
+        write_vectors(g.get(), "net_moment", w.net_moment, "N m");
+        g.close("H5Gclose", "/loads");
+    }
+    {
+        h5::Id g = h5::create_group(root, "detection", true);
+        ScalarWriter s{g.get()};
+        Fields<DetectionScalars>::visit(w, s, "");
+        write_vectors(g.get(), "positions_at_detection", w.positions_at_detection, "m");
+        write_vectors(g.get(), "wall_points_at_detection", w.wall_points_at_detection, "m");
+        g.close("H5Gclose", "/detection");
+    }
+    for_each_pair_set(w, [&](const char* name, const auto& set) { write_table(root, name, set); });
+    write_table(root, "breakages", w.breakages);
+}
+
+World read_world(const Reader& r, CheckpointInfo* info)
+{
+    const hid_t root = r.root;
+    if (!h5::has_attribute(root, "format") || h5::read_string_attribute(root, "format") != format_name)
+        bad(r.file, "/", "not an asphalt-dem checkpoint (attribute format missing or different)");
+    if (!h5::has_attribute(root, "format_version")) bad(r.file, "/", "attribute format_version missing");
+    const std::int64_t version = h5::read_int_attribute(root, "format_version");
+    if (version != checkpoint_format_version)
+        bad(r.file, "/", "format_version " + std::to_string(version) + ", this build reads "
+                             + std::to_string(checkpoint_format_version));
+    if (info) {
+        info->scene = h5::read_string_attribute(root, "scene");
+        info->seed = h5::read_uint_attribute(root, "seed");
+        info->note = h5::read_string_attribute(root, "note");
+    }
+
+    World w;
+    read_record<WorldScalars>(r, "world", w);
+    read_record<Settings>(r, "settings", w.settings);
+    read_record<EnergyLedger>(r, "energy", w.energy);
+    read_record<BurgersContactSpec>(r, "burgers_contact", w.burgers_contact);
+    w.materials = r.table<Material>("materials");
+    w.balls = r.table<Ball>("balls");
+    w.walls = r.table<Wall>("walls");
+    w.force = r.vectors("loads/force");
+    w.moment = r.vectors("loads/moment");
+    w.net_force = r.vectors("loads/net_force");
+    w.net_moment = r.vectors("loads/net_moment");
+    {
+        ScalarReader s{r, "detection"};
+        Fields<DetectionScalars>::visit(w, s, "");
+    }
+    w.positions_at_detection = r.vectors("detection/positions_at_detection");
+    w.wall_points_at_detection = r.vectors("detection/wall_points_at_detection");
+    for_each_pair_set(w, [&](const char* name, auto& set) {
+        set = r.table<std::decay_t<decltype(set[0])>>(name);
+    });
+    w.breakages = r.table<Breakage>("breakages");
+    check_consistency(w, r.file);
+    return w;
+}
+
+}  // namespace
+
+void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo& info)
+{
+    fs::path tmp = path;
+    tmp += ".partial";
+    try {
+        check_consistency(w, path);
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        {
+            h5::Id file = h5::create_file(tmp);
+            write_world(file.get(), w, info);
+            h5::close_file(file, tmp);
+        }
+        fs::rename(tmp, path);   // atomic on one file system: an old file stays until now
+    } catch (const std::exception& e) {
+        std::error_code ec;      // the file handle is closed by now (unwound)
+        fs::remove(tmp, ec);
+        throw CheckpointError("cannot save checkpoint " + path.string() + ": " + e.what());
+    }
+}
+
+World load_checkpoint(const fs::path& path, CheckpointInfo* info)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) bad(path, "", "no such file");
+    try {
+        h5::Id file = h5::open_file_read_only(path);
+        const Reader r{file.get(), path};
+        World w = read_world(r, info);
+        h5::close_file(file, path);
+        return w;
+    } catch (const CheckpointError&) {
+        throw;
+    } catch (const std::exception& e) {
+        bad(path, "", e.what());
+    }
+}
+
+}  // namespace adem
