@@ -2,13 +2,19 @@
 // series with a Kelvin element (K_k parallel C_k) (physics.md §5).
 //
 // Driven by the total displacement increment du of one step; state (F, u_k).
-// Trapezoidal (Crank-Nicolson) update, physics.md §5.4 (PFC style):
-//   A = 1 + K_k dt/(2 C_k),  B = 1 - K_k dt/(2 C_k)
-//   C = 1/K_m + dt/(2 C_m) + dt/(2 A C_k),  D = dt/(2 C_m) + dt/(2 A C_k) - 1/K_m
-//   F' = (du + (1 - B/A) u_k - D F) / C,   u_k' = (B u_k + dt/(2 C_k) (F' + F)) / A
+// Trapezoidal (Crank-Nicolson) update of physics.md §5.4 (PFC style), written with
+// h = dt/2 and the Kelvin element's step compliance g = h/(C_k + K_k h), x = K_k g:
+//   h/(A C_k) = g,  1 - B/A = 2x,  B/A = 1 - 2x,
+//   1/C = k_s = 1/(1/K_m + h/C_m + g),  D/C = 1 - 2y,  y = 1/(1 + K_m (h/C_m + g)),
+//   F' = k_s (du + 2x u_k) - (1 - 2y) F,   u_k' = (1 - 2x) u_k + g (F' + F),
+// algebraically the A, B, C, D form; every coefficient lies in [0, 1] or is a
+// compliance/stiffness that saturates at 0 or the largest double instead of giving
+// inf/inf, so tiny or subnormal C_k, C_m, huge K_k stay finite (C_k -> 0: x = 1,
+// g = 1/K_k, a Maxwell of spring K_m K_k/(K_m + K_k), physics.md §5.3).
 // Second order, A-stable (not L-stable: rings with |rho| -> 1 when tau << dt).
 // Locked elements by infinities: C_m = inf (no Maxwell flow), C_k = inf (no Kelvin
-// creep), K_m = inf (no instantaneous spring); never K_k = inf (inf/inf).
+// creep), K_m = inf (no instantaneous spring); never K_k = inf (inf/inf), never
+// K_m = C_m = inf (rigid Maxwell element; with C_k = inf also 0/0): check() says so.
 // "Displacement" and "force" stand for any channel: rotation and moment included.
 // T is double (normal, twist) or Vec3 (shear, bending: in-plane vectors, updated
 // component-wise; the update is linear).
@@ -16,7 +22,9 @@
 #include "core/check.hpp"
 #include "core/types.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -44,30 +52,47 @@ struct BurgersChannel {
         T u_kelvin = zero_value<T>();   // u_k, the Kelvin element's displacement (or rotation)
     };
 
+    // Per-step coefficients of the update (physics.md §5.4 rewritten, see the head).
+    struct Coefficients {
+        double x = 0.0;         // K_k g = K_k h/(C_k + K_k h) = (1 - B/A)/2, in [0, 1]  [-]
+        double g = 0.0;         // h/(A C_k) = h/(C_k + K_k h)  [m/N or rad/(N m)]
+        double k_s = 0.0;       // 1/C, the incremental stiffness of the step, <= K_m  [N/m]
+        double y = 0.0;         // (1 - D/C)/2 = k_s/K_m, in [0, 1]  [-]
+    };
+    static Coefficients coefficients(const Params& p, double dt)
+    {
+        constexpr double big = std::numeric_limits<double>::max();
+        const double h = 0.5 * dt;
+        const double kh = std::min(p.k_kelvin * h, big);           // no inf: C_k = inf gives x = 0
+        Coefficients c;
+        c.x = 1.0 / (1.0 + p.c_kelvin / kh);                        // C_k/kh: 0 (x = 1) to inf (x = 0)
+        c.g = std::min(h / (p.c_kelvin + kh), big);                 // no inf: g (F' + F) = 0 when F' = -F
+        const double a_c = h / p.c_maxwell;                         // Maxwell dashpot over the step
+        c.k_s = 1.0 / (1.0 / p.k_maxwell + a_c + c.g);
+        c.y = 1.0 / (1.0 + p.k_maxwell * (a_c + c.g));              // K_m = inf: 0
+        return c;
+    }
+
     template <class T>
     static State<T> update(const Params& p, const State<T>& s, const T& du, double dt)
     {
-        const double h = 0.5 * dt;                                   // physics.md §5.4
-        const double a = 1.0 + p.k_kelvin * h / p.c_kelvin;
-        const double b = 1.0 - p.k_kelvin * h / p.c_kelvin;
-        const double c = 1.0 / p.k_maxwell + h / p.c_maxwell + h / (a * p.c_kelvin);
-        const double d = h / p.c_maxwell + h / (a * p.c_kelvin) - 1.0 / p.k_maxwell;
+        const Coefficients c = coefficients(p, dt);                  // physics.md §5.4
         State<T> next;
-        next.force = (du + (1.0 - b / a) * s.u_kelvin - d * s.force) / c;
-        next.u_kelvin = (b * s.u_kelvin + (h / p.c_kelvin) * (next.force + s.force)) / a;
+        next.force = c.k_s * (du + 2.0 * c.x * s.u_kelvin) - (1.0 - 2.0 * c.y) * s.force;
+        next.u_kelvin = (1.0 - 2.0 * c.x) * s.u_kelvin + c.g * (next.force + s.force);
         return next;
     }
 
-    // The displacement increment that produces force F' from state s (force-driven inverse).
+    // The displacement increment that produces force F' from state s (force-driven
+    // inverse, physics.md §5.4: du = C F' + D F - (1 - B/A) u_k), as the sum of the
+    // Maxwell spring, the Maxwell dashpot and the Kelvin element's increments.
     template <class T>
     static T increment_for(const Params& p, const State<T>& s, const T& next_force, double dt)
     {
-        const double h = 0.5 * dt;
-        const double a = 1.0 + p.k_kelvin * h / p.c_kelvin;
-        const double b = 1.0 - p.k_kelvin * h / p.c_kelvin;
-        const double c = 1.0 / p.k_maxwell + h / p.c_maxwell + h / (a * p.c_kelvin);
-        const double d = h / p.c_maxwell + h / (a * p.c_kelvin) - 1.0 / p.k_maxwell;
-        return T(c * next_force + d * s.force - (1.0 - b / a) * s.u_kelvin);
+        const Coefficients c = coefficients(p, dt);
+        const T sum = next_force + s.force;
+        return T((next_force - s.force) / p.k_maxwell + (0.5 * dt) * sum / p.c_maxwell
+                 + c.g * sum - 2.0 * c.x * s.u_kelvin);
     }
 
     // Energy held in the two springs (the dashpots hold none).
@@ -88,6 +113,13 @@ struct BurgersChannel {
         positive("c_maxwell", p.c_maxwell, true);
         positive("k_kelvin", p.k_kelvin, false);
         positive("c_kelvin", p.c_kelvin, true);
+        // The only infinities left that lock the whole Maxwell element: K_m = C_m = inf leaves
+        // a bare Kelvin element with infinite instantaneous stiffness (dt_est = 0), and with
+        // C_k = inf as well the update is 0/0 (1/C = 1/0, y = 1/(1 + inf 0)).
+        if (std::isinf(p.k_maxwell) && std::isinf(p.c_maxwell) && p.k_maxwell > 0.0 && p.c_maxwell > 0.0)
+            out.push_back({prefix + "k_maxwell", format_number(p.k_maxwell),
+                           "must be finite when " + prefix + "c_maxwell is infinite too (rigid Maxwell element: "
+                           "no instantaneous spring and no flow)"});
         return out;
     }
 };

@@ -461,5 +461,227 @@ TEST(BurgersCheck, RejectsNonPositiveAndNaNNamingTheField)
     EXPECT_EQ(BurgersChannel::check(BurgersChannel::Params{}, "").size(), 4u);   // defaults zero: all listed
 }
 
+// ---------------------------------------------------------------- robust form of the update
+
+// physics.md §5.4 typed literally (A, B, C, D), the form the header rewrites; R is double
+// or long double (64-bit mantissa, eps 5.4e-20: the reference for the round-off of both).
+template <class R>
+struct LiteralState {
+    R force = 0, u_kelvin = 0;
+};
+template <class R>
+LiteralState<R> literal_update(const BurgersChannel::Params& p, const LiteralState<R>& s, R du, R dt)
+{
+    const R k_m = p.k_maxwell, c_m = p.c_maxwell, k_k = p.k_kelvin, c_k = p.c_kelvin;
+    const R a = 1 + k_k * dt / (2 * c_k), b = 1 - k_k * dt / (2 * c_k);
+    const R c = 1 / k_m + dt / (2 * c_m) + dt / (2 * a * c_k);
+    const R d = dt / (2 * c_m) + dt / (2 * a * c_k) - 1 / k_m;
+    LiteralState<R> next;
+    next.force = (du + (1 - b / a) * s.u_kelvin - d * s.force) / c;
+    next.u_kelvin = (b * s.u_kelvin + dt / (2 * c_k) * (next.force + s.force)) / a;
+    return next;
+}
+template <class R>
+R literal_increment(const BurgersChannel::Params& p, const LiteralState<R>& s, R f, R dt)
+{
+    const R k_m = p.k_maxwell, c_m = p.c_maxwell, k_k = p.k_kelvin, c_k = p.c_kelvin;
+    const R a = 1 + k_k * dt / (2 * c_k), b = 1 - k_k * dt / (2 * c_k);
+    const R c = 1 / k_m + dt / (2 * c_m) + dt / (2 * a * c_k);
+    const R d = dt / (2 * c_m) + dt / (2 * a * c_k) - 1 / k_m;
+    return c * f + d * s.force - (1 - b / a) * s.u_kelvin;
+}
+
+TEST(BurgersRobustForm, EqualsTheLiteralFormOfPhysicsMd)
+{
+    using Long = long double;
+    static_assert(std::numeric_limits<Long>::digits >= 64, "the reference needs extended precision");
+    std::mt19937_64 rng(99);
+    std::uniform_real_distribution<double> decade(-3.0, 3.0), u(-1.0, 1.0);
+    double worst_f = 0.0, worst_k = 0.0, worst_du = 0.0, worst_literal = 0.0, worst_lit_vs_new = 0.0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        const double k_m = std::pow(10.0, decade(rng));
+        BurgersConstants c = test::burgers_from_times(k_m, std::pow(10.0, decade(rng)), std::pow(10.0, decade(rng)),
+                                                      std::pow(10.0, decade(rng)));
+        const int lock = trial % 4;   // also the locked limits of physics.md §5.3 both forms support
+        if (lock == 1) c.c_m = inf;
+        if (lock == 2) c.c_k = inf;
+        if (lock == 3) c.k_m = inf;
+        const double dt = std::pow(10.0, decade(rng));
+        const BurgersChannel::State<double> s{u(rng), u(rng) / c.k_k};
+        const double du = u(rng) / k_m;
+        const BurgersChannel::State<double> robust = BurgersChannel::update(c.params(), s, du, dt);
+        const LiteralState<double> literal = literal_update<double>(c.params(), {s.force, s.u_kelvin}, du, dt);
+        const LiteralState<Long> exact = literal_update<Long>(c.params(), {s.force, s.u_kelvin}, du, dt);
+        // Force scale of the step: |F|, the incremental stiffness 1/C of §5.4 (K_m when no
+        // dashpot acts, C_m/h-like when K_m = inf) times |du|, and K_k |u_k|.
+        const double h = 0.5 * dt;
+        const double k_step = 1.0 / (1.0 / c.k_m + h / c.c_m + h / (c.c_k + c.k_k * h));
+        const double scale = std::abs(s.force) + k_step * std::abs(du) + c.k_k * std::abs(s.u_kelvin);
+        worst_f = std::max(worst_f, double(std::abs(robust.force - exact.force)) / scale);
+        worst_k = std::max(worst_k, double(std::abs(c.k_k * (robust.u_kelvin - exact.u_kelvin))) / scale);
+        worst_literal = std::max(worst_literal, double(std::abs(literal.force - exact.force)) / scale);
+        // The literal form's own rounding: 1 - B/A loses eps absolute when K_k dt/C_k << 1,
+        // and it multiplies u_k with 1/C <= K_m: scale it by K_m |u_k| as well.
+        const double literal_scale = scale + k_step * std::abs(s.u_kelvin);
+        worst_lit_vs_new = std::max(worst_lit_vs_new, rel(robust.force, literal.force, literal_scale));
+        const Long du_exact = literal_increment<Long>(c.params(), {s.force, s.u_kelvin}, robust.force, dt);
+        worst_du = std::max(worst_du, double(std::abs(BurgersChannel::increment_for(c.params(), s, robust.force, dt)
+                                                      - du_exact)) / (scale / k_step));
+    }
+    std::printf("[ robust vs literal ] vs §5.4 in long double, max error / scale: F %.2e, K_k u_k %.2e, du %.2e "
+                "(literal form in double: F %.2e); robust vs literal in double %.2e\n",
+                worst_f, worst_k, worst_du, worst_literal, worst_lit_vs_new);
+    // Same algebra: the robust form is §5.4 to a few roundings of the terms (eps = 1.1e-16
+    // each), 1e-15 of the scale |F| + |du|/C + K_k |u_k| (physics.md §5.4).
+    EXPECT_LT(worst_f, 1e-15);
+    EXPECT_LT(worst_k, 1e-15);
+    EXPECT_LT(worst_du, 1e-15);
+    EXPECT_LT(worst_lit_vs_new, 1e-15);   // and the double literal form within its own rounding
+}
+
+// physics.md §5.3 row "C_k -> 0": a Maxwell of spring K_s = K_m K_k/(K_m + K_k) and dashpot C_m.
+// The Kelvin dashpot is free, so from rest (or from the post-jump state F = K_s u0,
+// u_k = F/K_k) u_k = F/K_k at every step and the update is the Maxwell trapezoid
+//   F' = (du + (1/K_s - h/C_m) F)/(1/K_s + h/C_m)   (physics.md §5.4 with C_k = inf, K_m -> K_s).
+TEST(BurgersRobustForm, VanishingKelvinViscosityIsMaxwellWithTheSeriesSpring)
+{
+    const double dt = 1e-3 * mastic.tau_m(), u0 = 1e-3, v = 1e-3;
+    for (double c_k : {1e-300, 5e-324}) {   // 5e-324: the smallest subnormal
+        for (double k_k : {1e-3 * mastic.k_m, mastic.k_k, 1e3 * mastic.k_m}) {
+            BurgersConstants c = mastic;
+            c.k_k = k_k;
+            c.c_k = c_k;
+            EXPECT_TRUE(BurgersChannel::check(c.params(), "").empty());
+            const double k_s = c.k_m * k_k / (c.k_m + k_k), h = 0.5 * dt;
+            auto maxwell = [&](double f, double du) { return (du + (1.0 / k_s - h / c.c_m) * f) / (1.0 / k_s + h / c.c_m); };
+            // relaxation from the post-jump state, and a ramp from rest
+            for (bool ramp : {false, true}) {
+                BurgersChannel::State<double> s{ramp ? 0.0 : k_s * u0, ramp ? 0.0 : k_s * u0 / k_k};
+                double f_ref = s.force, e_discrete = 0.0, e_closed = 0.0;
+                for (int k = 1; k <= 3000; ++k) {
+                    const double du = ramp ? v * dt : 0.0;
+                    s = BurgersChannel::update(c.params(), s, du, dt);
+                    f_ref = maxwell(f_ref, du);
+                    ASSERT_TRUE(std::isfinite(s.force) && std::isfinite(s.u_kelvin)) << c_k << " " << k_k << " " << k;
+                    const double t = k * dt, tau = c.c_m / k_s;
+                    const double closed = ramp ? v * c.c_m * -std::expm1(-t / tau) : k_s * u0 * std::exp(-t / tau);
+                    e_discrete = std::max(e_discrete, std::abs(s.force - f_ref));
+                    e_closed = std::max(e_closed, std::abs(s.force - closed));
+                    EXPECT_LT(rel(k_k * s.u_kelvin, s.force, std::abs(s.force) + k_s * u0), 1e-12);   // Kelvin at rest
+                }
+                const double scale = ramp ? v * c.c_m : k_s * u0;
+                // Discrete Maxwell recursion: round-off, a few eps per step (F' = 2F - F (1 - dt/tau)
+                // cancels) accumulated linearly over 3000 steps: 4 eps x 3000 = 3e-12.
+                EXPECT_LT(e_discrete / scale, 3e-12) << c_k << " " << k_k << " " << ramp;
+                // Closed form: trapezoid error (dt/tau)^2/12 per unit time constant, dt/tau <= 1e-3 x K_s/K_m.
+                EXPECT_LT(e_closed / scale, 1e-7) << c_k << " " << k_k << " " << ramp;
+            }
+            // Creep by the inverse: u = F0 (1/K_s + t/C_m); the Kelvin spring takes F0/K_k at once.
+            const double f0 = 1e3;
+            BurgersChannel::State<double> s{f0, f0 / k_k};
+            double u = f0 / k_s, e = 0.0;
+            for (int k = 1; k <= 1000; ++k) {
+                const double du = BurgersChannel::increment_for(c.params(), s, f0, dt);
+                s = BurgersChannel::update(c.params(), s, du, dt);
+                u += du;
+                e = std::max(e, std::abs(u - f0 * (1.0 / k_s + k * dt / c.c_m)));
+            }
+            EXPECT_LT(e / (f0 / k_s), 1e-12) << c_k << " " << k_k;   // exact for a Maxwell creep: round-off
+        }
+    }
+}
+
+// physics.md §5.3 row "K_k -> inf": Maxwell (K_m, C_m); K_k = 1e300 with any C_k, including
+// ones for which K_k dt/(2 C_k) overflows in the literal form (1e300/1e-300).
+TEST(BurgersRobustForm, HugeKelvinSpringIsMaxwell)
+{
+    const double dt = 1e-3 * mastic.tau_m(), u0 = 1e-3;
+    for (double c_k : {5e-324, 1e-300, 1.0, 1e300, inf}) {
+        BurgersConstants c = mastic;
+        c.k_k = 1e300;
+        c.c_k = c_k;
+        BurgersChannel::State<double> s{c.k_m * u0, 0.0};
+        double e = 0.0;
+        for (int k = 1; k <= 3000; ++k) {
+            s = BurgersChannel::update(c.params(), s, 0.0, dt);
+            ASSERT_TRUE(std::isfinite(s.force) && std::isfinite(s.u_kelvin)) << c_k;
+            e = std::max(e, std::abs(s.force - c.k_m * u0 * std::exp(-k * dt / c.tau_m())));
+        }
+        // G = K_m exp(-t/tau_m): trapezoid error (dt/tau_m)^2/12 ~ 1e-7, plus K_m/K_k = 1e-294.
+        EXPECT_LT(e / (c.k_m * u0), 1e-6) << c_k;
+    }
+}
+
+// Every accepted combination of extreme values and infinities gives finite states, for
+// relaxation, a ramp and the force-driven inverse, at dt from 1e-6 to 1e6.
+TEST(BurgersRobustForm, ExtremeParametersStayFinite)
+{
+    const double values[] = {5e-324, 1e-300, 1.0, 1e300, inf};
+    int accepted = 0, rejected = 0;
+    for (double k_m : values)
+        for (double c_m : values)
+            for (double k_k : {1e-300, 1.0, 1e300})
+                for (double c_k : values)
+                    for (double dt : {1e-6, 1.0, 1e6}) {
+                        const BurgersChannel::Params p{k_m, c_m, k_k, c_k};
+                        if (!BurgersChannel::check(p, "").empty()) {
+                            ++rejected;
+                            continue;
+                        }
+                        // Skip only where the exact coefficients leave the double range: the
+                        // Kelvin step compliance h/(C_k + K_k h) or 1/K_m above 1e308.
+                        const double h = 0.5 * dt;
+                        if (h / (c_k + k_k * h) > 1e300 || 1.0 / k_m > 1e300 || h / c_m > 1e300) continue;
+                        ++accepted;
+                        const double f0 = 1.0, du = 1e-3;
+                        BurgersChannel::State<double> s{f0, 0.0}, r{}, q{f0, 0.0};
+                        for (int k = 0; k < 20; ++k) {
+                            s = BurgersChannel::update(p, s, 0.0, dt);
+                            r = BurgersChannel::update(p, r, du, dt);
+                            const double x = BurgersChannel::increment_for(p, q, f0, dt);
+                            q = BurgersChannel::update(p, q, x, dt);
+                            ASSERT_TRUE(std::isfinite(s.force) && std::isfinite(s.u_kelvin) && std::isfinite(r.force)
+                                        && std::isfinite(r.u_kelvin) && std::isfinite(x) && std::isfinite(q.force))
+                                << k_m << " " << c_m << " " << k_k << " " << c_k << " " << dt;
+                            // A-stable (physics.md §5.4): |F| of the relaxation never above its start
+                            // beyond round-off; the incremental stiffness 1/C <= K_m bounds the ramp.
+                            EXPECT_LE(std::abs(s.force), f0 * (1.0 + 1e-12));
+                            EXPECT_LE(std::abs(r.force), std::min(k_m, 1e308) * du * (k + 1) * (1.0 + 1e-12) + 1e-300);
+                        }
+                    }
+    std::printf("[ extremes ] %d accepted sets finite, %d rejected by check()\n", accepted, rejected);
+    EXPECT_GT(accepted, 500);
+}
+
+TEST(BurgersCheck, RejectsARigidMaxwellElementNamingBothFields)
+{
+    for (double c_k : {mastic.c_k, inf}) {
+        BurgersChannel::Params p = mastic.params();
+        p.k_maxwell = inf;
+        p.c_maxwell = inf;
+        p.c_kelvin = c_k;
+        const std::vector<Problem> probs = BurgersChannel::check(p, "bending.");
+        ASSERT_EQ(probs.size(), 1u) << c_k;
+        EXPECT_EQ(probs[0].field, "bending.k_maxwell");
+        EXPECT_EQ(probs[0].value, "inf");
+        EXPECT_NE(probs[0].allowed.find("bending.c_maxwell"), std::string::npos) << probs[0].allowed;
+    }
+    // With C_k = inf as well the update is 0/0 (nothing gives: 1/C = 1/0), the reason for
+    // the rule; every other combination of infinities is accepted and finite.
+    BurgersChannel::Params rigid{inf, inf, mastic.k_k, inf};
+    EXPECT_TRUE(std::isnan(BurgersChannel::update(rigid, BurgersChannel::State<double>{1.0, 0.0}, 0.0, 1e-3).force));
+    for (int mask = 0; mask < 8; ++mask) {
+        BurgersChannel::Params p = mastic.params();
+        if (mask & 1) p.k_maxwell = inf;
+        if (mask & 2) p.c_maxwell = inf;
+        if (mask & 4) p.c_kelvin = inf;
+        const bool rigid_maxwell = (mask & 3) == 3;
+        EXPECT_EQ(BurgersChannel::check(p, "").size(), rigid_maxwell ? 1u : 0u) << mask;
+        if (rigid_maxwell) continue;
+        const BurgersChannel::State<double> s = BurgersChannel::update(p, BurgersChannel::State<double>{1.0, 1e-6}, 1e-6, 1e-3);
+        EXPECT_TRUE(std::isfinite(s.force) && std::isfinite(s.u_kelvin)) << mask;
+    }
+}
+
 }  // namespace
 }  // namespace adem
