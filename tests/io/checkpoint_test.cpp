@@ -598,6 +598,22 @@ TEST(CheckpointAtomic, FailedSaveLeavesNoFile)
     fs::remove_all(blocked);
 }
 
+// ---- Coverage guard -----------------------------------------------------------------
+
+// A member added to World or to a struct it holds must be saved (checkpoint.cpp field
+// lists) and compared (diff_worlds above); these sizes (this ABI: libstdc++, x86-64)
+// change first. Update them only after both places list the new member.
+TEST(CheckpointCoverage, WorldLayoutIsTheOneTheCheckpointSaves)
+{
+    EXPECT_EQ(sizeof(World), 568u) << "World changed: save the new member in io/checkpoint.cpp";
+    EXPECT_EQ(sizeof(Ball), 192u) << "Ball changed: update Fields<Ball> in io/checkpoint.cpp";
+    EXPECT_EQ(sizeof(Wall), 168u) << "Wall changed: update Fields<Wall>";
+    EXPECT_EQ(sizeof(Material), 64u) << "Material changed: update Fields<Material>";
+    EXPECT_EQ(sizeof(Settings), 80u) << "Settings changed: update Fields<Settings>";
+    EXPECT_EQ(sizeof(Breakage), 72u) << "Breakage changed: update Fields<Breakage>";
+    EXPECT_EQ(sizeof(BurgersContactSpec), 40u) << "BurgersContactSpec changed: update its Fields";
+}
+
 // ---- Size and speed of a 10 000-ball bonded specimen --------------------------------
 
 // Contiguous binary64 columns: /balls holds exactly N x 181 bytes (3 x 3 + 4 + 3 + 2 x 3
