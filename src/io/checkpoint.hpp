@@ -10,7 +10,8 @@
 // dataset per column, N rows, vectors N x 3, quaternions N x 4 as w, x, y, z):
 //   /                 attributes format, format_version, adem_version, created,
 //                     scene, seed, note (CheckpointInfo)
-//   /world            time, step, prepared, ball_ball_law, ball_wall_law (scalars)
+//   /world            time, step, prepared, ball_ball_law (0 none, 1 linear,
+//                     2 burgers), ball_wall_law (scalars)
 //   /settings         the Settings fields (scalars; gravity 3)
 //   /energy           the energy ledger (scalars)
 //   /burgers_contact  BurgersContactSpec of new Burger's contacts (scalars)
@@ -51,11 +52,15 @@ public:
 
 inline constexpr std::int64_t checkpoint_format_version = 1;
 
-// Writes path.partial, then renames it to path (replacing an older file). On failure
-// nothing is left at either path and CheckpointError is thrown.
+// Writes path.partial, then renames it to path (replacing an older file atomically).
+// On failure CheckpointError is thrown, path.partial is removed and an older file at
+// path, if any, is untouched.
 void save_checkpoint(const World& w, const std::filesystem::path& path, const CheckpointInfo& info = {});
 
 // Reads a file written by save_checkpoint; info, when given, receives its CheckpointInfo.
+// A World saved prepared continues with advance() alone: prepare() again would re-detect,
+// re-evaluate the laws at zero increment and reset the energy reference, so the run would
+// no longer be the uninterrupted one. A World saved unprepared is prepared as usual.
 World load_checkpoint(const std::filesystem::path& path, CheckpointInfo* info = nullptr);
 
 }  // namespace adem
