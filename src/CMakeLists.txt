@@ -1,11 +1,11 @@
 # The engine library: every layer below app/ (core, bodies, geometry, laws,
-# detect, engine, io). Layers look down only.
+# detect, engine, io, specimen, lab). Layers look down only.
 file(GLOB_RECURSE ADEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bodies/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/laws/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/detect/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/specimen/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/specimen/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lab/*.cpp)
 add_library(adem STATIC ${ADEM_SOURCES})
 target_include_directories(adem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${SUNDIALS_INCLUDE_DIR} ${GNUPLOT_IOSTREAM_INCLUDE_DIR} ${CLI11_INCLUDE_DIR})

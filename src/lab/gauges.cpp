@@ -1,0 +1,103 @@
+// lab/gauges.cpp -- specimen measurements (see gauges.hpp for the definitions).
+#include "lab/gauges.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace adem {
+
+namespace {
+
+double radial_distance(const Vec3& x, const Vec3& axis_point)
+{
+    return std::hypot(x.x() - axis_point.x(), x.y() - axis_point.y());
+}
+
+}  // namespace
+
+SpecimenGauges specimen_gauges(const World& w)
+{
+    SpecimenGauges g;
+    for (int k = 0; k < static_cast<int>(w.walls.size()); ++k) {
+        const Wall& wall = w.walls[k];
+        if (wall.kind != Wall::Kind::plane) continue;
+        if (wall.direction.z() > 1.0 - 1e-12 && g.bottom < 0) g.bottom = k;
+        if (wall.direction.z() < -1.0 + 1e-12 && g.top < 0) g.top = k;
+    }
+    if (g.bottom < 0 || g.top < 0)
+        throw std::invalid_argument("specimen gauges: need a bottom platen (plane, normal +z) and a top platen "
+                                    "(plane, normal -z)");
+    if (w.balls.empty()) throw std::invalid_argument("specimen gauges: the specimen has no balls");
+    g.height0 = w.walls[g.top].point.z() - w.walls[g.bottom].point.z();
+    Vec3 centroid = Vec3::Zero();
+    double d_max = 0.0;
+    for (const Ball& b : w.balls) {
+        centroid += b.position;
+        d_max = std::max(d_max, 2.0 * b.radius);
+    }
+    g.axis_point = centroid / static_cast<double>(w.balls.size());
+    for (const Ball& b : w.balls) g.radius0 = std::max(g.radius0, radial_distance(b.position, g.axis_point) + b.radius);
+    g.area0 = std::numbers::pi * g.radius0 * g.radius0;
+    for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
+        const double r0 = radial_distance(w.balls[i].position, g.axis_point);
+        if (r0 >= g.radius0 - d_max) {
+            g.shell.push_back(i);
+            g.shell_r0.push_back(r0);
+        }
+    }
+    return g;
+}
+
+double axial_strain(const World& w, const SpecimenGauges& g)
+{
+    const double h = w.walls[g.top].point.z() - w.walls[g.bottom].point.z();
+    return (g.height0 - h) / g.height0;
+}
+
+double platen_stress(const World& w, const SpecimenGauges& g, int wall)
+{
+    // Wall::force is the balls' push on the wall: -z on the bottom, +z on the top.
+    const double f = wall == g.top ? w.walls[wall].force.z() : -w.walls[wall].force.z();
+    return f / g.area0;
+}
+
+double axial_stress(const World& w, const SpecimenGauges& g)
+{
+    return 0.5 * (platen_stress(w, g, g.top) + platen_stress(w, g, g.bottom));
+}
+
+double radial_strain(const World& w, const SpecimenGauges& g)
+{
+    double num = 0.0, den = 0.0;
+    for (std::size_t k = 0; k < g.shell.size(); ++k) {
+        const double r = radial_distance(w.balls[g.shell[k]].position, g.axis_point);
+        num += (r - g.shell_r0[k]) * g.shell_r0[k];
+        den += g.shell_r0[k] * g.shell_r0[k];
+    }
+    return den > 0.0 ? num / den : 0.0;
+}
+
+void remove_wall(World& w, int k)
+{
+    w.walls.erase(w.walls.begin() + k);
+    std::vector<WallPair<LinearContact>> kept;
+    for (auto c : w.wall_contacts) {
+        if (c.wall == k) continue;
+        if (c.wall > k) --c.wall;
+        kept.push_back(c);
+    }
+    w.wall_contacts = std::move(kept);   // still sorted by (wall, ball)
+    if (!w.wall_points_at_detection.empty())
+        w.wall_points_at_detection.erase(w.wall_points_at_detection.begin() + k);
+    w.needs_detection = true;
+}
+
+int wall_named(const World& w, const std::string& name)
+{
+    for (int k = 0; k < static_cast<int>(w.walls.size()); ++k)
+        if (w.walls[k].name == name) return k;
+    return -1;
+}
+
+}  // namespace adem

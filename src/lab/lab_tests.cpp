@@ -1,0 +1,201 @@
+// lab/lab_tests.cpp -- uniaxial constant strain-rate test and servo creep test
+// (see lab_tests.hpp).
+#include "lab/lab_tests.hpp"
+
+#include "engine/step.hpp"
+
+#include <gsl/gsl_fit.h>
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <stdexcept>
+
+namespace adem {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+std::size_t broken_count(const World& w) { return w.breakages.size(); }
+
+LabRecord record_of(const World& w, const SpecimenGauges& g, int phase)
+{
+    LabRecord r;
+    r.time = w.time;
+    r.axial_strain = axial_strain(w, g);
+    r.radial_strain = radial_strain(w, g);
+    r.stress_top = platen_stress(w, g, g.top);
+    r.stress_bottom = platen_stress(w, g, g.bottom);
+    r.stress = 0.5 * (r.stress_top + r.stress_bottom);
+    r.kinetic = energies(w).kinetic;
+    r.work = w.energy.work_in;
+    r.bonds_intact = static_cast<double>(w.bond_count());
+    r.bonds_broken = static_cast<double>(broken_count(w));
+    r.phase = phase;
+    return r;
+}
+
+// One progress line every half second.
+struct ProgressLine {
+    std::ostream* out;
+    clock_type::time_point start = clock_type::now(), last = start;
+    void print(const World& w, const char* what, double done_fraction, double strain)
+    {
+        if (!out || clock_type::now() - last < std::chrono::milliseconds(500)) return;
+        last = clock_type::now();
+        const double elapsed = std::chrono::duration<double>(last - start).count();
+        const double left = done_fraction > 0.0 ? elapsed * (1.0 - done_fraction) / done_fraction : 0.0;
+        *out << what << ": step " << w.step << ", t = " << w.time << " s, strain " << strain << ", "
+             << static_cast<double>(w.step) / elapsed << " steps/s, about " << std::lround(left) << " s left\n";
+    }
+};
+
+void count_modes(const World& w, std::size_t& tension, std::size_t& shear)
+{
+    tension = shear = 0;
+    for (const Breakage& b : w.breakages) {   // a bond over both strengths counts in both
+        tension += b.mode == BreakMode::tension || b.mode == BreakMode::both;
+        shear += b.mode == BreakMode::shear || b.mode == BreakMode::both;
+    }
+}
+
+}  // namespace
+
+double fitted_slope(const std::vector<double>& x, const std::vector<double>& y)
+{
+    if (x.size() < 2 || x.size() != y.size()) throw std::invalid_argument("fitted_slope: need two or more points");
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    return c1;
+}
+
+UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress)
+{
+    if (!(spec.strain_rate > 0.0) || !(spec.target_strain > 0.0) || spec.record_every < 1)
+        throw std::invalid_argument("run_uniaxial: strain_rate and target_strain must be > 0, record_every >= 1");
+    if (!w.prepared) prepare(w);
+    const SpecimenGauges g = specimen_gauges(w);
+    const auto start = clock_type::now();
+    const double v = 0.5 * spec.strain_rate * g.height0;   // each platen [m/s]
+    w.walls[g.bottom].velocity = Vec3(0.0, 0.0, v);
+    w.walls[g.top].velocity = Vec3(0.0, 0.0, -v);
+    UniaxialResult out;
+    out.records.push_back(record_of(w, g, 0));
+    int phase = 0;
+    ProgressLine line{progress};
+    const double t_total = (spec.unload ? 2.0 : 1.0) * spec.target_strain / spec.strain_rate;
+    for (std::int64_t k = 1; k <= spec.max_steps; ++k) {
+        advance(w);
+        const double eps = axial_strain(w, g);
+        const bool record = k % spec.record_every == 0;
+        if (phase == 0 && eps >= spec.target_strain) {
+            out.records.push_back(record_of(w, g, phase));
+            if (!spec.unload) break;
+            phase = 1;   // reverse at this step boundary: the motion over the next step
+            w.walls[g.bottom].velocity = Vec3(0.0, 0.0, -v);
+            w.walls[g.top].velocity = Vec3(0.0, 0.0, v);
+            continue;
+        }
+        if (phase == 1 && (eps <= 0.0 || axial_stress(w, g) <= 0.0)) {
+            out.records.push_back(record_of(w, g, phase));
+            break;
+        }
+        if (record) out.records.push_back(record_of(w, g, phase));
+        line.print(w, "uniaxial", w.time / t_total, eps);
+        if (k == spec.max_steps) throw std::runtime_error("run_uniaxial: max_steps reached before the test ended");
+    }
+    for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
+    out.steps = w.step;
+    out.seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+
+    // Peak, fit window, quasi-static ratio, platen balance (loading records).
+    for (const LabRecord& r : out.records)
+        if (r.phase == 0 && r.stress > out.peak_stress) {
+            out.peak_stress = r.stress;
+            out.strain_at_peak = r.axial_strain;
+        }
+    std::vector<double> ea, sa, er;
+    for (const LabRecord& r : out.records) {
+        if (r.phase != 0) continue;
+        if (r.stress <= spec.fit_fraction * out.peak_stress && r.axial_strain <= out.strain_at_peak) {
+            ea.push_back(r.axial_strain);
+            sa.push_back(r.stress);
+            er.push_back(r.radial_strain);
+        }
+        if (r.axial_strain > 0.1 * spec.target_strain && r.work > 0.0)
+            out.max_kinetic_to_work = std::max(out.max_kinetic_to_work, r.kinetic / r.work);
+        if (out.peak_stress > 0.0)
+            out.platen_imbalance = std::max(out.platen_imbalance, std::abs(r.stress_top - r.stress_bottom) / out.peak_stress);
+    }
+    out.fit_points = static_cast<double>(ea.size());
+    if (ea.size() >= 2) {
+        out.youngs_modulus = fitted_slope(ea, sa);
+        out.poisson_ratio = -fitted_slope(ea, er);
+    }
+    count_modes(w, out.broken_tension, out.broken_shear);
+    return out;
+}
+
+CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
+{
+    if (!(spec.stress > 0.0) || !(spec.ramp_time > 0.0) || !(spec.duration > 0.0) || !(spec.gain > 0.0 && spec.gain < 1.0))
+        throw std::invalid_argument("run_creep: stress, ramp_time, duration must be > 0 and gain in (0, 1)");
+    if (!w.prepared) prepare(w);
+    const SpecimenGauges g = specimen_gauges(w);
+    const auto start = clock_type::now();
+    const double dt = w.settings.dt;
+    const double max_speed = spec.max_speed > 0.0 ? spec.max_speed : 10.0 * g.height0 / spec.ramp_time;
+    const double t0 = w.time + spec.ramp_time;   // hold starts [s]
+    const double t_end = t0 + spec.duration;
+    w.walls[g.bottom].velocity = Vec3::Zero();
+    CreepResult out;
+    auto rec = [&](int phase, double target) {
+        LabRecord r = record_of(w, g, phase);
+        r.time = w.time - t0;
+        r.target_stress = target;
+        out.records.push_back(r);
+    };
+    rec(0, 0.0);
+    ProgressLine line{progress};
+    double err2 = 0.0;
+    std::size_t hold_steps = 0;
+    for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * dt; ++k) {
+        // Servo: the platen's contact stiffness now (physics.md §1.1 springs of the wall pairs).
+        double k_platen = 0.0;
+        for (const auto& c : w.wall_contacts) {
+            if (c.wall != g.top) continue;
+            double h;
+            Vec3 normal;
+            w.walls[g.top].surface(w.balls[c.ball].position, h, normal);
+            if (h < w.balls[c.ball].radius) k_platen += c.params.k_n;
+        }
+        const double target = spec.stress * std::min(1.0, (w.time + dt - (t0 - spec.ramp_time)) / spec.ramp_time);
+        const double error = target - platen_stress(w, g, g.top);
+        double speed = k_platen > 0.0 ? spec.gain * g.area0 * error / (k_platen * dt) : max_speed;
+        speed = std::clamp(speed, -max_speed, max_speed);
+        w.walls[g.top].velocity = Vec3(0.0, 0.0, -speed);   // positive speed compresses
+        advance(w);
+        const int phase = w.time >= t0 - 0.5 * dt ? 1 : 0;
+        if (phase == 1) {
+            const double e = (platen_stress(w, g, g.top) - spec.stress) / spec.stress;
+            out.max_stress_error = std::max(out.max_stress_error, std::abs(e));
+            err2 += e * e;
+            ++hold_steps;
+            if (out.strain_at_hold_start == 0.0) out.strain_at_hold_start = axial_strain(w, g);
+        }
+        if (k % spec.record_every == 0) rec(phase, target);
+        line.print(w, "creep", (w.time - (t0 - spec.ramp_time)) / (t_end - (t0 - spec.ramp_time)), axial_strain(w, g));
+    }
+    if (w.time < t_end - 0.5 * dt) throw std::runtime_error("run_creep: max_steps reached before the test ended");
+    rec(1, spec.stress);
+    for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
+    out.rms_stress_error = hold_steps ? std::sqrt(err2 / static_cast<double>(hold_steps)) : 0.0;
+    out.strain_at_end = axial_strain(w, g);
+    out.steps = w.step;
+    out.seconds = std::chrono::duration<double>(clock_type::now() - start).count();
+    count_modes(w, out.broken_tension, out.broken_shear);
+    return out;
+}
+
+}  // namespace adem

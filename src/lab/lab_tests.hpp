@@ -1,0 +1,99 @@
+// lab/lab_tests.hpp -- the laboratory tests on a prepared cylindrical specimen
+// (issue 4; Cai et al. 2014 §4): uniaxial compression at a constant strain rate with
+// unloading, and creep under a servo-held axial stress.
+//
+// Uniaxial: both platens move towards each other at v = eps_dot H0 / 2 (the specimen
+// stays centred) until the axial strain reaches the target, then move back at the
+// same speed until the specimen leaves the platens (axial stress <= 0) or the strain
+// is back to zero. E and nu come from a least-squares line (GSL) through the loading
+// records whose stress is at most fit_fraction x the peak: E = d sigma_a / d eps_a,
+// nu = -d eps_r / d eps_a. Quasi-static check: kinetic energy over the work the
+// platens did, E_kin / W, reported as its maximum once W is established (strain
+// above 10 % of the target).
+//
+// Creep: the bottom platen is held; the top platen is a servo (PFC style):
+//   v_top = -G (sigma_target(t) - sigma_top),  G = alpha A0 / (k_platen dt),
+// k_platen = sum of the normal stiffnesses of the balls touching it. With alpha < 1 the
+// platen stress moves a fraction alpha of its error per step as seen through the
+// platen's own contacts (the stiffest, immediate response), so the loop is stable for
+// alpha < 1 whatever the specimen; |v| is capped at max_speed. The target ramps from
+// 0 to sigma over ramp_time (no impact), then is held for `duration`; creep time
+// starts at the end of the ramp. Reported: strain vs time, and the stress error
+// max |sigma_top - sigma| / sigma and its RMS over the hold.
+#pragma once
+#include "lab/gauges.hpp"
+
+#include <cstdint>
+#include <iosfwd>
+#include <vector>
+
+namespace adem {
+
+// One row of a lab test's record.
+struct LabRecord {
+    double time = 0.0;            // [s] (creep: from the end of the ramp; negative during it)
+    double axial_strain = 0.0;    // [-]
+    double radial_strain = 0.0;   // [-]
+    double stress = 0.0;          // mean of both platens [Pa]
+    double stress_top = 0.0;      // [Pa]
+    double stress_bottom = 0.0;   // [Pa]
+    double target_stress = 0.0;   // creep only [Pa]
+    double kinetic = 0.0;         // [J]
+    double work = 0.0;            // net work done on the specimen (platens, loads) [J]
+    double bonds_intact = 0.0;    // [-]
+    double bonds_broken = 0.0;    // [-] (cumulative)
+    int phase = 0;                // 0 loading (creep: ramp), 1 unloading (creep: hold)
+};
+
+struct UniaxialSpec {
+    double strain_rate = 0.0;       // eps_dot > 0, compression [1/s]
+    double target_strain = 0.0;     // eps_a at which loading turns to unloading [-]
+    bool unload = true;
+    int record_every = 10;          // steps between records
+    double fit_fraction = 0.4;      // E, nu fitted where sigma_a <= this x peak [-]
+    std::int64_t max_steps = 100'000'000;
+};
+
+struct UniaxialResult {
+    std::vector<LabRecord> records;
+    double youngs_modulus = 0.0;        // [Pa]
+    double poisson_ratio = 0.0;         // [-]
+    double fit_points = 0.0;            // records in the fit [-]
+    double peak_stress = 0.0;           // [Pa]
+    double strain_at_peak = 0.0;        // [-]
+    double max_kinetic_to_work = 0.0;   // [-]
+    double platen_imbalance = 0.0;      // max |sigma_top - sigma_bottom| / peak over the loading [-]
+    std::size_t broken_tension = 0, broken_shear = 0;   // by mode (a bond over both counts in both)
+    std::int64_t steps = 0;
+    double seconds = 0.0;               // wall time
+};
+
+struct CreepSpec {
+    double stress = 0.0;             // target axial stress, compression > 0 [Pa]
+    double ramp_time = 0.0;          // [s] from 0 to the target
+    double duration = 0.0;           // hold [s]
+    double gain = 0.5;               // alpha in (0, 1) [-]
+    double max_speed = 0.0;          // platen speed cap [m/s]; 0: 10 x H0 / (ramp_time) 
+    int record_every = 10;
+    std::int64_t max_steps = 100'000'000;
+};
+
+struct CreepResult {
+    std::vector<LabRecord> records;
+    double max_stress_error = 0.0;   // over the hold, relative to the target [-]
+    double rms_stress_error = 0.0;   // [-]
+    double strain_at_hold_start = 0.0, strain_at_end = 0.0;   // [-]
+    std::size_t broken_tension = 0, broken_shear = 0;
+    std::int64_t steps = 0;
+    double seconds = 0.0;
+};
+
+// Both run on a World whose balls sit between two platens (specimen_gauges()); it is
+// prepared here if it is not yet. Progress lines go to `progress` when given.
+UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress = nullptr);
+CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress = nullptr);
+
+// Least-squares line y = c0 + c1 x (GSL); returns c1.
+double fitted_slope(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace adem
