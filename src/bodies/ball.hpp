@@ -27,6 +27,7 @@ struct Ball {
     double mass = 0.0;                    // [kg]
     double inertia = 0.0;                 // 2/5 m R^2     [kg m^2]
     int material = 0;                     // index into World::materials
+    int clump = -1;                       // index into World::clumps of its clump, -1: free ball
     bool fixed = false;                   // motion prescribed (all six degrees of freedom)
     Vec3 applied_force = Vec3::Zero();    // constant external force   [N]
     Vec3 applied_moment = Vec3::Zero();   // constant external moment  [N m]

@@ -55,6 +55,7 @@ std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>&
                     for (int s = start[id]; s < start[id + 1]; ++s) {
                         const BallId j = order[s];
                         if (j <= i) continue;
+                        if (balls[i].clump >= 0 && balls[j].clump == balls[i].clump) continue;   // one rigid body
                         const double reach = balls[i].radius + balls[j].radius + skin;
                         if ((balls[j].position - balls[i].position).squaredNorm() < reach * reach)
                             near.push_back(j);

@@ -23,6 +23,7 @@ void bond_pairs(World& w, const BondSpec& spec, const std::vector<std::pair<Ball
     for (auto [a, b] : pairs) {
         if (a > b) std::swap(a, b);
         require(a != b && a >= 0 && b < static_cast<BallId>(w.balls.size()), "bond between invalid balls");
+        require(w.balls[a].clump < 0 || w.balls[a].clump != w.balls[b].clump, "bond between pebbles of one clump");
         const double r_a = w.balls[a].radius, r_b = w.balls[b].radius;
         const double sigma_c = draw_strength(spec.tensile, spec.seed, a, b, 0);
         const double tau_c = draw_strength(spec.shear, spec.seed, a, b, 1);

@@ -123,6 +123,71 @@ void wall_stage(World& w, double dt)
 
 double sign(double x) { return (x > 0.0) - (x < 0.0); }
 
+// Gravity and applied loads on a clump's pebbles, about its centre of mass X^n.
+void clump_external_load(const World& w, const Clump& c, Vec3& force, Vec3& moment)
+{
+    force = Vec3::Zero();
+    moment = Vec3::Zero();
+    for (BallId p : c.pebbles) {
+        const Ball& b = w.balls[p];
+        const Vec3 f = b.mass * w.settings.gravity + b.applied_force;
+        force += f;
+        moment += (b.position - c.position).cross(f) + b.applied_moment;
+    }
+}
+
+[[noreturn]] void non_finite(const World& w, const char* what, std::size_t i)
+{
+    std::ostringstream msg;
+    msg << "step " << w.step << " (t = " << w.time << " s): non-finite position or velocity of " << what << " "
+        << i << "; likely cause: time step dt = " << w.settings.dt
+        << " s above the stable limit, or a zero or non-finite mass or stiffness";
+    throw InstabilityError(msg.str());
+}
+
+// Stage 5 for clumps (physics.md §7.2): V and L kicked by the net load, orientation by
+// the predictor q* = exp(dt/2 omega(q^n)) q^n and q^{n+1} = exp(dt omega(q*)) q^n;
+// then the pebbles are placed. Adds the work and damping increments like balls; the
+// work of a pebble's (constant) gravity and applied force is f . (x_p^{n+1} - x_p^n),
+// exact for any rotation, where f . (V + omega x arm) dt would be first order in the angle.
+void integrate_clumps(World& w, double kick, double& work, double& work_abs, double& damping)
+{
+    const double dt = w.settings.dt;
+    for (std::size_t k = 0; k < w.clumps.size(); ++k) {
+        Clump& c = w.clumps[k];
+        double dw = 0.0;
+        if (c.fixed) {   // prescribed motion: the contacts' load is work done by the driver
+            dw = -(w.clump_force[k].dot(c.velocity) + w.clump_moment[k].dot(c.spin)) * dt;
+        } else {
+            c.velocity += kick * w.clump_net_force[k] / c.mass;
+            c.angular_momentum += kick * w.clump_net_moment[k];                      // §7.2 step 1
+            const Vec3 spin_n = clump_spin_of(c.orientation, c.body_inertia, c.angular_momentum);
+            const Quat q_star = rotation_from_vector(0.5 * dt * spin_n) * c.orientation;   // step 2
+            c.spin = clump_spin_of(q_star, c.body_inertia, c.angular_momentum);            // step 3
+            Vec3 f_ext, m_ext;
+            clump_external_load(w, c, f_ext, m_ext);
+            const Vec3 f_damp = w.clump_net_force[k] - w.clump_force[k] - f_ext;
+            const Vec3 m_damp = w.clump_net_moment[k] - w.clump_moment[k] - m_ext;
+            damping -= (f_damp.dot(c.velocity) + m_damp.dot(c.spin)) * dt;
+            for (BallId p : c.pebbles) dw += w.balls[p].applied_moment.dot(c.spin) * dt;
+        }
+        c.position += dt * c.velocity;
+        c.orientation = (rotation_from_vector(dt * c.spin) * c.orientation).normalized();
+        if (!c.fixed)
+            for (std::size_t j = 0; j < c.pebbles.size(); ++j) {   // pebbles still at x_p^n
+                const Ball& b = w.balls[c.pebbles[j]];
+                const Vec3 x_new = c.position + c.orientation * c.body_offsets[j];
+                dw += (b.mass * w.settings.gravity + b.applied_force).dot(x_new - b.position);
+            }
+        work += dw;
+        work_abs += std::abs(dw);
+        place_pebbles(c, w.balls);                                                       // step 4
+        if (!std::isfinite(c.position.squaredNorm() + c.velocity.squaredNorm() + c.angular_momentum.squaredNorm() +
+                           c.spin.squaredNorm()))
+            non_finite(w, "clump", k);
+    }
+}
+
 // Stage 4b: add gravity and applied loads, then local damping (physics.md §7.4, with
 // the half-step velocity v^{n-1/2}); the result is what stage 5 integrates.
 void body_loads(World& w)
@@ -130,7 +195,7 @@ void body_loads(World& w)
     const double alpha = w.settings.local_damping;
     for (std::size_t i = 0; i < w.balls.size(); ++i) {
         const Ball& b = w.balls[i];
-        if (b.fixed) {
+        if (b.fixed || b.clump >= 0) {   // a pebble's loads go to its clump below
             w.net_force[i] = Vec3::Zero();
             w.net_moment[i] = Vec3::Zero();
             continue;
@@ -145,6 +210,32 @@ void body_loads(World& w)
         w.net_force[i] = f;
         w.net_moment[i] = m;
     }
+    for (std::size_t k = 0; k < w.clumps.size(); ++k) {   // physics.md §7.2, §7.4
+        const Clump& c = w.clumps[k];
+        Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+        for (BallId p : c.pebbles) {
+            f += w.force[p];
+            m += w.moment[p] + (w.balls[p].position - c.position).cross(w.force[p]);
+        }
+        w.clump_force[k] = f;
+        w.clump_moment[k] = m;
+        if (c.fixed) {
+            w.clump_net_force[k] = Vec3::Zero();
+            w.clump_net_moment[k] = Vec3::Zero();
+            continue;
+        }
+        Vec3 f_ext, m_ext;
+        clump_external_load(w, c, f_ext, m_ext);
+        f += f_ext;
+        m += m_ext;
+        if (alpha > 0.0)   // on the clump's totals, with V^{n-1/2} and omega^{n-1/2}
+            for (int d = 0; d < 3; ++d) {
+                f[d] -= alpha * std::abs(f[d]) * sign(c.velocity[d]);
+                m[d] -= alpha * std::abs(m[d]) * sign(c.spin[d]);
+            }
+        w.clump_net_force[k] = f;
+        w.clump_net_moment[k] = m;
+    }
 }
 
 // Stage 5: central difference (physics.md §7.1). The first step kicks by dt/2, so the
@@ -154,8 +245,10 @@ void integrate(World& w)
     const double dt = w.settings.dt;
     const double kick = w.step == 0 ? 0.5 * dt : dt;
     double work = 0.0, work_abs = 0.0, damping = 0.0;
+    integrate_clumps(w, kick, work, work_abs, damping);
     for (std::size_t i = 0; i < w.balls.size(); ++i) {
         Ball& b = w.balls[i];
+        if (b.clump >= 0) continue;   // placed by its clump
         if (b.fixed) {   // prescribed motion: the contacts' load is work done by the driver
             const double dw = -(w.force[i].dot(b.velocity) + w.moment[i].dot(b.spin)) * dt;
             work += dw;
@@ -173,13 +266,8 @@ void integrate(World& w)
         }
         b.position += dt * b.velocity;
         b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
-        if (!std::isfinite(b.position.squaredNorm() + b.velocity.squaredNorm() + b.spin.squaredNorm())) {
-            std::ostringstream msg;
-            msg << "step " << w.step << " (t = " << w.time << " s): non-finite position or velocity of ball "
-                << i << "; likely cause: time step dt = " << dt
-                << " s above the stable limit, or a zero or non-finite mass or stiffness";
-            throw InstabilityError(msg.str());
-        }
+        if (!std::isfinite(b.position.squaredNorm() + b.velocity.squaredNorm() + b.spin.squaredNorm()))
+            non_finite(w, "ball", i);
     }
     for (Wall& wall : w.walls) {
         const double dw = -wall.force.dot(wall.velocity) * dt;   // the wall pushes the balls with -force
@@ -232,6 +320,19 @@ void prepare(World& w)
     w.moment.assign(w.balls.size(), Vec3::Zero());
     w.net_force.assign(w.balls.size(), Vec3::Zero());
     w.net_moment.assign(w.balls.size(), Vec3::Zero());
+    w.clump_force.assign(w.clumps.size(), Vec3::Zero());
+    w.clump_moment.assign(w.clumps.size(), Vec3::Zero());
+    w.clump_net_force.assign(w.clumps.size(), Vec3::Zero());
+    w.clump_net_moment.assign(w.clumps.size(), Vec3::Zero());
+    for (std::size_t k = 0; k < w.clumps.size(); ++k) {   // omega^0 = omega(q^0, L^0); pebbles follow
+        Clump& c = w.clumps[k];
+        for (BallId p : c.pebbles)
+            require(p >= 0 && p < static_cast<BallId>(w.balls.size()) && w.balls[p].clump == static_cast<int>(k),
+                    "clump pebble does not name its clump");
+        if (c.fixed) c.angular_momentum = clump_angular_momentum_of(c.orientation, c.body_inertia, c.spin);
+        else c.spin = clump_spin_of(c.orientation, c.body_inertia, c.angular_momentum);
+        place_pebbles(c, w.balls);
+    }
     w.needs_detection = true;
     update_neighbour_lists(w);
     check_time_step(w);
@@ -253,15 +354,39 @@ void advance(World& w)
     if (w.settings.energy_check_every > 0 && w.step % w.settings.energy_check_every == 0) check_energy(w);
 }
 
+Vec3 clump_synchronous_velocity(const World& w, int k)
+{
+    const Clump& c = w.clumps[k];
+    return c.fixed || w.step == 0 ? c.velocity : Vec3(c.velocity + 0.5 * w.settings.dt * w.clump_net_force[k] / c.mass);
+}
+
+Vec3 clump_synchronous_angular_momentum(const World& w, int k)
+{
+    const Clump& c = w.clumps[k];
+    if (c.fixed) return clump_angular_momentum_of(c.orientation, c.body_inertia, c.spin);
+    return w.step == 0 ? c.angular_momentum : Vec3(c.angular_momentum + 0.5 * w.settings.dt * w.clump_net_moment[k]);
+}
+
+Vec3 clump_synchronous_spin(const World& w, int k)
+{
+    const Clump& c = w.clumps[k];
+    if (c.fixed) return c.spin;
+    return clump_spin_of(c.orientation, c.body_inertia, clump_synchronous_angular_momentum(w, k));
+}
+
 Vec3 synchronous_velocity(const World& w, BallId i)
 {
     const Ball& b = w.balls[i];   // at step 0 the stored value is the given v^0 itself
+    if (b.clump >= 0)
+        return clump_synchronous_velocity(w, b.clump) +
+               clump_synchronous_spin(w, b.clump).cross(b.position - w.clumps[b.clump].position);
     return b.fixed || w.step == 0 ? b.velocity : Vec3(b.velocity + 0.5 * w.settings.dt * w.net_force[i] / b.mass);
 }
 
 Vec3 synchronous_spin(const World& w, BallId i)
 {
     const Ball& b = w.balls[i];
+    if (b.clump >= 0) return clump_synchronous_spin(w, b.clump);
     return b.fixed || w.step == 0 ? b.spin : Vec3(b.spin + 0.5 * w.settings.dt * w.net_moment[i] / b.inertia);
 }
 

@@ -16,22 +16,30 @@ void prepare(World& w);
 // stored velocities are v^{n+1/2}.
 void advance(World& w);
 
-// The velocity and spin at t^n, v^n = v^{n-1/2} + dt/2 a^n (physics.md §7.1).
+// The velocity and spin at t^n, v^n = v^{n-1/2} + dt/2 a^n (physics.md §7.1); a clump's
+// pebble moves with its clump: v_p^n = V^n + omega^n x (x_p - X) (physics.md §7.2).
 Vec3 synchronous_velocity(const World& w, BallId i);
 Vec3 synchronous_spin(const World& w, BallId i);
+
+// A clump at t^n: V^n = V^{n-1/2} + dt/2 F^n/M, L^n = L^{n-1/2} + dt/2 M^n,
+// omega^n = omega(q^n, L^n) (physics.md §7.2).
+Vec3 clump_synchronous_velocity(const World& w, int c);
+Vec3 clump_synchronous_angular_momentum(const World& w, int c);
+Vec3 clump_synchronous_spin(const World& w, int c);
 
 // physics.md §7.3: the per-body estimate and the body that sets it.
 struct TimeStepEstimate {
     double dt = 0.0;          // [s]; infinite when nothing moves
-    BallId ball = -1;         // the limiting ball
+    BallId ball = -1;         // the limiting ball (a clump: -1)
     bool rotation = false;    // limited by its rotation (true) or translation
+    int clump = -1;           // the limiting clump
     std::string describe() const;
 };
 TimeStepEstimate estimate_critical_time_step(const World& w);
 
 // Energies at the current step [J].
 struct Energies {
-    double kinetic = 0.0;    // free balls, synchronous velocities v^n
+    double kinetic = 0.0;    // free balls and clumps (1/2 M V^2 + 1/2 omega . L), at t^n
     double stored = 0.0;     // contact and bond springs
 };
 Energies energies(const World& w);

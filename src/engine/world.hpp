@@ -5,6 +5,7 @@
 // switches contact detection off.
 #pragma once
 #include "bodies/ball.hpp"
+#include "bodies/clump.hpp"
 #include "bodies/wall.hpp"
 #include "laws/burgers_bond.hpp"
 #include "laws/burgers_contact.hpp"
@@ -73,6 +74,7 @@ struct BurgersContactSpec {
 struct World {
     std::vector<Material> materials;
     std::vector<Ball> balls;
+    std::vector<Clump> clumps;        // rigid clumps; their pebbles are balls (bodies/clump.hpp)
     std::vector<Wall> walls;
     Settings settings;
 
@@ -96,6 +98,12 @@ struct World {
     std::vector<Vec3> moment;       // [N m]
     std::vector<Vec3> net_force;    // [N]
     std::vector<Vec3> net_moment;   // [N m]
+    // The same per clump, about its centre of mass X^n (a pebble's own entries above hold
+    // its contact loads; its net entries stay zero).
+    std::vector<Vec3> clump_force;        // [N]
+    std::vector<Vec3> clump_moment;       // [N m]
+    std::vector<Vec3> clump_net_force;    // [N]
+    std::vector<Vec3> clump_net_moment;   // [N m]
 
     // Neighbour-list bookkeeping (detect/).
     bool needs_detection = true;
