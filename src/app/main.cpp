@@ -1,6 +1,7 @@
 // app/main.cpp -- the command line: asphalt-dem run | check | scene-help.
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
+#include "io/lab_run.hpp"
 #include "io/run.hpp"
 #include "io/scene.hpp"
 
@@ -21,6 +22,20 @@ int run_command(const std::string& path, const std::string& output_dir, bool qui
     adem::RunOptions options;
     options.output_directory = output_dir;
     options.progress = !quiet && interactive();
+    options.verbose = !quiet;
+    if (scene.specimen) {   // a graded specimen made at run time, then its [[test]]s
+        if (!quiet) std::cout << "scene " << scene.name << ": specimen " << scene.specimen->packing.mould_diameter_m
+                              << " m x " << scene.specimen->packing.mould_height_m << " m, " << scene.tests.size()
+                              << " test(s)\n";
+        const adem::LabRunSummary r = adem::run_lab_scene(scene, options);
+        if (!quiet) {
+            std::cout << "done in " << r.wall_seconds << " s; results:\n";
+            for (const auto& f : r.files) std::cout << "  " << f.string() << "\n";
+            std::cout << "  (NAME.h5: history, snapshots, breakages; NAME.csv: history; NAME.xdmf: ParaView;\n"
+                         "   *_summary.csv: one row per measured quantity)\n";
+        }
+        return 0;
+    }
     if (!quiet)
         std::cout << "scene " << scene.name << ": " << scene.world.balls.size() << " balls, "
                   << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "
@@ -38,6 +53,14 @@ int run_command(const std::string& path, const std::string& output_dir, bool qui
 int check_command(const std::string& path)
 {
     adem::Scene scene = adem::read_scene(path);
+    if (scene.specimen) {
+        const auto& p = scene.specimen->packing;
+        std::cout << "scene " << scene.name << " is valid: specimen " << p.mould_diameter_m << " m x "
+                  << p.mould_height_m << " m at solid fraction " << p.solid_fraction << ", seed " << p.seed << ", "
+                  << (scene.specimen->bonds ? "bonded" : "unbonded") << ", " << scene.tests.size()
+                  << " test(s); the specimen is made at run time\n";
+        return 0;
+    }
     adem::prepare(scene.world);
     const adem::TimeStepEstimate est = adem::estimate_critical_time_step(scene.world);
     std::cout << "scene " << scene.name << " is valid: " << scene.world.balls.size() << " balls, "

@@ -11,6 +11,7 @@ namespace adem {
 struct RunOptions {
     std::filesystem::path output_directory;   // overrides scene.output.directory when not empty
     bool progress = false;                    // progress line on stderr (terminal only)
+    bool verbose = false;                     // [specimen] scenes: what is made and measured, on stdout
 };
 
 struct RunSummary {

@@ -199,6 +199,32 @@ public:
         return v;
     }
 
+    // A list of finite numbers [x0, x1, ...] (at least one).
+    std::optional<std::vector<double>> numbers(const toml::table& t, const std::string& path, const char* key,
+                                               bool required, const std::string& unit)
+    {
+        const toml::node* n = t.get(key);
+        if (!n) {
+            if (required) problem(join(path, key), "", "missing; required: a list of numbers [" + unit + "]");
+            return std::nullopt;
+        }
+        const toml::array* a = n->as_array();
+        std::vector<double> v;
+        bool good = a && !a->empty();
+        for (std::size_t i = 0; good && i < a->size(); ++i) {
+            const toml::node& e = *a->get(i);
+            if (auto d = e.as_floating_point()) v.push_back(d->get());
+            else if (auto k = e.as_integer()) v.push_back(static_cast<double>(k->get()));
+            else good = false;
+            good = good && std::isfinite(v.back());
+        }
+        if (!good) {
+            problem(join(path, key), node_text(*n), "must be a non-empty list of finite numbers [" + unit + "]");
+            return std::nullopt;
+        }
+        return v;
+    }
+
     // A list of ball pairs [[a, b], ...] with distinct ids in [0, n); nullopt (and a problem) when malformed.
     std::optional<std::vector<std::pair<BallId, BallId>>> ball_pairs(const toml::table& t, const std::string& path,
                                                                      const char* key, std::int64_t n,
@@ -268,20 +294,26 @@ struct RunInput {
     std::optional<std::int64_t> steps;
 };
 
-RunInput read_run(Reader& r, const toml::table& root, Scene& s)
+RunInput read_run(Reader& r, const toml::table& root, Scene& s, bool lab)
 {
     RunInput in;
-    const toml::table* t = r.table(root, "", "run", true);
+    const toml::table* t = r.table(root, "", "run", !lab);
     if (!t) return in;
     r.known_keys(*t, "run", {"steps", "duration", "dt", "dt_safety", "seed", "local_damping", "gravity",
                              "allow_unstable_dt", "threads", "skin", "energy_check_every"});
     Settings& st = s.world.settings;
     in.steps = r.integer(*t, "run", "steps", false, 1);
     in.duration = r.number(*t, "run", "duration", false, "s", positive);
-    if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
-        r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
     in.dt = r.number(*t, "run", "dt", false, "s", positive);
     in.dt_safety = r.number(*t, "run", "dt_safety", false, "-", positive);
+    if (lab) {   // the specimen's time step is known only once it is made; the [[test]]s set the length
+        if (t->get("steps") || t->get("duration"))
+            r.problem(t->get("steps") ? "run.steps" : "run.duration", "", "not used with [specimen]: each [[test]] sets its own length");
+        if (t->get("dt")) r.problem("run.dt", "", "not used with [specimen]: give run.dt_safety (default 0.8)");
+        return in;
+    }
+    if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
+        r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
     if (!t->get("dt") == !t->get("dt_safety"))
         r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)");
     if (auto v = r.integer(*t, "run", "seed", false, 0)) s.seed = static_cast<std::uint64_t>(*v);
@@ -609,6 +641,13 @@ void read_laws(Reader& r, const toml::table& root, Scene& s)
     if (!r.ok() || !tensile || !shear) return;
     spec.tensile = *tensile;
     spec.shear = *shear;
+    if (s.specimen) {   // bonded after packing (lab/specimen.hpp): by gap only
+        if (t->get("pairs")) r.problem("bonds.pairs", "", "not used with [specimen]: the balls are made at run time; give bonds.gap_tolerance [m]");
+        if (!gap) r.problem("bonds.gap_tolerance", "", "required with [specimen] [m]");
+        s.specimen->bonds = spec;
+        s.specimen->gap_tolerance = gap.value_or(0.0);
+        return;
+    }
     if (!pairs.empty()) bond_pairs(w, spec, pairs);
     if (gap) bond_close_pairs(w, spec, *gap);
 }
@@ -625,6 +664,12 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
     if (auto v = r.text(*t, "output", "stem", false)) s.output.stem = *v;
     if (auto v = r.integer(*t, "output", "history_every", false, 1)) s.output.history_every = static_cast<int>(*v);
     if (auto v = r.integer(*t, "output", "snapshot_every", false, 0)) s.output.snapshot_every = static_cast<int>(*v);
+    if (s.specimen) {
+        for (const char* key : {"history_every", "track_balls", "track_bonds", "reference"})
+            if (t->get(key))
+                r.problem(std::string("output.") + key, "", "not used with [specimen] (each [[test]] has record_every)");
+        return;
+    }
     const auto n = static_cast<std::int64_t>(s.world.balls.size());
     if (const toml::node* p = t->get("track_balls")) {
         const toml::array* a = p->as_array();
@@ -797,6 +842,122 @@ void read_schedule(Reader& r, const toml::table& root, Scene& s,
 
 }  // namespace
 
+// ---- [specimen] and [[test]] (lab/specimen.hpp, lab/lab_tests.hpp) ------------------------
+void read_specimen(Reader& r, const toml::table& root, Scene& s, const std::map<std::string, int>& materials,
+                   const std::optional<double>& dt_safety, const std::string& fingerprint)
+{
+    const toml::table* t = r.table(root, "", "specimen", true);
+    if (!t) return;
+    r.known_keys(*t, "specimen", {"material", "diameter", "height", "solid_fraction", "seed", "equilibrium_ratio",
+                                  "settle_ratio", "seating_stress", "remove_mould", "wall_friction", "friction_during_packing",
+                                  "file", "grading"});
+    SpecimenSpec& sp = *s.specimen;
+    PackingSpec& p = sp.packing;
+    if (auto m = material_ref(r, *t, "specimen", materials)) p.material = s.world.materials[*m];
+    p.mould_diameter_m = r.number(*t, "specimen", "diameter", true, "m", positive).value_or(0.0);
+    p.mould_height_m = r.number(*t, "specimen", "height", true, "m", positive).value_or(0.0);
+    p.solid_fraction = r.number(*t, "specimen", "solid_fraction", true, "-", positive).value_or(0.0);
+    p.seed = static_cast<std::uint64_t>(r.integer(*t, "specimen", "seed", false, 0).value_or(static_cast<std::int64_t>(s.seed)));
+    if (auto v = r.number(*t, "specimen", "equilibrium_ratio", false, "-", positive)) p.equilibrium_ratio = *v;
+    if (auto v = r.number(*t, "specimen", "settle_ratio", false, "-", positive)) sp.settle_ratio = *v;
+    if (auto v = r.boolean(*t, "specimen", "remove_mould")) sp.remove_mould = *v;
+    if (auto v = r.number(*t, "specimen", "seating_stress", false, "Pa", positive)) sp.seating_stress = *v;
+    if (auto v = r.number(*t, "specimen", "wall_friction", false, "-", non_negative)) p.wall_friction = *v;
+    if (auto v = r.number(*t, "specimen", "friction_during_packing", false, "-", non_negative)) p.friction_during_packing = *v;
+    if (auto v = r.text(*t, "specimen", "file", false)) s.specimen_file = *v;
+    if (dt_safety) sp.dt_safety = *dt_safety;
+    p.dt_safety = std::min(p.dt_safety, sp.dt_safety);
+    p.local_damping = std::max(p.local_damping, s.world.settings.local_damping);
+    if (const toml::table* g = r.table(*t, "specimen", "grading", true)) {
+        const std::string path = "specimen.grading";
+        r.known_keys(*g, path, {"sieve", "passing", "cutoff", "source"});
+        p.grading.sieve_m = r.numbers(*g, path, "sieve", true, "m").value_or(std::vector<double>{});
+        p.grading.passing = r.numbers(*g, path, "passing", true, "%").value_or(std::vector<double>{});
+        p.grading.cutoff_m = r.number(*g, path, "cutoff", true, "m", positive).value_or(0.0);
+        r.text(*g, path, "source", false);
+        if (p.grading.sieve_m.size() != p.grading.passing.size() && r.ok())
+            r.problem(path + ".passing", std::to_string(p.grading.passing.size()) + " values",
+                      "must have one value per sieve (" + std::to_string(p.grading.sieve_m.size()) + ")");
+    }
+    if (r.ok())
+        for (const Problem& q : check(p, "specimen")) {
+            // check() names PackingSpec fields; map them to the scene's keys
+            std::string field = q.field;
+            for (auto [from, to] : {std::pair{"mould_diameter_m", "diameter"}, std::pair{"mould_height_m", "height"},
+                                    std::pair{"grading.sieve_m", "grading.sieve"}, std::pair{"grading.cutoff_m", "grading.cutoff"}})
+                if (auto at = field.find(from); at != std::string::npos) field.replace(at, std::string(from).size(), to);
+            r.problem(field, q.value, q.allowed);
+        }
+    s.specimen_fingerprint = fingerprint;
+}
+
+void read_tests(Reader& r, const toml::table& root, Scene& s)
+{
+    const auto tests = r.tables(root, "", "test");
+    if (tests.empty()) r.problem("test", "", "missing; a [specimen] scene needs at least one [[test]] (kind = \"uniaxial\" | \"creep\" | \"none\")");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < tests.size(); ++i) {
+        const toml::table& t = *tests[i];
+        const std::string path = index_path("test", i);
+        auto kind = r.choice(t, path, "kind", true, {"uniaxial", "creep", "none"});
+        if (!kind) continue;
+        LabTest test;
+        test.name = r.text(t, path, "name", false).value_or(*kind);
+        if (!names.insert(test.name).second) r.problem(path + ".name", "\"" + test.name + "\"", "must be unique among the tests");
+        if (*kind == "uniaxial") {
+            r.known_keys(t, path, {"kind", "name", "strain_rate", "target_strain", "unload", "record_every", "fit_fraction"});
+            test.kind = LabTest::Kind::uniaxial;
+            UniaxialSpec& u = test.uniaxial;
+            u.strain_rate = r.number(t, path, "strain_rate", true, "1/s", positive).value_or(0.0);
+            u.target_strain = r.number(t, path, "target_strain", true, "-", [](double e) {
+                return e > 0.0 && e < 0.5 ? std::string() : std::string("must be in (0, 0.5)");
+            }).value_or(0.0);
+            if (auto v = r.boolean(t, path, "unload")) u.unload = *v;
+            if (auto v = r.integer(t, path, "record_every", false, 1)) u.record_every = static_cast<int>(*v);
+            if (auto v = r.number(t, path, "fit_fraction", false, "-", [](double f) {
+                    return f > 0.0 && f <= 1.0 ? std::string() : std::string("must be in (0, 1]");
+                }))
+                u.fit_fraction = *v;
+        } else if (*kind == "creep") {
+            r.known_keys(t, path, {"kind", "name", "stress", "ramp_time", "duration", "gain", "max_speed", "record_every"});
+            test.kind = LabTest::Kind::creep;
+            CreepSpec& c = test.creep;
+            c.stress = r.number(t, path, "stress", true, "Pa", positive).value_or(0.0);
+            c.ramp_time = r.number(t, path, "ramp_time", true, "s", positive).value_or(0.0);
+            c.duration = r.number(t, path, "duration", true, "s", positive).value_or(0.0);
+            if (auto v = r.number(t, path, "gain", false, "-", [](double a) {
+                    return a > 0.0 && a < 1.0 ? std::string() : std::string("must be in (0, 1): the servo is stable below 1");
+                }))
+                c.gain = *v;
+            if (auto v = r.number(t, path, "max_speed", false, "m/s", positive)) c.max_speed = *v;
+            if (auto v = r.integer(t, path, "record_every", false, 1)) c.record_every = static_cast<int>(*v);
+        } else {
+            r.known_keys(t, path, {"kind", "name"});
+            test.kind = LabTest::Kind::none;
+        }
+        s.tests.push_back(test);
+    }
+}
+
+// The tables that make a specimen, as text: a saved specimen is reused only by a scene
+// whose fingerprint is the same.
+std::string specimen_fingerprint(const toml::table& root)
+{
+    std::ostringstream out;
+    for (const char* key : {"specimen", "materials", "contacts", "bonds"})
+        if (const toml::node* n = root.get(key)) {
+            toml::table one;
+            one.insert(key, *n);
+            if (auto* sp = one.get(key)->as_table(); sp && std::string(key) == "specimen") sp->erase("file");
+            out << one << '\n';
+        }
+    if (const toml::node* run = root.get("run"))
+        if (const toml::table* t = run->as_table())
+            for (const char* key : {"seed", "dt_safety", "local_damping"})
+                if (const toml::node* n = t->get(key)) out << "run." << key << " = " << node_text(*n) << '\n';
+    return out.str();
+}
+
 Scene parse_scene(const std::string& text, const std::string& path)
 {
     Scene s;
@@ -812,7 +973,16 @@ Scene parse_scene(const std::string& text, const std::string& path)
     }
     Reader r(path);
     r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
-                            "bonds", "output", "schedule"});
+                            "bonds", "output", "schedule", "specimen", "test"});
+    const bool lab = root.get("specimen") != nullptr;   // a graded specimen made at run time, then [[test]]s
+    if (lab) {
+        s.specimen.emplace();
+        for (const char* key : {"balls", "generate", "boundary", "walls", "schedule"})
+            if (root.get(key))
+                r.problem(key, "", "not used with [specimen]: the specimen, its mould and platens are made at run time");
+    } else if (root.get("test")) {
+        r.problem("test", "", "needs a [specimen] table (the [[test]]s run on a prepared specimen)");
+    }
     if (const toml::table* t = r.table(root, "", "scene", true)) {
         r.known_keys(*t, "scene", {"name", "description"});
         s.name = r.text(*t, "scene", "name", true).value_or("");
@@ -820,8 +990,21 @@ Scene parse_scene(const std::string& text, const std::string& path)
         if (s.name.empty() && t->get("name")) r.problem("scene.name", "\"\"", "must not be empty");
         if (s.name.find('/') != std::string::npos) r.problem("scene.name", "\"" + s.name + "\"", "must not contain '/'");
     }
-    const RunInput run = read_run(r, root, s);
+    const RunInput run = read_run(r, root, s, lab);
     const auto materials = read_materials(r, root, s.world);
+    if (lab) {
+        if (r.ok()) read_specimen(r, root, s, materials, run.dt_safety, specimen_fingerprint(root));
+        if (r.ok()) read_laws(r, root, s);
+        if (r.ok()) read_output(r, root, s);
+        read_tests(r, root, s);
+        r.finish();
+        s.world.ball_wall_law = true;   // platens (and the mould while packing)
+        if (s.specimen) {
+            s.specimen->contact_law = s.world.ball_ball_law;
+            s.specimen->burgers_contact = s.world.burgers_contact;
+        }
+        return s;
+    }
     if (r.ok()) read_balls(r, root, s.world, materials);
     std::vector<std::vector<BallId>> boundaries;
     if (r.ok()) boundaries = read_boundaries(r, root, s.world);

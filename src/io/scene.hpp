@@ -10,6 +10,8 @@
 #pragma once
 #include "engine/schedule.hpp"
 #include "engine/world.hpp"
+#include "lab/lab_tests.hpp"
+#include "lab/specimen.hpp"
 
 #include <filesystem>
 #include <string>
@@ -27,6 +29,15 @@ struct OutputSpec {
     std::string reference;   // "", "burgers_creep" or "burgers_rate": closed-form columns for track_bonds[0]
 };
 
+// One laboratory test of a [specimen] scene, run on its own copy of the specimen.
+struct LabTest {
+    enum class Kind { uniaxial, creep, none };
+    std::string name;            // output stem suffix; default the kind
+    Kind kind = Kind::none;
+    UniaxialSpec uniaxial;
+    CreepSpec creep;
+};
+
 struct Scene {
     std::string path;          // as given
     std::string text;          // the file's text, stored in the output
@@ -37,6 +48,11 @@ struct Scene {
     World world;               // built, not yet prepared
     Schedule schedule;         // [[schedule]]: timed changes; run_scene applies them before each step
     OutputSpec output;
+    // A [specimen] scene (lab/): the World is empty until the specimen is made at run time.
+    std::optional<SpecimenSpec> specimen;
+    std::string specimen_file;          // reuse / save the prepared specimen here ("" = output dir)
+    std::string specimen_fingerprint;   // the tables that make it (a saved one must match)
+    std::vector<LabTest> tests;
 };
 
 // Reads, validates and builds. Throws InputError listing every problem.

@@ -70,7 +70,8 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y)
     return c1;
 }
 
-UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress)
+UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress,
+                            const std::function<void(const World&)>& at_turn)
 {
     if (!(spec.strain_rate > 0.0) || !(spec.target_strain > 0.0) || spec.record_every < 1)
         throw std::invalid_argument("run_uniaxial: strain_rate and target_strain must be > 0, record_every >= 1");
@@ -91,6 +92,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
         const bool record = k % spec.record_every == 0;
         if (phase == 0 && eps >= spec.target_strain) {
             out.records.push_back(record_of(w, g, phase));
+            if (at_turn) at_turn(w);
             if (!spec.unload) break;
             phase = 1;   // reverse at this step boundary: the motion over the next step
             w.walls[g.bottom].velocity = Vec3(0.0, 0.0, -v);
@@ -115,10 +117,13 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
             out.peak_stress = r.stress;
             out.strain_at_peak = r.axial_strain;
         }
+    // The specimen starts at the seating stress sigma_0 the platens held after preparation:
+    // the window is sigma_0 + fit_fraction (peak - sigma_0).
+    const double sigma_0 = out.records.front().stress;
     std::vector<double> ea, sa, er;
     for (const LabRecord& r : out.records) {
         if (r.phase != 0) continue;
-        if (r.stress <= spec.fit_fraction * out.peak_stress && r.axial_strain <= out.strain_at_peak) {
+        if (r.stress <= sigma_0 + spec.fit_fraction * (out.peak_stress - sigma_0) && r.axial_strain <= out.strain_at_peak) {
             ea.push_back(r.axial_strain);
             sa.push_back(r.stress);
             er.push_back(r.radial_strain);
@@ -131,7 +136,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
     out.fit_points = static_cast<double>(ea.size());
     if (ea.size() >= 2) {
         out.youngs_modulus = fitted_slope(ea, sa);
-        out.poisson_ratio = -fitted_slope(ea, er);
+        out.poisson_ratio = fitted_slope(ea, er);   // compression-positive eps_a, expansion-positive eps_r
     }
     count_modes(w, out.broken_tension, out.broken_shear);
     return out;
@@ -145,7 +150,8 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
     const SpecimenGauges g = specimen_gauges(w);
     const auto start = clock_type::now();
     const double dt = w.settings.dt;
-    const double max_speed = spec.max_speed > 0.0 ? spec.max_speed : 10.0 * g.height0 / spec.ramp_time;
+    const double max_speed = spec.max_speed > 0.0 ? spec.max_speed : 0.01 * g.height0 / spec.ramp_time;
+    const double sigma_0 = platen_stress(w, g, g.top);   // seating stress left by the preparation
     const double t0 = w.time + spec.ramp_time;   // hold starts [s]
     const double t_end = t0 + spec.duration;
     w.walls[g.bottom].velocity = Vec3::Zero();
@@ -170,7 +176,8 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
             w.walls[g.top].surface(w.balls[c.ball].position, h, normal);
             if (h < w.balls[c.ball].radius) k_platen += c.params.k_n;
         }
-        const double target = spec.stress * std::min(1.0, (w.time + dt - (t0 - spec.ramp_time)) / spec.ramp_time);
+        const double ramp = std::min(1.0, (w.time + dt - (t0 - spec.ramp_time)) / spec.ramp_time);
+        const double target = sigma_0 + (spec.stress - sigma_0) * ramp;
         const double error = target - platen_stress(w, g, g.top);
         double speed = k_platen > 0.0 ? spec.gain * g.area0 * error / (k_platen * dt) : max_speed;
         speed = std::clamp(speed, -max_speed, max_speed);

@@ -6,8 +6,10 @@
 // stays centred) until the axial strain reaches the target, then move back at the
 // same speed until the specimen leaves the platens (axial stress <= 0) or the strain
 // is back to zero. E and nu come from a least-squares line (GSL) through the loading
-// records whose stress is at most fit_fraction x the peak: E = d sigma_a / d eps_a,
-// nu = -d eps_r / d eps_a. Quasi-static check: kinetic energy over the work the
+// records whose stress is at most sigma_0 + fit_fraction (peak - sigma_0), sigma_0 the
+// seating stress at the start: E = d sigma_a / d eps_a,
+// nu = d eps_r / d eps_a (eps_a compression positive, eps_r expansion positive).
+// Quasi-static check: kinetic energy over the work the
 // platens did, E_kin / W, reported as its maximum once W is established (strain
 // above 10 % of the target).
 //
@@ -16,14 +18,16 @@
 // k_platen = sum of the normal stiffnesses of the balls touching it. With alpha < 1 the
 // platen stress moves a fraction alpha of its error per step as seen through the
 // platen's own contacts (the stiffest, immediate response), so the loop is stable for
-// alpha < 1 whatever the specimen; |v| is capped at max_speed. The target ramps from
-// 0 to sigma over ramp_time (no impact), then is held for `duration`; creep time
+// alpha < 1 whatever the specimen; |v| is capped at max_speed (default 1 % of H0 per
+// ramp_time). The target ramps from the seating stress to sigma over ramp_time (no
+// impact), then is held for `duration`; creep time
 // starts at the end of the ramp. Reported: strain vs time, and the stress error
 // max |sigma_top - sigma| / sigma and its RMS over the hold.
 #pragma once
 #include "lab/gauges.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <vector>
 
@@ -73,7 +77,7 @@ struct CreepSpec {
     double ramp_time = 0.0;          // [s] from 0 to the target
     double duration = 0.0;           // hold [s]
     double gain = 0.5;               // alpha in (0, 1) [-]
-    double max_speed = 0.0;          // platen speed cap [m/s]; 0: 10 x H0 / (ramp_time) 
+    double max_speed = 0.0;          // platen speed cap [m/s]; 0: 0.01 H0 / ramp_time
     int record_every = 10;
     std::int64_t max_steps = 100'000'000;
 };
@@ -90,7 +94,9 @@ struct CreepResult {
 
 // Both run on a World whose balls sit between two platens (specimen_gauges()); it is
 // prepared here if it is not yet. Progress lines go to `progress` when given.
-UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress = nullptr);
+// `at_turn`, when given, sees the World at the turn from loading to unloading.
+UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress = nullptr,
+                            const std::function<void(const World&)>& at_turn = {});
 CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress = nullptr);
 
 // Least-squares line y = c0 + c1 x (GSL); returns c1.

@@ -1,0 +1,159 @@
+// io/lab_run.cpp -- see lab_run.hpp.
+#include "io/lab_run.hpp"
+
+#include "engine/step.hpp"
+#include "io/checkpoint.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace adem {
+
+namespace fs = std::filesystem;
+
+History lab_history(const std::vector<LabRecord>& records)
+{
+    History h;
+    h.columns = {{"time", "s"},         {"axial_strain", "-"},  {"radial_strain", "-"}, {"axial_stress", "Pa"},
+                 {"stress_top", "Pa"},  {"stress_bottom", "Pa"}, {"target_stress", "Pa"}, {"kinetic_energy", "J"},
+                 {"work_in", "J"},      {"bonds_intact", "-"},   {"bonds_broken", "-"},   {"phase", "-"}};
+    for (const LabRecord& r : records)
+        h.rows.push_back({r.time, r.axial_strain, r.radial_strain, r.stress, r.stress_top, r.stress_bottom,
+                          r.target_stress, r.kinetic, r.work, r.bonds_intact, r.bonds_broken,
+                          static_cast<double>(r.phase)});
+    return h;
+}
+
+namespace {
+
+void write_summary(const fs::path& path, const std::vector<LabSummaryRow>& rows)
+{
+    const fs::path partial = path.string() + ".partial";
+    {
+        std::ofstream out(partial);
+        if (!out) throw std::runtime_error("cannot write " + partial.string());
+        out << "test,quantity,value,unit\n";
+        out.precision(10);
+        for (const LabSummaryRow& r : rows) out << r.test << ',' << r.quantity << ',' << r.value << ',' << r.unit << '\n';
+        if (!out) throw std::runtime_error("cannot write " + partial.string());
+    }
+    fs::rename(partial, path);
+}
+
+World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary& summary, std::vector<LabSummaryRow>& rows,
+                            bool verbose)
+{
+    if (fs::exists(file)) {
+        CheckpointInfo info;
+        World w = load_checkpoint(file, &info);
+        if (info.note != s.specimen_fingerprint)
+            throw InputError(s.path, {{"specimen.file", file.string(),
+                                       "was prepared from other [specimen], [materials], [contacts] or [bonds] "
+                                       "tables (or run.seed/dt_safety): delete it, or point specimen.file elsewhere"}});
+        summary.specimen_reused = true;
+        if (verbose) std::cout << "specimen: reused " << file.string() << " (" << w.balls.size() << " balls, "
+                               << w.bond_count() << " bonds)\n";
+        return w;
+    }
+    SpecimenReport rep;
+    const auto start = std::chrono::steady_clock::now();
+    World w = prepare_specimen(*s.specimen, rep, verbose ? &std::cout : nullptr);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fs::create_directories(file.parent_path().empty() ? fs::path(".") : file.parent_path());
+    save_checkpoint(w, file, {s.text, s.specimen->packing.seed, s.specimen_fingerprint});
+    const std::string t = "specimen";
+    rows.push_back({t, "particles", static_cast<double>(rep.packing.particles), "-"});
+    rows.push_back({t, "solid_fraction", rep.packing.solid_fraction, "-"});
+    rows.push_back({t, "packing_unbalanced_ratio", rep.packing.unbalanced_ratio, "-"});
+    rows.push_back({t, "packing_steps", static_cast<double>(rep.packing.steps), "-"});
+    rows.push_back({t, "packing_seconds", rep.packing.seconds, "s"});
+    rows.push_back({t, "mean_overlap_over_radius", rep.packing.mean_overlap_over_radius, "-"});
+    rows.push_back({t, "largest_diameter", rep.packing.largest_d, "m"});
+    rows.push_back({t, "smallest_diameter", rep.packing.smallest_d, "m"});
+    rows.push_back({t, "packing_stress", rep.packing_stress, "Pa"});
+    rows.push_back({t, "seated_stress", rep.seated_stress, "Pa"});
+    rows.push_back({t, "seating_steps", static_cast<double>(rep.seating_steps), "-"});
+    rows.push_back({t, "bonds", static_cast<double>(rep.bonds), "-"});
+    rows.push_back({t, "bond_coordination", rep.coordination, "-"});
+    rows.push_back({t, "settle_unbalanced_ratio", rep.settle_ratio, "-"});
+    rows.push_back({t, "settle_steps", static_cast<double>(rep.settle_steps), "-"});
+    rows.push_back({t, "prepare_seconds", seconds, "s"});
+    rows.push_back({t, "dt", w.settings.dt, "s"});
+    return w;
+}
+
+}  // namespace
+
+LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
+{
+    const auto start = std::chrono::steady_clock::now();
+    const fs::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
+    const bool verbose = options.verbose;
+    LabRunSummary summary;
+    std::vector<LabSummaryRow> rows;
+    summary.specimen = s.specimen_file.empty() ? dir / (s.output.stem + "_specimen.h5") : fs::path(s.specimen_file);
+    const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose);
+    if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
+
+    const std::map<std::string, std::string> provenance = {
+        {"program", "asphalt-dem"}, {"version", ADEM_VERSION}, {"scene_path", s.path},
+        {"scene_name", s.name},     {"seed", std::to_string(s.seed)}, {"specimen", summary.specimen.string()}};
+    for (const LabTest& test : s.tests) {
+        if (test.kind == LabTest::Kind::none) continue;
+        World w = specimen;
+        w.settings.local_damping = s.world.settings.local_damping;
+        w.settings.threads = s.world.settings.threads;
+        w.settings.energy_check_every = s.world.settings.energy_check_every;
+        ResultWriter writer(dir / (s.output.stem + "_" + test.name), s.text, provenance);
+        writer.add_snapshot(snapshot_of(w));
+        std::ostream* progress = options.progress ? &std::cerr : nullptr;
+        std::vector<LabRecord> records;
+        const std::string& t = test.name;
+        if (test.kind == LabTest::Kind::uniaxial) {
+            const UniaxialResult r =
+                run_uniaxial(w, test.uniaxial, progress, [&](const World& x) { writer.add_snapshot(snapshot_of(x)); });
+            records = r.records;
+            rows.push_back({t, "youngs_modulus", r.youngs_modulus, "Pa"});
+            rows.push_back({t, "poisson_ratio", r.poisson_ratio, "-"});
+            rows.push_back({t, "fit_points", r.fit_points, "-"});
+            rows.push_back({t, "peak_stress", r.peak_stress, "Pa"});
+            rows.push_back({t, "strain_at_peak", r.strain_at_peak, "-"});
+            rows.push_back({t, "max_kinetic_to_work", r.max_kinetic_to_work, "-"});
+            rows.push_back({t, "platen_imbalance", r.platen_imbalance, "-"});
+            rows.push_back({t, "broken_tension", static_cast<double>(r.broken_tension), "-"});
+            rows.push_back({t, "broken_shear", static_cast<double>(r.broken_shear), "-"});
+            rows.push_back({t, "steps", static_cast<double>(r.steps), "-"});
+            rows.push_back({t, "seconds", r.seconds, "s"});
+        } else {
+            const CreepResult r = run_creep(w, test.creep, progress);
+            records = r.records;
+            rows.push_back({t, "max_stress_error", r.max_stress_error, "-"});
+            rows.push_back({t, "rms_stress_error", r.rms_stress_error, "-"});
+            rows.push_back({t, "strain_at_hold_start", r.strain_at_hold_start, "-"});
+            rows.push_back({t, "strain_at_end", r.strain_at_end, "-"});
+            rows.push_back({t, "broken_tension", static_cast<double>(r.broken_tension), "-"});
+            rows.push_back({t, "broken_shear", static_cast<double>(r.broken_shear), "-"});
+            rows.push_back({t, "steps", static_cast<double>(r.steps), "-"});
+            rows.push_back({t, "seconds", r.seconds, "s"});
+        }
+        writer.add_snapshot(snapshot_of(w));
+        writer.finish(lab_history(records), w.breakages);
+        summary.files.insert(summary.files.end(), {writer.h5_path(), writer.csv_path(), writer.xdmf_path()});
+        if (verbose) {
+            std::cout << "test " << t << ":";
+            for (const LabSummaryRow& r : rows)
+                if (r.test == t) std::cout << ' ' << r.quantity << " = " << r.value << (r.unit == "-" ? "" : " " + r.unit) << ';';
+            std::cout << '\n';
+        }
+    }
+    const fs::path table = dir / (s.output.stem + "_summary.csv");
+    write_summary(table, rows);
+    summary.files.push_back(table);
+    summary.rows = rows;
+    summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return summary;
+}
+
+}  // namespace adem

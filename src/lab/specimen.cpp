@@ -1,0 +1,125 @@
+// lab/specimen.cpp -- pack, bond, remove the mould, settle (see specimen.hpp).
+#include "lab/specimen.hpp"
+
+#include "engine/step.hpp"
+#include "lab/gauges.hpp"
+
+#include <chrono>
+#include <ostream>
+#include <stdexcept>
+
+namespace adem {
+
+std::int64_t settle(World& w, double ratio, double alpha, std::int64_t max_steps)
+{
+    const double alpha_before = w.settings.local_damping;
+    w.settings.local_damping = alpha;
+    if (!w.prepared) prepare(w);
+    std::int64_t k = 0;
+    // Check every 100 steps (the ratio needs the loads of a whole cycle to mean anything).
+    while (!(k > 0 && k % 100 == 0 && unbalanced_force_ratio(w) < ratio)) {
+        if (k >= max_steps)
+            throw std::runtime_error("settling: unbalanced-force ratio " + format_number(unbalanced_force_ratio(w))
+                                     + " still above " + format_number(ratio) + " after "
+                                     + std::to_string(max_steps) + " steps");
+        advance(w);
+        ++k;
+    }
+    w.settings.local_damping = alpha_before;
+    return k;
+}
+
+std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int64_t max_steps)
+{
+    const double alpha_before = w.settings.local_damping;
+    w.settings.local_damping = alpha;
+    if (!w.prepared) prepare(w);
+    const SpecimenGauges g = specimen_gauges(w);
+    const double v_max = 1.0e-5 * g.height0 / w.settings.dt;   // 1e-5 H0 per step
+    std::int64_t k = 0;
+    for (;; ++k) {
+        const double top = platen_stress(w, g, g.top);
+        if (k > 0 && k % 100 == 0 && std::abs(top - stress) <= 0.05 * stress && unbalanced_force_ratio(w) < ratio) break;
+        if (k >= max_steps)
+            throw std::runtime_error("seating: top platen stress " + format_number(top) + " Pa, target "
+                                     + format_number(stress) + " Pa, not reached in " + std::to_string(max_steps)
+                                     + " steps");
+        double k_platen = 0.0;   // the servo of lab/lab_tests.hpp, gain 0.5
+        for (const auto& c : w.wall_contacts) {
+            if (c.wall != g.top) continue;
+            double h;
+            Vec3 normal;
+            w.walls[g.top].surface(w.balls[c.ball].position, h, normal);
+            if (h < w.balls[c.ball].radius) k_platen += c.params.k_n;
+        }
+        double v = k_platen > 0.0 ? 0.5 * g.area0 * (stress - top) / (k_platen * w.settings.dt) : v_max;
+        v = std::clamp(v, -v_max, v_max);
+        w.walls[g.top].velocity = Vec3(0.0, 0.0, -v);
+        advance(w);
+    }
+    w.walls[g.top].velocity = Vec3::Zero();
+    w.settings.local_damping = alpha_before;
+    return k;
+}
+
+World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::ostream* progress)
+{
+    World w = pack_specimen(spec.packing, report.packing);
+    if (progress)
+        *progress << "packed " << report.packing.particles << " particles to solid fraction "
+                  << report.packing.solid_fraction << " in " << report.packing.seconds << " s (unbalanced ratio "
+                  << report.packing.unbalanced_ratio << ")\n";
+    {
+        const SpecimenGauges g = specimen_gauges(w);
+        w.settings.allow_unstable_dt = false;
+        prepare(w);
+        report.packing_stress = platen_stress(w, g, g.top);
+        report.seating_steps = seat(w, spec.seating_stress, spec.settle_ratio, spec.settle_damping, spec.max_settle_steps);
+        report.seated_stress = platen_stress(w, g, g.top);
+        if (progress)
+            *progress << "seated from " << report.packing_stress << " Pa to " << report.seated_stress << " Pa in "
+                      << report.seating_steps << " steps\n";
+    }
+    if (spec.contact_law != BallBallLaw::linear) {
+        w.ball_ball_law = spec.contact_law;
+        w.burgers_contact = spec.burgers_contact;
+        w.contacts.clear();
+    }
+    if (spec.bonds) report.bonds = bond_close_pairs(w, *spec.bonds, spec.gap_tolerance);
+    if (spec.remove_mould) {
+        const int mould = wall_named(w, "mould");
+        if (mould >= 0) remove_wall(w, mould);
+    }
+    // Fresh start with the bonds in: the time step from the estimate that now includes them.
+    w.settings.allow_unstable_dt = false;
+    w.prepared = false;
+    w.needs_detection = true;
+    w.settings.dt = 0.0;
+    {
+        World probe = w;
+        prepare(probe);
+        w.settings.dt = spec.dt_safety * estimate_critical_time_step(probe).dt;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    report.settle_steps = settle(w, spec.settle_ratio, spec.settle_damping, spec.max_settle_steps);
+    report.settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.settle_ratio = unbalanced_force_ratio(w);
+    report.coordination = 2.0 * static_cast<double>(w.bond_count()) / static_cast<double>(w.balls.size());
+    if (progress)
+        *progress << "bonded " << report.bonds << " pairs (coordination " << report.coordination
+                  << "), settled in " << report.settle_steps << " steps to ratio " << report.settle_ratio << '\n';
+    for (Ball& b : w.balls) {
+        b.velocity = Vec3::Zero();
+        b.spin = Vec3::Zero();
+    }
+    for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
+    w.time = 0.0;
+    w.step = 0;
+    w.energy = {};
+    w.breakages.clear();
+    w.prepared = false;
+    w.needs_detection = true;
+    return w;
+}
+
+}  // namespace adem

@@ -1,0 +1,62 @@
+// lab/specimen.hpp -- a prepared specimen: packed (specimen/packing.hpp), bonded, the
+// mould removed for unconfined tests, and settled again.
+//
+// 1. pack_specimen(): graded spheres in the mould between two platens, in equilibrium.
+// 1b. Seating: the top platen is servo-controlled (as in lab/lab_tests.hpp) from the
+//    packing stress down to seating_stress, with the mould still on, and the packing
+//    settled there (|sigma_top - sigma_s| <= 5 %, ratio < settle_ratio), so the bonds are
+//    made in a specimen that carries only the seating stress.
+// 2. The scene's ball-ball law replaces the packing's linear one (a Burger's contact
+//    starts from the current overlaps). Bonds (parallel or Burger's, engine/bonding.hpp) between every ball pair whose gap
+//    is at most gap_tolerance; they start unloaded, so the packing stays in equilibrium.
+// 3. The mould (wall "mould") is removed when remove_mould; the specimen relaxes the
+//    radial contact forces the mould held: it is cycled with local damping until
+//    unbalanced_force_ratio() < settle_ratio.
+// 4. The World is reset to a start: time 0, step 0, energy ledger zero, velocities
+//    and spins zero, not prepared; dt = dt_safety x the estimate with the bonds.
+#pragma once
+#include "engine/bonding.hpp"
+#include "specimen/packing.hpp"
+
+#include <iosfwd>
+#include <optional>
+
+namespace adem {
+
+struct SpecimenSpec {
+    PackingSpec packing;
+    BallBallLaw contact_law = BallBallLaw::linear;   // ball-ball law of the tests
+    BurgersContactSpec burgers_contact;              // when contact_law is burgers
+    std::optional<BondSpec> bonds;     // none: an unbonded granular specimen
+    double gap_tolerance = 0.0;        // [m]
+    bool remove_mould = true;
+    double settle_ratio = 1e-3;        // [-]
+    double seating_stress = 1.0e4;     // axial platen stress the bonds are made at [Pa]
+    double settle_damping = 0.7;       // alpha_d while settling [-]
+    std::int64_t max_settle_steps = 2'000'000;
+    double dt_safety = 0.8;            // dt / estimate for the test [-]
+};
+
+struct SpecimenReport {
+    PackingReport packing;
+    double packing_stress = 0.0;        // top platen stress after packing [Pa]
+    double seated_stress = 0.0;         // after seating [Pa]
+    std::int64_t seating_steps = 0;
+    std::size_t bonds = 0;
+    double settle_ratio = 0.0;          // reached [-]
+    std::int64_t settle_steps = 0;
+    double settle_seconds = 0.0;        // wall time [s]
+    double coordination = 0.0;          // bonds per ball x 2 [-]
+};
+
+// Throws InputError (bad spec) or std::runtime_error (cannot be made).
+World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::ostream* progress = nullptr);
+
+// Servo the top platen to `stress` [Pa] and settle; returns the steps taken.
+std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int64_t max_steps);
+
+// Cycles w (local damping alpha) until unbalanced_force_ratio() < ratio; returns the
+// steps taken. Throws std::runtime_error after max_steps.
+std::int64_t settle(World& w, double ratio, double alpha, std::int64_t max_steps);
+
+}  // namespace adem
