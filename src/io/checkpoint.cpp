@@ -65,9 +65,29 @@ template <> struct Fields<Ball> {
         f(pre + "mass", "kg", b.mass);
         f(pre + "inertia", "kg m^2", b.inertia);
         f(pre + "material", "-", b.material, "row of /materials");
+        if constexpr (requires { b.clump; }) f(pre + "clump", "-", b.clump, "row of /clumps, -1: free ball");
         f(pre + "fixed", "-", b.fixed, "1: motion prescribed");
         f(pre + "applied_force", "N", b.applied_force);
         f(pre + "applied_moment", "N m", b.applied_moment);
+    }
+};
+
+// A rigid clump (bodies/clump.hpp); constrained so this file builds with or without it.
+template <class C>
+concept ClumpLike = requires(C& c) { c.pebbles; c.body_offsets; c.angular_momentum; c.body_inertia; };
+template <ClumpLike C> struct Fields<C> {
+    template <class O, class F> static void visit(O& c, F& f, const std::string& pre)
+    {
+        f(pre + "pebbles", "-", c.pebbles, "rows of /balls; ragged, pebbles_count per clump");
+        f(pre + "body_offsets", "m", c.body_offsets, "pebble centres in the body frame; ragged");
+        f(pre + "position", "m", c.position, "centre of mass X^n");
+        f(pre + "velocity", "m/s", c.velocity, "V at the half step n - 1/2");
+        f(pre + "angular_momentum", "kg m^2/s", c.angular_momentum, "L at n - 1/2, space frame, about X");
+        f(pre + "spin", "rad/s", c.spin, "omega at the half step n - 1/2");
+        f(pre + "orientation", "-", c.orientation, "unit quaternion w, x, y, z; principal body frame -> space");
+        f(pre + "body_inertia", "kg m^2", c.body_inertia, "principal moments");
+        f(pre + "mass", "kg", c.mass);
+        f(pre + "fixed", "-", c.fixed, "1: motion prescribed");
     }
 };
 
@@ -290,7 +310,7 @@ template <> constexpr int enum_values<Wall::Kind> = 2;
 template <> constexpr int enum_values<BreakMode> = 4;
 template <> constexpr int enum_values<BallBallLaw> = 3;
 
-enum class Kind { real, integer, text };
+enum class Kind { real, integer, text, ragged };
 
 template <class T> struct Element {
     static_assert(std::is_integral_v<T> || std::is_enum_v<T>, "no checkpoint element for this type");
@@ -335,6 +355,11 @@ template <> struct Element<Quat> {
     static void put(const Quat& q, std::vector<double>& out) { out.insert(out.end(), {q.w(), q.x(), q.y(), q.z()}); }
     static void get(Quat& q, const double* in) { q = Quat(in[0], in[1], in[2], in[3]); }
 };
+template <class T> struct Element<std::vector<T>> {   // a list per row: flattened + count
+    static constexpr Kind kind = Kind::ragged;
+    static constexpr int width = Element<T>::width;
+    using Inner = Element<T>;
+};
 template <> struct Element<std::string> {
     static constexpr Kind kind = Kind::text;
     static constexpr int width = 1;
@@ -357,6 +382,9 @@ struct Column {
     std::vector<double> real;
     std::vector<std::int64_t> integer;
     std::vector<std::string> text;
+    Kind inner = Kind::real;             // ragged: kind of the elements
+    std::vector<std::int64_t> count;     // ragged: elements per row
+    std::vector<std::size_t> start;      // ragged, read: first element of each row
 };
 
 struct Registrar {   // the columns of a record type, from a default-constructed one
@@ -373,6 +401,11 @@ struct Registrar {   // the columns of a record type, from a default-constructed
         c.kind = E::kind;
         c.width = E::width;
         if constexpr (E::kind == Kind::integer) c.file_type = E::file();
+        if constexpr (E::kind == Kind::ragged) {
+            c.inner = E::Inner::kind;
+            static_assert(E::Inner::kind == Kind::real || E::Inner::kind == Kind::integer, "no ragged strings");
+            if constexpr (E::Inner::kind == Kind::integer) c.file_type = E::Inner::file();
+        }
         cols.push_back(std::move(c));
     }
 };
@@ -397,7 +430,13 @@ struct Appender {    // one row into the columns
         Column& c = cols[j++];
         if constexpr (E::kind == Kind::real) E::put(v, c.real);
         else if constexpr (E::kind == Kind::integer) c.integer.push_back(E::to_int(v));
-        else c.text.push_back(v);
+        else if constexpr (E::kind == Kind::ragged) {
+            c.count.push_back(static_cast<std::int64_t>(v.size()));
+            for (const auto& x : v) {
+                if constexpr (E::Inner::kind == Kind::real) E::Inner::put(x, c.real);
+                else c.integer.push_back(E::Inner::to_int(x));
+            }
+        } else c.text.push_back(v);
     }
 };
 
@@ -417,6 +456,16 @@ struct Assigner {    // row i of the columns into a record
             if (!E::from_int(c.integer[i], v))
                 bad(file, group + "/" + c.name, "row " + std::to_string(i) + ": value " + std::to_string(c.integer[i])
                                                 + " out of range");
+        } else if constexpr (E::kind == Kind::ragged) {
+            v.resize(static_cast<std::size_t>(c.count[i]));
+            const std::size_t w = static_cast<std::size_t>(c.width);
+            for (std::size_t k = 0; k < v.size(); ++k) {
+                const std::size_t at = c.start[i] + k;
+                if constexpr (E::Inner::kind == Kind::real) E::Inner::get(v[k], c.real.data() + at * w);
+                else if (!E::Inner::from_int(c.integer[at], v[k]))
+                    bad(file, group + "/" + c.name, "element " + std::to_string(at) + ": value "
+                                                        + std::to_string(c.integer[at]) + " out of range");
+            }
         } else v = c.text[i];
     }
 };
@@ -471,6 +520,18 @@ void write_table(hid_t parent, const std::string& group, const std::vector<Rec>&
         } else if (c.kind == Kind::integer) {
             h5::write_dataset(where, leaf, c.file_type, H5T_NATIVE_INT64, c.integer.data(), c.integer.size(), {n},
                               c.units);
+        } else if (c.kind == Kind::ragged) {
+            const hsize_t m = c.inner == Kind::real ? c.real.size() / static_cast<std::size_t>(c.width) : c.integer.size();
+            std::vector<hsize_t> dims{m};
+            if (c.width > 1) dims.push_back(static_cast<hsize_t>(c.width));
+            if (c.inner == Kind::real)
+                h5::write_dataset(where, leaf, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, c.real.data(), c.real.size(), dims,
+                                  c.units);
+            else
+                h5::write_dataset(where, leaf, c.file_type, H5T_NATIVE_INT64, c.integer.data(), c.integer.size(),
+                                  dims, c.units);
+            h5::write_dataset(where, leaf + "_count", H5T_STD_I64LE, H5T_NATIVE_INT64, c.count.data(), c.count.size(),
+                              {n}, "-");
         } else {
             h5::write_strings(where, leaf, c.text, c.units);
         }
@@ -511,7 +572,7 @@ struct Reader {
         for (std::size_t j = 0; j < cols.size(); ++j) {
             Column& c = cols[j];
             const std::string path = group + "/" + c.name;
-            const std::size_t rows = rows_of(path, c.width);
+            const std::size_t rows = c.kind == Kind::ragged ? rows_of(path + "_count", 1) : rows_of(path, c.width);
             if (j == 0) n = rows;
             else if (rows != n)
                 bad(file, "/" + path, std::to_string(rows) + " rows, /" + group + "/" + cols[0].name + " has "
@@ -522,6 +583,26 @@ struct Reader {
             } else if (c.kind == Kind::integer) {
                 c.integer.resize(rows);
                 h5::read_dataset(root, path, H5T_NATIVE_INT64, c.integer.data(), rows);
+            } else if (c.kind == Kind::ragged) {
+                c.count.resize(rows);
+                h5::read_dataset(root, path + "_count", H5T_NATIVE_INT64, c.count.data(), rows);
+                std::size_t total = 0;
+                for (std::int64_t k : c.count) {
+                    if (k < 0) bad(file, "/" + path + "_count", "negative count");
+                    c.start.push_back(total);
+                    total += static_cast<std::size_t>(k);
+                }
+                const std::size_t m = rows_of(path, c.width);
+                if (m != total)
+                    bad(file, "/" + path, std::to_string(m) + " elements, /" + path + "_count sums to "
+                                             + std::to_string(total));
+                if (c.inner == Kind::real) {
+                    c.real.resize(m * static_cast<std::size_t>(c.width));
+                    h5::read_dataset(root, path, H5T_NATIVE_DOUBLE, c.real.data(), c.real.size());
+                } else {
+                    c.integer.resize(m);
+                    h5::read_dataset(root, path, H5T_NATIVE_INT64, c.integer.data(), m);
+                }
             } else {
                 c.text = h5::read_strings(root, path);
             }
@@ -620,7 +701,8 @@ void read_record(const Reader& r, const std::string& group, O& obj)
 // ---- Consistency --------------------------------------------------------------------
 
 // What the engine indexes without checking; a file that breaks it would crash a run.
-void check_consistency(const World& w, const fs::path& file)
+template <class W>
+void check_consistency(const W& w, const fs::path& file)
 {
     const auto n = static_cast<std::int64_t>(w.balls.size());
     auto ball_ok = [&](std::int64_t i) { return i >= 0 && i < n; };
@@ -641,6 +723,22 @@ void check_consistency(const World& w, const fs::path& file)
     for (std::size_t k = 0; k < w.breakages.size(); ++k)
         if (!ball_ok(w.breakages[k].a) || !ball_ok(w.breakages[k].b))
             bad(file, "/breakages", "row " + std::to_string(k) + ": invalid pair key");
+    if constexpr (requires { w.clumps; }) {
+        const auto nc = static_cast<std::int64_t>(w.clumps.size());
+        for (std::size_t i = 0; i < w.balls.size(); ++i)
+            if (w.balls[i].clump < -1 || w.balls[i].clump >= nc)
+                bad(file, "/balls/clump", "row " + std::to_string(i) + ": no such clump");
+        for (std::size_t k = 0; k < w.clumps.size(); ++k) {
+            const auto& c = w.clumps[k];
+            bool ok = c.body_offsets.size() == c.pebbles.size();
+            for (BallId p : c.pebbles) ok = ok && ball_ok(p) && w.balls[p].clump == static_cast<int>(k);
+            if (!ok) bad(file, "/clumps/pebbles", "clump " + std::to_string(k) + ": pebbles do not match /balls/clump");
+        }
+        const std::size_t cl = w.clump_force.size();
+        if ((cl != 0 && cl != w.clumps.size()) || w.clump_moment.size() != cl || w.clump_net_force.size() != cl
+            || w.clump_net_moment.size() != cl)
+            bad(file, "/loads", "per-clump load arrays do not match the " + std::to_string(w.clumps.size()) + " clumps");
+    }
     const std::size_t nb = w.balls.size();
     const std::size_t loads = w.force.size();
     if ((loads != 0 && loads != nb) || w.moment.size() != loads || w.net_force.size() != loads
@@ -663,7 +761,8 @@ std::string utc_now()
 
 constexpr const char* format_name = "asphalt-dem checkpoint";
 
-void write_world(hid_t root, const World& w, const CheckpointInfo& info)
+template <class W>
+void write_world(hid_t root, const W& w, const CheckpointInfo& info)
 {
     h5::write_attribute(root, "format", std::string(format_name));
     h5::write_attribute(root, "format_version", checkpoint_format_version);
@@ -680,12 +779,19 @@ void write_world(hid_t root, const World& w, const CheckpointInfo& info)
     write_table(root, "materials", w.materials);
     write_table(root, "balls", w.balls);
     write_table(root, "walls", w.walls);
+    if constexpr (requires { w.clumps; }) write_table(root, "clumps", w.clumps);
     {
         h5::Id g = h5::create_group(root, "loads", true);
         write_vectors(g.get(), "force", w.force, "N");
         write_vectors(g.get(), "moment", w.moment, "N m");
         write_vectors(g.get(), "net_force", w.net_force, "N");
         write_vectors(g.get(), "net_moment", w.net_moment, "N m");
+        if constexpr (requires { w.clump_force; }) {
+            write_vectors(g.get(), "clump_force", w.clump_force, "N");
+            write_vectors(g.get(), "clump_moment", w.clump_moment, "N m");
+            write_vectors(g.get(), "clump_net_force", w.clump_net_force, "N");
+            write_vectors(g.get(), "clump_net_moment", w.clump_net_moment, "N m");
+        }
         g.close("H5Gclose", "/loads");
     }
     {
@@ -700,7 +806,8 @@ void write_world(hid_t root, const World& w, const CheckpointInfo& info)
     write_table(root, "breakages", w.breakages);
 }
 
-World read_world(const Reader& r, CheckpointInfo* info)
+template <class W>
+W read_world(const Reader& r, CheckpointInfo* info)
 {
     const hid_t root = r.root;
     if (!h5::has_attribute(root, "format") || h5::read_string_attribute(root, "format") != format_name)
@@ -716,7 +823,7 @@ World read_world(const Reader& r, CheckpointInfo* info)
         info->note = h5::read_string_attribute(root, "note");
     }
 
-    World w;
+    W w;
     read_record<WorldScalars>(r, "world", w);
     read_record<Settings>(r, "settings", w.settings);
     read_record<EnergyLedger>(r, "energy", w.energy);
@@ -724,10 +831,17 @@ World read_world(const Reader& r, CheckpointInfo* info)
     w.materials = r.table<Material>("materials");
     w.balls = r.table<Ball>("balls");
     w.walls = r.table<Wall>("walls");
+    if constexpr (requires { w.clumps; }) w.clumps = r.table<typename decltype(w.clumps)::value_type>("clumps");
     w.force = r.vectors("loads/force");
     w.moment = r.vectors("loads/moment");
     w.net_force = r.vectors("loads/net_force");
     w.net_moment = r.vectors("loads/net_moment");
+    if constexpr (requires { w.clump_force; }) {
+        w.clump_force = r.vectors("loads/clump_force");
+        w.clump_moment = r.vectors("loads/clump_moment");
+        w.clump_net_force = r.vectors("loads/clump_net_force");
+        w.clump_net_moment = r.vectors("loads/clump_net_moment");
+    }
     {
         ScalarReader s{r, "detection"};
         Fields<DetectionScalars>::visit(w, s, "");
@@ -749,12 +863,12 @@ void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo&
     fs::path tmp = path;
     tmp += ".partial";
     try {
-        check_consistency(w, path);
+        check_consistency<World>(w, path);
         std::error_code ec;
         fs::remove(tmp, ec);
         {
             h5::Id file = h5::create_file(tmp);
-            write_world(file.get(), w, info);
+            write_world<World>(file.get(), w, info);
             h5::close_file(file, tmp);
         }
         fs::rename(tmp, path);   // atomic on one file system: an old file stays until now
@@ -772,7 +886,7 @@ World load_checkpoint(const fs::path& path, CheckpointInfo* info)
     try {
         h5::Id file = h5::open_file_read_only(path);
         const Reader r{file.get(), path};
-        World w = read_world(r, info);
+        World w = read_world<World>(r, info);
         h5::close_file(file, path);
         return w;
     } catch (const CheckpointError&) {

@@ -18,7 +18,11 @@
 //   /materials        table: name, density, contact_modulus, stiffness_ratio, friction
 //   /balls            table: position, velocity, spin, orientation, radius, mass, ...
 //   /walls            table: name, kind, point, direction, radius, velocity, k_n, ...
-//   /loads            force, moment, net_force, net_moment (N x 3, or 0 x 3 unprepared)
+//   /clumps           table (when World has clumps): pebbles and body_offsets ragged
+//                     (flattened, with pebbles_count / body_offsets_count per clump),
+//                     position, velocity, angular_momentum, spin, orientation, ...
+//   /loads            force, moment, net_force, net_moment (N x 3, or 0 x 3 unprepared),
+//                     clump_force, clump_moment, clump_net_force, clump_net_moment
 //   /detection        needs_detection, skin, detections, positions_at_detection,
 //                     wall_points_at_detection
 //   /contacts, /burgers_contacts, /wall_contacts, /bonds, /burgers_bonds

@@ -213,6 +213,9 @@ Differ diff_worlds(const World& x, const World& y)
             f.d(p + ".mass", a.mass, b.mass);
             f.d(p + ".inertia", a.inertia, b.inertia);
             f.d(p + ".material", a.material, b.material);
+            [&](const auto& u, const auto& v) {   // clumps, when World has them
+                if constexpr (requires { u.clump; }) f.d(p + ".clump", u.clump, v.clump);
+            }(a, b);
             f.d(p + ".fixed", a.fixed, b.fixed);
             f.d(p + ".applied_force", a.applied_force, b.applied_force);
             f.d(p + ".applied_moment", a.applied_moment, b.applied_moment);
@@ -232,6 +235,31 @@ Differ diff_worlds(const World& x, const World& y)
             f.d(p + ".friction", a.friction, b.friction);
             f.d(p + ".force", a.force, b.force);
         }
+    [&](const auto& u, const auto& v) {
+        if constexpr (requires { u.clumps; }) {
+            if (f.size("clumps", u.clumps.size(), v.clumps.size()))
+                for (std::size_t i = 0; i < u.clumps.size(); ++i) {
+                    const std::string p = "clumps[" + std::to_string(i) + "]";
+                    const auto &a = u.clumps[i], &b = v.clumps[i];
+                    if (f.size(p + ".pebbles", a.pebbles.size(), b.pebbles.size()))
+                        for (std::size_t k = 0; k < a.pebbles.size(); ++k)
+                            f.d(p + ".pebbles[" + std::to_string(k) + "]", a.pebbles[k], b.pebbles[k]);
+                    f.d(p + ".body_offsets", a.body_offsets, b.body_offsets);
+                    f.d(p + ".position", a.position, b.position);
+                    f.d(p + ".velocity", a.velocity, b.velocity);
+                    f.d(p + ".angular_momentum", a.angular_momentum, b.angular_momentum);
+                    f.d(p + ".spin", a.spin, b.spin);
+                    f.d(p + ".orientation", a.orientation, b.orientation);
+                    f.d(p + ".body_inertia", a.body_inertia, b.body_inertia);
+                    f.d(p + ".mass", a.mass, b.mass);
+                    f.d(p + ".fixed", a.fixed, b.fixed);
+                }
+            f.d("clump_force", u.clump_force, v.clump_force);
+            f.d("clump_moment", u.clump_moment, v.clump_moment);
+            f.d("clump_net_force", u.clump_net_force, v.clump_net_force);
+            f.d("clump_net_moment", u.clump_net_moment, v.clump_net_moment);
+        }
+    }(x, y);
     const Settings &s = x.settings, &t = y.settings;
     f.d("settings.dt", s.dt, t.dt);
     f.d("settings.local_damping", s.local_damping, t.local_damping);
@@ -396,6 +424,27 @@ TEST_P(CheckpointCase, RoundTripEveryMemberExact)
     w.needs_detection = true;
     w.burgers_contact.shear_ratio = 2.0 / 3.0;
     w.breakages.push_back({12345678901LL, 1.0 / 3.0, 1, 2, Vec3(1, 2, 3), BreakMode::both, 1e7, 2e7});
+    [](auto& ww) {   // a clump record of two pebbles, when World has clumps (data only, not run)
+        if constexpr (requires { ww.clumps; }) {
+            typename std::decay_t<decltype(ww.clumps)>::value_type c;
+            c.pebbles = {10, 11};
+            c.body_offsets = {Vec3(-1e-3, 1.0 / 3.0, 0.0), Vec3(1e-3, -0.0, 2e-300)};
+            c.position = Vec3(1, 2, 3);
+            c.velocity = Vec3(0.1, -0.2, 0.3);
+            c.angular_momentum = Vec3(1e-9, 2e-9, -3e-9);
+            c.spin = Vec3(4, 5, 6);
+            c.orientation = Quat(0.5, -0.5, 0.5, 0.5);
+            c.body_inertia = Vec3(1e-10, 2e-10, 2e-10);
+            c.mass = 2e-5;
+            c.fixed = true;
+            ww.balls[10].clump = ww.balls[11].clump = static_cast<int>(ww.clumps.size());
+            ww.clumps.push_back(c);
+            ww.clump_force.resize(ww.clumps.size(), Vec3(7, 8, 9));
+            ww.clump_moment.resize(ww.clumps.size(), Vec3(-7, 8, 9));
+            ww.clump_net_force.resize(ww.clumps.size(), Vec3(7, -8, 9));
+            ww.clump_net_moment.resize(ww.clumps.size(), Vec3(7, 8, -9));
+        }
+    }(w);
     ASSERT_FALSE(w.bond_count() == 0 || w.wall_contacts.empty() || w.contact_candidates() == 0);
 
     const fs::path p = scratch("round_trip.h5");
@@ -605,8 +654,9 @@ TEST(CheckpointAtomic, FailedSaveLeavesNoFile)
 // change first. Update them only after both places list the new member.
 TEST(CheckpointCoverage, WorldLayoutIsTheOneTheCheckpointSaves)
 {
-    EXPECT_EQ(sizeof(World), 568u) << "World changed: save the new member in io/checkpoint.cpp";
-    EXPECT_EQ(sizeof(Ball), 192u) << "Ball changed: update Fields<Ball> in io/checkpoint.cpp";
+    constexpr bool clumps = requires(World w) { w.clumps; };   // rigid clumps (bodies/clump.hpp)
+    EXPECT_EQ(sizeof(World), clumps ? 688u : 568u) << "World changed: save the new member in io/checkpoint.cpp";
+    EXPECT_EQ(sizeof(Ball), clumps ? 208u : 192u) << "Ball changed: update Fields<Ball> in io/checkpoint.cpp";
     EXPECT_EQ(sizeof(Wall), 168u) << "Wall changed: update Fields<Wall>";
     EXPECT_EQ(sizeof(Material), 64u) << "Material changed: update Fields<Material>";
     EXPECT_EQ(sizeof(Settings), 80u) << "Settings changed: update Fields<Settings>";
@@ -617,7 +667,8 @@ TEST(CheckpointCoverage, WorldLayoutIsTheOneTheCheckpointSaves)
 // ---- Size and speed of a 10 000-ball bonded specimen --------------------------------
 
 // Contiguous binary64 columns: /balls holds exactly N x 181 bytes (3 x 3 + 4 + 3 + 2 x 3
-// doubles, an int32 material, a uint8 fixed), and the file adds only headers.
+// doubles, an int32 material, a uint8 fixed; + an int32 clump index when World has
+// clumps), and the file adds only headers.
 TEST(CheckpointSize, TenThousandBallBondedBlock)
 {
     World w = bonded_block(Case::parallel_bond, Eigen::Vector3i(14, 14, 13));
@@ -646,7 +697,8 @@ TEST(CheckpointSize, TenThousandBallBondedBlock)
              },
              &sum);
     const std::size_t nb = w.balls.size();
-    EXPECT_EQ(sum.group["balls"], nb * 181u);
+    constexpr bool clumps = requires(World x) { x.clumps; };
+    EXPECT_EQ(sum.group["balls"], nb * (clumps ? 185u : 181u));
     EXPECT_EQ(sum.group["bonds"], w.bonds.size() * (2 * 4 + 8 * 8 + 11 * 8));
     EXPECT_EQ(sum.group["contacts"], w.contacts.size() * (2 * 4 + 3 * 8 + 6 * 8));
     const auto size = fs::file_size(p);
