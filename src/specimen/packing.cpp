@@ -338,6 +338,7 @@ World pack_specimen(const PackingSpec& spec, PackingReport& report)
     report.smallest_d = d.back();
     report.mean_overlap_over_radius = overlap;
     report.growth_held_steps = held;
+    report.touching_contacts = contact_sums(w).touching;
 
     // Hand over at rest, with the specimen's own friction.
     w.materials = {spec.material};

@@ -73,6 +73,7 @@ struct PackingReport {
     double largest_d = 0.0, smallest_d = 0.0;   // [m]
     double mean_overlap_over_radius = 0.0;   // mean_overlap_ratio() at the end [-]
     std::int64_t growth_held_steps = 0;      // steps with growth held by the overlap rule
+    std::size_t touching_contacts = 0;       // ball-ball and ball-wall at the end; 0: a loose packing
 };
 
 // Every problem with the spec; fields prefix.mould_diameter_m etc.

@@ -85,6 +85,7 @@ TEST(PackingLoose, ReachesFractionWithoutOverlap)
     expect_solid_fraction(s, r, w);
     EXPECT_EQ(r.unbalanced_ratio, 0.0);
     EXPECT_EQ(r.mean_overlap_over_radius, 0.0);
+    EXPECT_EQ(r.touching_contacts, 0u);
     EXPECT_GE(worst_wall_gap_over_radius(w), 0.0);
     EXPECT_GE(worst_pair_gap_over_radius(w), 0.0);
     // particle count and sizes: those the grading draws for phi x V_mould, largest first
@@ -111,6 +112,7 @@ TEST(PackingJammed, EquilibriumWithSmallOverlaps)
     World w = pack_specimen(s, r);
     expect_solid_fraction(s, r, w);
     EXPECT_GT(r.unbalanced_ratio, 0.0);   // jammed: contacts touch
+    EXPECT_GT(r.touching_contacts, r.particles);
     EXPECT_LT(r.unbalanced_ratio, s.equilibrium_ratio);
     EXPECT_GT(r.mean_overlap_over_radius, 0.0);
     EXPECT_LT(r.mean_overlap_over_radius, 0.01);
@@ -239,7 +241,7 @@ TEST(PackingExplore, Print)
     pack_specimen(s, r);
     std::cout << "N " << r.particles << " phi " << r.solid_fraction << " ratio " << r.unbalanced_ratio << " steps " << r.steps
               << " s " << r.seconds << " d " << r.largest_d << " " << r.smallest_d << " ov " << r.mean_overlap_over_radius
-              << " held " << r.growth_held_steps << "\n";
+              << " held " << r.growth_held_steps << " touching " << r.touching_contacts << "\n";
 }
 
 }  // namespace
