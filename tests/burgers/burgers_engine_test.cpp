@@ -287,6 +287,7 @@ struct CreepRun {
     double lag = 0.0;            // time lag / tau_m of theta behind M0 J_b (5-period means)
     double elastic_lag = 0.0;    // the same deficit over M0 / K_m,b
     double t_n = 0.0;            // [s]
+    double ripple = 0.0;         // max - min of theta - M0 J_b in the window, over M0 / K_m,b
 };
 
 // theta(t) of ball 1 under M0 z from rest, bond unloaded at t = 0, tau_m = periods x T_n,
@@ -320,7 +321,7 @@ CreepRun bending_creep(double periods, double alpha)
     // Kelvin element's memory of the transient (e^-12): the deficit left is the Maxwell
     // dashpot's, (1/C_m) int (M0 - M) dt, a constant time lag.
     const int start = static_cast<int>(std::lround(3.0 * periods)) * n_per, window = 5 * n_per;
-    double theta = 0.0, sum_theta = 0.0, sum_ref = 0.0, sum_rate = 0.0;
+    double theta = 0.0, sum_theta = 0.0, sum_ref = 0.0, sum_rate = 0.0, lo = inf, hi = -inf;
     for (int n = 1; n <= start + window; ++n) {
         advance(w);
         theta += dt * w.balls[1].spin.z();                     // theta^n = theta^{n-1} + dt omega^{n-1/2}
@@ -329,11 +330,14 @@ CreepRun bending_creep(double periods, double alpha)
             sum_theta += theta;
             sum_ref += m0 * j(t);
             sum_rate += m0 * j_rate(t);
+            lo = std::min(lo, theta - m0 * j(t));
+            hi = std::max(hi, theta - m0 * j(t));
         }
     }
     EXPECT_LT(std::abs(w.balls[1].spin.x()) + std::abs(w.balls[1].spin.y()), 1e-12 * std::abs(w.balls[1].spin.z()));
     CreepRun r;
     r.t_n = t_n;
+    r.ripple = (hi - lo) / (m0 / b.bending.k_m);
     r.lag = (sum_ref - sum_theta) / sum_rate / tau_m;
     r.elastic_lag = (sum_ref - sum_theta) / window / (m0 / b.bending.k_m);
     return r;
@@ -343,19 +347,35 @@ TEST(BurgersEngineCreep, BendingCreepFollowsTheCreepComplianceWithinTheDampingLa
 {
     for (double alpha : {0.0, 0.3, 0.7}) {
         const CreepRun r50 = bending_creep(50.0, alpha), r100 = bending_creep(100.0, alpha);
-        std::printf("[ C6.3 ] alpha_d %.1f: lag (time lag / tau_m) %.3e at 50 T_n, %.3e at 100 T_n, ratio %.3f; "
-                    "deficit / (M0/K_m) %.3e, %.3e; time lag / T_n %.3f, %.3f\n",
-                    alpha, r50.lag, r100.lag, r50.lag / r100.lag, r50.elastic_lag, r100.elastic_lag, r50.lag * 50.0,
-                    r100.lag * 100.0);
+        const CreepRun r200 = bending_creep(200.0, alpha);
+        std::printf("[ C6.3 ] alpha_d %.1f: lag (time lag / tau_m) %.3e, %.3e, %.3e at 50, 100, 200 T_n, ratios %.3f, "
+                    "%.3f; time lag / T_n %.3f, %.3f, %.3f; ripple / (M0/K_m) %.1e\n",
+                    alpha, r50.lag, r100.lag, r200.lag, r50.lag / r100.lag, r100.lag / r200.lag, r50.lag * 50.0,
+                    r100.lag * 100.0, r200.lag * 200.0, std::max({r50.ripple, r100.ripple, r200.ripple}));
         // physics.md §10 C6.3: lag < 0.5 T_n / tau_m (the ball trails by less than half a period).
         EXPECT_LT(std::abs(r50.lag), 0.5 / 50.0) << alpha;
         EXPECT_LT(std::abs(r100.lag), 0.5 / 100.0) << alpha;
-        if (alpha > 0.0) {
-            // A damping lag: a fixed time delay of order alpha T_n, so lag ~ 1/tau_m; the next
-            // term is O((T_n/tau_m)^2), i.e. O(T_n/tau_m) = 2 % relative at 50 T_n: ratio 2 +- 0.1.
-            EXPECT_NEAR(r50.lag / r100.lag, 2.0, 0.1) << alpha;
-            EXPECT_GT(r50.lag, 0.0) << alpha;   // behind, not ahead
+        EXPECT_LT(std::abs(r200.lag), 0.5 / 200.0) << alpha;
+        // The window mean is clean: what rings is below 1e-5 of M0/K_m (measured <= 3e-6).
+        EXPECT_LT(std::max({r50.ripple, r100.ripple, r200.ripple}), 1e-5) << alpha;
+        if (alpha == 0.0) {
+            // No damping lag: what is left is the inertial offset of a mass on a Maxwell fluid,
+            // (T_n/tau_m)^2, far below the C6.3 bound (measured ratio 4.00 per doubling).
+            EXPECT_LT(std::abs(r50.lag), 0.01 * 0.5 / 50.0);
+            EXPECT_NEAR(r50.lag / r100.lag, 4.0, 0.2);   // next term O(T_n/tau_m) ~ 2 %
+            continue;
         }
+        // A damping lag: the Maxwell dashpot's (1/C_m) int (M0 - M) dt over the transient, a
+        // time lag of order alpha T_n, so lag ~ 1/tau_m: ratios 2 per doubling of tau_m. The
+        // local damping stops acting on the ringing once its spin no longer reverses (spin
+        // amplitude below the creep spin, which is ~ 1/tau_m): the ringing's phase at that
+        // moment shifts with tau_m and scatters the time lag. alpha_d = 0.7 damps 0.18 per
+        // cycle and freezes within a cycle: +-2.5 %, ratio 2 +- 0.1. alpha_d = 0.3 damps 0.54
+        // per cycle: +-10 % (0.190, 0.225, 0.199 T_n measured), ratio 2 (1 +- 0.2) = 2 +- 0.4.
+        const double tol = alpha > 0.5 ? 0.1 : 0.4;
+        EXPECT_NEAR(r50.lag / r100.lag, 2.0, tol) << alpha;
+        EXPECT_NEAR(r100.lag / r200.lag, 2.0, tol) << alpha;
+        EXPECT_GT(r50.lag, 0.0) << alpha;   // behind, not ahead
     }
 }
 
