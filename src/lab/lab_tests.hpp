@@ -22,7 +22,9 @@
 // ramp_time). The target ramps from the seating stress to sigma over ramp_time (no
 // impact), then is held for `duration`; creep time
 // starts at the end of the ramp. Reported: strain vs time, and the stress error
-// max |sigma_top - sigma| / sigma and its RMS over the hold.
+// max |sigma_top - sigma| / sigma and its RMS over the hold. Stated error (held by
+// tests/lab/lab_test.cpp on a Burger's specimen creeping 70 % over the hold): RMS <= 2 %,
+// max <= 10 %, the max at the kink where the ramp ends (measured 1.0-1.1 % and 5.2-6.0 %).
 #pragma once
 #include "lab/gauges.hpp"
 
