@@ -13,6 +13,7 @@
 #include "support/world_support.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <bit>
 #include <chrono>
@@ -373,7 +374,8 @@ World prepared_block(Case c)
 
 fs::path scratch(const std::string& name)
 {
-    const fs::path dir = fs::temp_directory_path() / "adem_checkpoint_test";
+    // One directory per process: ctest -j runs the cases of this file side by side.
+    const fs::path dir = fs::temp_directory_path() / ("adem_checkpoint_test_" + std::to_string(getpid()));
     fs::create_directories(dir);
     const fs::path p = dir / name;
     std::error_code ec;
