@@ -144,6 +144,9 @@ TEST(ClumpPrecession, SymmetricTopAxisPrecessesAboutLAtLOverIt)
     EXPECT_GT(order1, 1.8);   // physics.md §7.2: second order (C7.6)
     EXPECT_GT(order2, 1.8);
     EXPECT_LT(c.phase_error, 1e-3);   // and small: the phase itself is ~4 rad
+    // Energy 1/2 omega^n . L^n: O(dt^2) at least (measured third order for the symmetric top).
+    EXPECT_GT(log2_ratio(a.energy_error, b.energy_error), 1.8);
+    EXPECT_LT(c.energy_error, 1e-7);
     // No torque: L^{n+1/2} = L^{n-1/2} exactly (C7.6: drift < 1e-14).
     EXPECT_LT(a.l_drift, 1e-14);
     EXPECT_LT(c.l_drift, 1e-14);
@@ -259,6 +262,62 @@ TEST(ClumpEuler, AsymmetricClumpUnderAnOffCentreForceFollowsEulersEquations)
     EXPECT_LT(c.position_error, 1e-11);
     // The ledger (work of the applied force on the pebble's displacement) closes at O(dt^2).
     EXPECT_GT(log2_ratio(a.ledger_error, c.ledger_error), 2.0 * 1.8);
+}
+
+// ---- Pebble kinematics for output ------------------------------------------------------------
+
+// synchronous_velocity() of a pebble is the rigid field V^n + omega^n x (x_p - X) at t^n:
+// it must agree with the central difference (x_p^{n+1} - x_p^{n-1}) / (2 dt) of the
+// pebble's own path to O(dt^2), for a free asymmetric body tumbling at ~1 turn/s.
+double pebble_velocity_error(int steps_per_second)
+{
+    World w = asymmetric_clump();
+    set_clump_motion(w.clumps[0], w.balls, Vec3(0.01, 0.0, -0.02), Vec3(3.0, -7.0, 5.0));
+    w.settings.dt = 1.0 / steps_per_second;
+    prepare(w);
+    for (int n = 0; n < steps_per_second / 2; ++n) advance(w);   // to t = 0.5 s
+    const Vec3 before = w.balls[2].position;
+    advance(w);
+    const Vec3 v_sync = synchronous_velocity(w, 2);
+    const Vec3 spin_sync = synchronous_spin(w, 2);
+    EXPECT_EQ(spin_sync, clump_synchronous_spin(w, 0));
+    advance(w);
+    const Vec3 central = (w.balls[2].position - before) / (2.0 * w.settings.dt);
+    return (v_sync - central).norm() / central.norm();
+}
+
+TEST(ClumpOutput, PebbleSynchronousVelocityIsTheRigidFieldAtStepN)
+{
+    const double a = pebble_velocity_error(400), b = pebble_velocity_error(800);
+    std::printf("pebble v^n vs central difference: %.3e %.3e, order %.3f\n", a, b, log2_ratio(a, b));
+    EXPECT_GT(log2_ratio(a, b), 1.8);   // both are second-order approximations of v(t^n)
+    EXPECT_LT(b, 1e-3);
+}
+
+// A fixed clump moves as prescribed: X = X0 + V t, q = exp(omega t) q0, pebbles on it.
+TEST(ClumpOutput, PrescribedClumpFollowsItsPath)
+{
+    World w = asymmetric_clump();
+    Clump& c = w.clumps[0];
+    c.fixed = true;
+    const Vec3 v(0.02, -0.01, 0.03), omega(4.0, 1.0, -2.0);
+    set_clump_motion(c, w.balls, v, omega);
+    const Vec3 x0 = c.position;
+    const Quat q0 = c.orientation;
+    w.settings.dt = 1e-3;
+    prepare(w);
+    const int steps = 500;
+    for (int n = 0; n < steps; ++n) advance(w);
+    const double t = steps * w.settings.dt;
+    const Quat q = rotation_from_vector(omega * t) * q0;   // constant axis: exp maps compose exactly
+    for (std::size_t k = 0; k < c.pebbles.size(); ++k) {
+        const Vec3 expected = x0 + v * t + q * w.clumps[0].body_offsets[k];
+        // round-off of 500 exp-map products and position sums: ~500 eps relative
+        EXPECT_LT((w.balls[c.pebbles[k]].position - expected).norm(), 1e-13 * expected.norm());
+        EXPECT_LT((synchronous_velocity(w, c.pebbles[k]) - (v + omega.cross(expected - x0 - v * t))).norm(),
+                  1e-12 * v.norm());
+    }
+    EXPECT_EQ(energies(w).kinetic, 0.0);   // prescribed bodies carry no free kinetic energy
 }
 
 // ---- Contacts ---------------------------------------------------------------------------
