@@ -39,9 +39,22 @@ SpecimenGauges specimen_gauges(const World& w)
     g.axis_point = centroid / static_cast<double>(w.balls.size());
     for (const Ball& b : w.balls) g.radius0 = std::max(g.radius0, radial_distance(b.position, g.axis_point) + b.radius);
     g.area0 = std::numbers::pi * g.radius0 * g.radius0;
+    // Balls held by nothing (no bond, no touching contact) are not part of the specimen's
+    // surface: an undamped loose ball drifts at its own speed and would bias the fit.
+    std::vector<char> held(w.balls.size(), 0);
+    for_each_bond_set(w, [&](const auto& set) {
+        for (const auto& b : set) held[b.a] = held[b.b] = 1;
+    });
+    auto touching = [&](BallId a, BallId b) {
+        return (w.balls[b].position - w.balls[a].position).norm() < w.balls[a].radius + w.balls[b].radius;
+    };
+    for_each_contact_set(w, [&](const auto& set) {
+        for (const auto& c : set)
+            if (touching(c.a, c.b)) held[c.a] = held[c.b] = 1;
+    });
     for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
         const double r0 = radial_distance(w.balls[i].position, g.axis_point);
-        if (r0 >= g.radius0 - d_max) {
+        if (r0 >= g.radius0 - d_max && held[i]) {
             g.shell.push_back(i);
             g.shell_r0.push_back(r0);
         }

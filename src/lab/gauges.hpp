@@ -6,7 +6,8 @@
 //   axial stress    sigma_a = (F_top,z - F_bottom,z) / (2 A0), the mean of the two platen
 //                   forces over the initial area A0 = pi R0^2 (compression positive)
 //   radial strain   eps_r = sum (r - r0) r0 / sum r0^2 over the lateral shell (balls whose
-//                   initial radial distance r0 >= R0 - d_max): the least-squares fit of
+//                   initial radial distance r0 >= R0 - d_max, held by a bond or a touching
+//                   contact at the start): the least-squares fit of
 //                   r = (1 + eps_r) r0, i.e. a lateral gauge (expansion positive)
 // R0 = the largest r0 + its ball's radius; d_max the largest ball diameter.
 #pragma once
