@@ -1091,6 +1091,20 @@ std::string scene_reference()
                    tensile_strength, shear_strength = { distribution = "constant", value [Pa] }
                                                     | { distribution = "normal", mean [Pa], std [Pa] }
                                                     | { distribution = "weibull", shape [-], scale [Pa] }
+[specimen]         a graded specimen made at run time (lab/specimen.hpp; no [[balls]], [[generate]],
+                   [[walls]], [[boundary]], [[schedule]]): material, diameter, height [m] of the mould,
+                   solid_fraction (modelled particles / mould volume, <= 0.70), seed (default run.seed),
+                   equilibrium_ratio (packing, default 1e-3), seating_stress [Pa] (platen stress the
+                   bonds are made at, default 1e4), settle_ratio (default 1e-3), remove_mould (default
+                   true), wall_friction, friction_during_packing, file (where the prepared specimen is
+                   saved and reused; default DIR/STEM_specimen.h5). [bonds] then needs gap_tolerance [m].
+[specimen.grading] sieve [m] (list), passing [%] (one per sieve, 100 at the largest), cutoff [m]
+                   (finer particles are mastic), source (citation text)
+[[test]]           kind = "uniaxial": strain_rate [1/s], target_strain [-], unload (default true),
+                   record_every (steps), fit_fraction (E, nu fit window, default 0.4)
+                   kind = "creep": stress [Pa], ramp_time [s], duration [s], gain (servo, in (0, 1),
+                   default 0.5), max_speed [m/s], record_every
+                   kind = "none": prepare the specimen only. name (default the kind) sets the file stem.
 [output]           directory (default "out"), stem (default scene.name), history_every (steps, default 1),
                    snapshot_every (steps; 0 = first and last only), track_balls = [ids],
                    track_bonds = [[a, b], ...], reference = "burgers_creep" | "burgers_rate" (columns

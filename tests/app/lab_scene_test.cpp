@@ -1,0 +1,178 @@
+// [specimen] scenes through the program (issue 4): a small specimen is made, tested in
+// loading/unloading and creep, its files written and its specimen reused by a second
+// run with the same numbers; bad grading, mould, solid fraction and test input are one
+// clear problem each, exit 2, nothing written.
+#include "io/scene.hpp"
+#include "support/cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace adem {
+namespace {
+
+// A small specimen of the PTF dense design grading above 4.75 mm (about 65 balls; loose at
+// 0.50, compacted by the seating servo).
+const std::string small_scene = R"(
+[scene]
+name = "small"
+[run]
+seed = 3
+[materials.aggregate]
+density = 2650.0
+contact_modulus = 1.0e9
+stiffness_ratio = 2.0
+friction = 0.5
+[specimen]
+material = "aggregate"
+diameter = 0.03
+height = 0.03
+solid_fraction = 0.50
+[specimen.grading]
+sieve = [0.0125, 0.0095, 0.00475, 0.00236]
+passing = [100.0, 90.0, 64.0, 41.0]
+cutoff = 0.00475
+[contacts]
+ball_ball = "linear"
+[bonds]
+law = "parallel_bond"
+modulus = 1.0e9
+stiffness_ratio = 2.0
+radius_multiplier = 0.5
+gap_tolerance = 1.0e-4
+tensile_strength = { distribution = "constant", value = 1.0e12 }
+shear_strength = { distribution = "constant", value = 1.0e12 }
+[[test]]
+kind = "uniaxial"
+strain_rate = 1.0
+target_strain = 2.0e-4
+record_every = 10
+[[test]]
+kind = "creep"
+stress = 2.0e4
+ramp_time = 5.0e-4
+duration = 1.0e-3
+record_every = 10
+[output]
+directory = "out"
+)";
+
+std::map<std::string, double> read_summary(const std::filesystem::path& csv)
+{
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "test,quantity,value,unit");
+    std::map<std::string, double> out;
+    while (std::getline(in, line)) {
+        std::stringstream ss(line);
+        std::string test, quantity, value;
+        std::getline(ss, test, ',');
+        std::getline(ss, quantity, ',');
+        std::getline(ss, value, ',');
+        out[test + "." + quantity] = std::stod(value);
+    }
+    return out;
+}
+
+TEST(LabScene, MakesTestsAndReusesTheSpecimen)
+{
+    const auto dir = test::scratch_dir("lab_scene");
+    std::ofstream(dir / "small.toml") << small_scene;
+    const test::CliResult first = test::run_cli("run small.toml", dir);
+    ASSERT_EQ(first.exit_code, 0) << first.output;
+    for (const char* f : {"small_specimen.h5", "small_uniaxial.h5", "small_uniaxial.csv", "small_uniaxial.xdmf",
+                          "small_uniaxial.png", "small_creep.h5", "small_creep.csv", "small_creep.png",
+                          "small_summary.csv"})
+        EXPECT_TRUE(std::filesystem::exists(dir / "out" / f)) << f;
+    const auto a = read_summary(dir / "out" / "small_summary.csv");
+    // The packing reached its target within the last particle's share (specimen/packing.hpp).
+    EXPECT_NEAR(a.at("specimen.solid_fraction"), 0.50, 0.03);
+    EXPECT_GT(a.at("uniaxial.youngs_modulus"), 0.0);
+    // Seated to its stress within the seating rule's 5 %.
+    EXPECT_NEAR(a.at("specimen.seated_stress"), 1.0e4, 0.05e4);
+    // The uniaxial test: loading and unloading records, E from the fit, the CSV has units.
+    const test::Columns u = test::read_history(dir / "out" / "small_uniaxial.csv");
+    ASSERT_TRUE(u.count("axial_stress"));
+    double max_strain = 0.0;
+    for (double e : u.at("axial_strain")) max_strain = std::max(max_strain, e);
+    EXPECT_NEAR(max_strain, 2.0e-4, 2.0e-6);   // turns at the target, within one step's 1e-6 s x 1/s
+
+    // A second run reuses the specimen and gives the same numbers (same operations on the
+    // same stored doubles).
+    const test::CliResult second = test::run_cli("run small.toml", dir);
+    ASSERT_EQ(second.exit_code, 0) << second.output;
+    EXPECT_NE(second.output.find("reused"), std::string::npos) << second.output;
+    const auto b = read_summary(dir / "out" / "small_summary.csv");
+    EXPECT_EQ(a.at("uniaxial.youngs_modulus"), b.at("uniaxial.youngs_modulus"));
+    EXPECT_EQ(a.at("creep.strain_at_end"), b.at("creep.strain_at_end"));
+
+    // A changed specimen table with the old file named is refused, not silently reused.
+    std::string changed = small_scene;
+    changed.replace(changed.find("solid_fraction = 0.50"), 21, "solid_fraction = 0.45");
+    changed.replace(changed.find("[specimen]\n"), 11, "[specimen]\nfile = \"out/small_specimen.h5\"\n");
+    std::ofstream(dir / "changed.toml") << changed;
+    const test::CliResult refused = test::run_cli("run changed.toml", dir);
+    EXPECT_EQ(refused.exit_code, 2) << refused.output;
+    EXPECT_NE(refused.output.find("specimen.file"), std::string::npos) << refused.output;
+}
+
+std::vector<Problem> problems_of(const std::string& text)
+{
+    try {
+        parse_scene(text, "case.toml");
+    } catch (const InputError& e) {
+        return e.problems();
+    }
+    return {};
+}
+
+TEST(LabSceneInput, EachBadValueIsOneProblemNamingItsField)
+{
+    struct Case {
+        std::string from, to, field;
+    };
+    const Case cases[] = {
+        {"passing = [100.0, 90.0, 64.0, 41.0]", "passing = [100.0, 64.0, 90.0, 41.0]", "specimen.grading.passing"},   // not monotonic
+        {"passing = [100.0, 90.0, 64.0, 41.0]", "passing = [100.0, 90.0, 64.0, -1.0]", "specimen.grading.passing"},   // outside 0-100
+        {"passing = [100.0, 90.0, 64.0, 41.0]", "passing = [120.0, 90.0, 64.0, 41.0]", "specimen.grading.passing"},
+        {"cutoff = 0.00475", "cutoff = 0.02", "specimen.grading.cutoff"},                 // above the largest sieve
+        {"diameter = 0.03", "diameter = 0.01", "specimen.diameter"},                     // mould below the top size
+        {"solid_fraction = 0.50", "solid_fraction = 0.8", "specimen.solid_fraction"},    // unreachable
+        {"strain_rate = 1.0", "strain_rate = -1.0", "test[0].strain_rate"},
+        {"stress = 2.0e4", "stress = 0.0", "test[1].stress"},
+        {"kind = \"creep\"", "kind = \"fatigue\"", "test[1].kind"},
+        {"gap_tolerance = 1.0e-4\n", "", "bonds.gap_tolerance"},
+        {"[run]\n", "[run]\nsteps = 10\n", "run.steps"},
+        {"[output]\n", "[[balls]]\nposition = [0.0, 0.0, 0.0]\nradius = 1.0e-3\nmaterial = \"aggregate\"\n[output]\n", "balls"},
+    };
+    for (const Case& c : cases) {
+        std::string text = small_scene;
+        const auto at = text.find(c.from);
+        ASSERT_NE(at, std::string::npos) << c.from;
+        text.replace(at, c.from.size(), c.to);
+        const auto problems = problems_of(text);
+        ASSERT_FALSE(problems.empty()) << c.to;
+        bool named = false;
+        for (const Problem& p : problems) named = named || p.field.find(c.field) != std::string::npos;
+        EXPECT_TRUE(named) << c.to << ": first problem " << problems[0].field << " " << problems[0].allowed;
+    }
+}
+
+TEST(LabSceneInput, BadInputThroughTheProgramWritesNothing)
+{
+    const auto dir = test::scratch_dir("lab_scene_bad");
+    std::string text = small_scene;
+    text.replace(text.find("solid_fraction = 0.50"), 21, "solid_fraction = 0.80");
+    std::ofstream(dir / "bad.toml") << text;
+    const test::CliResult r = test::run_cli("run bad.toml", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("specimen.solid_fraction"), std::string::npos) << r.output;
+    EXPECT_EQ(test::list_files(dir), "bad.toml\n");
+}
+
+}  // namespace
+}  // namespace adem
