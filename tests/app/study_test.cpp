@@ -1,0 +1,207 @@
+// `asphalt-dem study`: a parametric study of a tiny bonded specimen through the command
+// line gives one tidy table with a row per (value, seed, test, quantity), the stiffness
+// rises with the bond radius multiplier, two runs give the same table, and bad study
+// input is refused (exit 2) before anything is written.
+#include "io/hdf5_file.hpp"
+#include "support/cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace adem {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 50 mm specimen in the file; --quick shrinks it to 30 mm x 30 mm (~70 balls) and
+// loads it elastically (parallel bonds) to 2e-4 at 0.2/s (0.58 jams in the small mould: 0.54).
+const char* scene_text = R"(
+[scene]
+name = "tiny"
+[run]
+dt_safety = 0.8
+seed = 1
+[materials.aggregate]
+density = 2650.0
+contact_modulus = 1.0e9
+stiffness_ratio = 2.5
+friction = 0.5
+[specimen]
+material = "aggregate"
+diameter = 0.05
+height = 0.05
+solid_fraction = 0.58
+seating_stress = 1.0e4
+[specimen.grading]
+sieve = [0.0125, 0.0095, 0.00475, 0.00236, 0.0006, 0.0003, 0.000075]
+passing = [100.0, 90.0, 64.0, 41.0, 21.0, 16.0, 6.6]
+cutoff = 0.00236
+[contacts]
+ball_ball = "linear"
+[bonds]
+law = "parallel_bond"
+modulus = 1.0e9
+stiffness_ratio = 2.5
+radius_multiplier = 0.5
+gap_tolerance = 5.0e-4
+tensile_strength = { distribution = "constant", value = 1.0e12 }
+shear_strength = { distribution = "constant", value = 1.0e12 }
+[[test]]
+kind = "uniaxial"
+strain_rate = 0.2
+target_strain = 2.0e-4
+record_every = 5
+[output]
+directory = "unused"
+)";
+
+std::string study_text(const std::string& parameter, const std::string& values, const std::string& seeds)
+{
+    return "[study]\nname = \"lambda\"\nscene = \"scene/tiny.toml\"\nparameter = " + parameter + "\nvalues = " + values +
+           "\n" + seeds +
+           "quick = { values = [0.3, 0.6, 1.0], seeds = [1], set = { \"specimen.diameter\" = 0.03, "
+           "\"specimen.height\" = 0.03, \"specimen.grading.cutoff\" = 0.00475, \"specimen.solid_fraction\" = 0.54 } }\n"
+           "[output]\ndirectory = \"out\"\n";
+}
+
+fs::path write_study(const fs::path& dir, const std::string& text)
+{
+    fs::create_directories(dir / "scene");
+    std::ofstream(dir / "scene" / "tiny.toml") << scene_text;
+    std::ofstream(dir / "lambda.toml") << text;
+    return dir / "lambda.toml";
+}
+
+using Table = std::vector<std::vector<std::string>>;
+
+Table read_csv(const fs::path& p)
+{
+    std::ifstream in(p);
+    Table t;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> cells;
+        std::stringstream s(line);
+        for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+        if (!line.empty() && line.back() == ',') cells.push_back("");
+        t.push_back(cells);
+    }
+    return t;
+}
+
+// Everything but the study files themselves.
+std::string outputs(const fs::path& dir)
+{
+    std::string out;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file() && e.path().extension() != ".toml") out += e.path().string() + "\n";
+    return out;
+}
+
+TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessRisesWithLambda)
+{
+    const fs::path dir = test::scratch_dir("study_lambda");
+    write_study(dir, study_text("\"bonds.radius_multiplier\"", "[0.2, 0.5, 0.8, 1.0]", "seeds = [1, 2]\n"));
+    const test::CliResult r = test::run_cli("study -q --quick lambda.toml", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Table t = read_csv(dir / "out" / "lambda_quick.csv");
+    ASSERT_FALSE(t.empty());
+    EXPECT_EQ(t[0], (std::vector<std::string>{"study", "parameter", "parameter_value", "parameter_number", "seed",
+                                              "test", "quantity", "value", "unit"}));
+    // The quantities of one variant, from its own lab summary minus the wall-clock rows.
+    std::set<std::pair<std::string, std::string>> quantities;
+    for (const auto& row : read_csv(dir / "out" / "lambda_quick" / "value_0_seed_1" / "tiny_summary.csv"))
+        if (row[0] != "test" && row[1] != "seconds" && row[1] != "packing_seconds" && row[1] != "prepare_seconds")
+            quantities.insert({row[0], row[1]});
+    EXPECT_GT(quantities.size(), 20u);   // 15 specimen rows + 10 of the uniaxial test
+    const std::vector<std::string> values{"0.3", "0.6", "1"};   // --quick: quick.values, quick.seeds = [1]
+    ASSERT_EQ(t.size(), 1 + values.size() * quantities.size());
+    std::map<std::string, double> youngs;
+    std::map<std::string, double> particles;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        const auto& row = t[k];
+        ASSERT_EQ(row.size(), 9u) << k;
+        EXPECT_EQ(row[0], "lambda");
+        EXPECT_EQ(row[1], "bonds.radius_multiplier");
+        EXPECT_EQ(row[2], values[(k - 1) / quantities.size()]) << k;   // values outer, in file order
+        EXPECT_EQ(std::stod(row[3]), std::stod(row[2]));
+        EXPECT_EQ(row[4], "1");
+        EXPECT_TRUE(quantities.count({row[5], row[6]})) << row[5] << " " << row[6];
+        if (row[6] == "youngs_modulus") youngs[row[2]] = std::stod(row[7]);
+        if (row[6] == "particles") particles[row[2]] = std::stod(row[7]);
+    }
+    // The quick set made the specimen small: ~70 balls in 30 mm x 30 mm above 4.75 mm.
+    EXPECT_LT(particles.at("0.3"), 150.0);
+    EXPECT_GT(particles.at("0.3"), 30.0);
+    // physics.md §8.1: the bonds' share of E grows as lambda^2 (bond area pi (lambda R)^2,
+    // the contacts' share does not change), so E rises strictly with lambda; the packing
+    // is the same for every lambda (same seed), so the rise is lambda's alone.
+    EXPECT_LT(youngs.at("0.3"), youngs.at("0.6"));
+    EXPECT_LT(youngs.at("0.6"), youngs.at("1"));
+    // E(1) - E(0.3) over E(0.6) - E(0.3) is (1 - 0.09) / (0.36 - 0.09) = 3.37 for an affine
+    // response; non-affine relaxation changes it by tens of percent, not by a factor 2.
+    const double ratio = (youngs.at("1") - youngs.at("0.3")) / (youngs.at("0.6") - youngs.at("0.3"));
+    EXPECT_GT(ratio, 3.37 / 2.0);
+    EXPECT_LT(ratio, 3.37 * 2.0);
+    // The HDF5 table holds the same rows.
+    {
+        h5::Id f = h5::open_file_read_only(dir / "out" / "lambda_quick.h5");
+        h5::Id g = h5::open_group(f.get(), "table");
+        const auto q = h5::read_strings(g.get(), "quantity");
+        const auto v = h5::read_dataset<double>(g.get(), "value");
+        const auto x = h5::read_dataset<double>(g.get(), "parameter_number");
+        ASSERT_EQ(q.size(), t.size() - 1);
+        ASSERT_EQ(v.size(), t.size() - 1);
+        for (std::size_t k = 1; k < t.size(); ++k) {
+            EXPECT_EQ(q[k - 1], t[k][6]);
+            EXPECT_EQ(v[k - 1], std::stod(t[k][7]));   // both shortest round-trip text / exact double
+            EXPECT_EQ(x[k - 1], std::stod(t[k][3]));
+        }
+    }
+    for (const char* png : {"lambda_quick_uniaxial_youngs_modulus.png", "lambda_quick_uniaxial_poisson_ratio.png"})
+        EXPECT_TRUE(fs::exists(dir / "out" / png)) << png;
+    EXPECT_EQ(outputs(dir).find(".partial"), std::string::npos);
+
+    // Determinism: the same study again, from scratch in another directory, gives the same table.
+    const fs::path again = test::scratch_dir("study_lambda_again");
+    write_study(again, study_text("\"bonds.radius_multiplier\"", "[0.2, 0.5, 0.8, 1.0]", "seeds = [1, 2]\n"));
+    ASSERT_EQ(test::run_cli("study -q --quick lambda.toml", again).exit_code, 0);
+    EXPECT_EQ(read_csv(again / "out" / "lambda_quick.csv"), t);
+    // And rerun in place: every specimen is reused (with its saved packing rows): same table.
+    ASSERT_EQ(test::run_cli("study -q --quick lambda.toml", dir).exit_code, 0);
+    EXPECT_EQ(read_csv(dir / "out" / "lambda_quick.csv"), t);
+    fs::remove_all(dir);
+    fs::remove_all(again);
+}
+
+TEST(StudyInput, BadStudiesAreRefusedAndNothingIsWritten)
+{
+    struct Case {
+        std::string name, text, expect;
+    };
+    const std::vector<Case> cases = {
+        {"unknown_path", study_text("\"bonds.radius_multplier\"", "[0.3]", ""), "study.parameter"},
+        {"unknown_table", study_text("\"test[3].strain_rate\"", "[0.3]", ""), "index 3 is out of range"},
+        {"empty_values", study_text("\"bonds.radius_multiplier\"", "[]", ""), "study.values"},
+        {"bad_seeds", study_text("\"bonds.radius_multiplier\"", "[0.3]", "seeds = [1, -2]\n"), "study.seeds"},
+        {"repeated_seeds", study_text("\"bonds.radius_multiplier\"", "[0.3]", "seeds = [1, 1]\n"), "study.seeds"},
+        {"bad_value", study_text("\"bonds.radius_multiplier\"", "[1.5]", ""), "bonds.radius_multiplier"},
+        {"unreadable_scene",
+         "[study]\nscene = \"nowhere.toml\"\nparameter = \"bonds.radius_multiplier\"\nvalues = [0.3]\n", "study.scene"},
+    };
+    for (const Case& c : cases) {
+        const fs::path dir = test::scratch_dir("study_bad_" + c.name);
+        write_study(dir, c.text);
+        const test::CliResult r = test::run_cli("study -q lambda.toml", dir);
+        EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.name << "\n" << r.output;
+        EXPECT_EQ(outputs(dir), "") << c.name;   // nothing written
+        fs::remove_all(dir);
+    }
+}
+
+}  // namespace
+}  // namespace adem
