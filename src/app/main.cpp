@@ -1,9 +1,10 @@
-// app/main.cpp -- the command line: asphalt-dem run | check | scene-help.
+// app/main.cpp -- the command line: asphalt-dem run | check | study | scene-help.
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
 #include "io/lab_run.hpp"
 #include "io/run.hpp"
 #include "io/scene.hpp"
+#include "io/study.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -71,6 +72,24 @@ int check_command(const std::string& path)
     return 0;
 }
 
+int study_command(const std::string& path, const std::string& output_dir, bool quick, bool quiet)
+{
+    const adem::Study study = adem::read_study(path, quick);   // every variant validated before any run
+    adem::RunOptions options;
+    options.output_directory = output_dir;
+    options.progress = !quiet && interactive();
+    options.verbose = !quiet;
+    if (!quiet) std::cout << "study " << study.name << (quick ? " (quick)" : "") << ": " << study.parameter << ", "
+                          << study.variants.size() << " variant(s)\n";
+    const adem::StudyResult r = adem::run_study(study, options);
+    if (!quiet) {
+        std::cout << "done in " << r.wall_seconds << " s; " << r.rows.size() << " rows:\n  " << r.csv.string() << "\n  "
+                  << r.h5.string() << "\n";
+        for (const auto& f : r.figures) std::cout << "  " << f.string() << "\n";
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -93,12 +112,22 @@ int main(int argc, char** argv)
                                                   "against the estimated stable limit; writes nothing.");
     check->add_option("scene", check_path, "scene file")->required();
 
+    std::string study_path, study_dir;
+    bool quick = false;
+    CLI::App* study = app.add_subcommand("study", "Run a parametric study (TOML: a [specimen] scene, a parameter, its "
+                                                  "values and seeds) and write one tidy table STUDY.csv/.h5 and figures.");
+    study->add_option("study", study_path, "study file, e.g. paper/studies/radius_multiplier.toml")->required();
+    study->add_option("-o,--output-dir", study_dir, "directory for the results (default: the study's output.directory)");
+    study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
+    study->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
 
     CLI11_PARSE(app, argc, argv);
     try {
         if (*run) return run_command(scene_path, output_dir, quiet);
         if (*check) return check_command(check_path);
+        if (*study) return study_command(study_path, study_dir, quick, quiet);
         if (*scene_help) {
             std::cout << adem::scene_reference();
             return 0;
