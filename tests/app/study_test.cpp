@@ -17,8 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 50 mm specimen in the file; --quick shrinks it to 30 mm x 30 mm (~70 balls) and
-// loads it elastically (parallel bonds) to 2e-4 at 0.2/s (0.58 jams in the small mould: 0.54).
+// A 40 mm specimen in the file (~160 balls above 4.75 mm); --quick shrinks it to 30 mm x
+// 30 mm (~70 balls) and loads it elastically (parallel bonds) to 2e-4 at 0.2/s
+// (solid fraction 0.54: 0.58 jams in these small moulds).
 const char* scene_text = R"(
 [scene]
 name = "tiny"
@@ -32,14 +33,14 @@ stiffness_ratio = 2.5
 friction = 0.5
 [specimen]
 material = "aggregate"
-diameter = 0.05
-height = 0.05
-solid_fraction = 0.58
+diameter = 0.04
+height = 0.04
+solid_fraction = 0.54
 seating_stress = 1.0e4
 [specimen.grading]
 sieve = [0.0125, 0.0095, 0.00475, 0.00236, 0.0006, 0.0003, 0.000075]
 passing = [100.0, 90.0, 64.0, 41.0, 21.0, 16.0, 6.6]
-cutoff = 0.00236
+cutoff = 0.00475
 [contacts]
 ball_ball = "linear"
 [bonds]
@@ -64,7 +65,7 @@ std::string study_text(const std::string& parameter, const std::string& values, 
     return "[study]\nname = \"lambda\"\nscene = \"scene/tiny.toml\"\nparameter = " + parameter + "\nvalues = " + values +
            "\n" + seeds +
            "quick = { values = [0.3, 0.6, 1.0], seeds = [1], set = { \"specimen.diameter\" = 0.03, "
-           "\"specimen.height\" = 0.03, \"specimen.grading.cutoff\" = 0.00475, \"specimen.solid_fraction\" = 0.54 } }\n"
+           "\"specimen.height\" = 0.03 } }\n"
            "[output]\ndirectory = \"out\"\n";
 }
 
@@ -133,8 +134,9 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
         if (row[6] == "youngs_modulus") youngs[row[2]] = std::stod(row[7]);
         if (row[6] == "particles") particles[row[2]] = std::stod(row[7]);
     }
-    // The quick set made the specimen small: ~70 balls in 30 mm x 30 mm above 4.75 mm.
-    EXPECT_LT(particles.at("0.3"), 150.0);
+    // The quick set made the specimen small: ~70 balls in 30 mm x 30 mm; 40 mm would hold
+    // (4/3)^3 = 2.4 times as many (~160).
+    EXPECT_LT(particles.at("0.3"), 110.0);
     EXPECT_GT(particles.at("0.3"), 30.0);
     // physics.md §8.1: the bonds' share of E grows as lambda^2 (bond area pi (lambda R)^2,
     // the contacts' share does not change), so E rises strictly with lambda; the packing
