@@ -470,7 +470,8 @@ Study read_study(const std::string& path, bool quick)
                 const toml::value<std::int64_t> s(static_cast<std::int64_t>(seed));
                 if (!root_v.get("run")) root_v.insert("run", toml::table{});
                 root_v["run"].as_table()->insert_or_assign("seed", s);
-                if (toml::table* sp = root_v["specimen"].as_table(); sp && sp->get("seed")) sp->insert_or_assign("seed", s);
+                // specimen.seed always: parse_scene does not read run.seed of a [specimen] scene (yet)
+                if (toml::table* sp = root_v["specimen"].as_table()) sp->insert_or_assign("seed", s);
             }
             for (const std::string& key : keys)
                 if (std::string why = set_at(root_v, key, value); !why.empty())
@@ -480,7 +481,7 @@ Study read_study(const std::string& path, bool quick)
                 const auto s = value.value_exact<std::int64_t>();
                 if (!s || *s < 0) throw InputError(path, {{"study.values", value_text(*values, true),
                                                            "must be integers >= 0 for parameter run.seed"}});
-                if (toml::table* sp = root_v["specimen"].as_table(); sp && sp->get("seed")) sp->insert_or_assign("seed", *s);
+                if (toml::table* sp = root_v["specimen"].as_table()) sp->insert_or_assign("seed", *s);
             }
             std::ostringstream text;
             text << root_v << '\n';
@@ -493,7 +494,7 @@ Study read_study(const std::string& path, bool quick)
                 if (auto d = (*vt)["distribution"].value<std::string>()) v.value_label = *d;
             v.scene = parse_scene(text.str(), scene_path.string() + " (study " + st.name + ": " + st.parameter + " = " +
                                                   v.value_text + ", seed " + std::to_string(seed_only ? 0 : seed) + ")");
-            v.seed = v.scene.seed;
+            v.seed = seed_only ? static_cast<std::uint64_t>(*value.value_exact<std::int64_t>()) : seed;
             st.variants.push_back(std::move(v));
         }
     }

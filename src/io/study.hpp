@@ -11,8 +11,10 @@
 //                      "run.seed" alone makes a seeds-only study (values are the seeds)
 //            values    non-empty array: numbers, strings or inline tables (a whole
 //                      strength distribution), each replacing the scene's node
-//            seeds     distinct integers >= 0 written into run.seed and, when the scene
-//                      has it, specimen.seed (default: the scene's seed)
+//            seeds     distinct integers >= 0 written into run.seed and specimen.seed
+//                      (added when absent: parse_scene takes a [specimen] scene's packing
+//                      seed from there and does not read its run.seed) (default: the
+//                      scene's seed)
 //            quick     inline table { values, seeds, set = { "key.path" = value, ... } }:
 //                      what --quick runs instead (each absent part: the full study's);
 //                      `set` changes other keys of every variant (a smaller specimen)

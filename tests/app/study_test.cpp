@@ -207,3 +207,28 @@ TEST(StudyInput, BadStudiesAreRefusedAndNothingIsWritten)
 
 }  // namespace
 }  // namespace adem
+
+namespace adem {
+namespace {
+
+// The shipped stiffness-ratio study, --quick (3 variants, ~5 s): E falls and Poisson's
+// ratio rises with n = n_bar (physics.md §8.1, affine: alpha = 1/n; tests/lab LabVoigt).
+TEST(StudyShipped, QuickStiffnessRatioStudyGivesFallingEAndRisingPoisson)
+{
+    const fs::path dir = test::scratch_dir("study_shipped");
+    const test::CliResult r =
+        test::run_cli("study -q --quick '" + test::source_path("paper/studies/stiffness_ratio.toml").string() + "' -o out", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::map<double, double> youngs, poisson;
+    for (const auto& row : read_csv(dir / "out" / "stiffness_ratio_quick.csv")) {
+        if (row[6] == "youngs_modulus") youngs[std::stod(row[3])] = std::stod(row[7]);
+        if (row[6] == "poisson_ratio") poisson[std::stod(row[3])] = std::stod(row[7]);
+    }
+    ASSERT_EQ(youngs.size(), 3u);
+    for (auto a = youngs.begin(), b = std::next(a); b != youngs.end(); ++a, ++b) EXPECT_GT(a->second, b->second);
+    for (auto a = poisson.begin(), b = std::next(a); b != poisson.end(); ++a, ++b) EXPECT_LT(a->second, b->second);
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace adem
