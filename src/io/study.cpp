@@ -313,7 +313,7 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
     std::vector<std::pair<std::string, std::string>> keys;   // (test, quantity), in table order
     for (const StudyRow& r : rows)
         if ((r.quantity == "youngs_modulus" || r.quantity == "poisson_ratio" || r.quantity == "peak_stress" ||
-             r.quantity == "strain_at_end") &&
+             r.quantity == "strain_at_end" || r.quantity == "broken_tension") &&
             std::find(keys.begin(), keys.end(), std::pair{r.test, r.quantity}) == keys.end())
             keys.emplace_back(r.test, r.quantity);
     for (const auto& [test, quantity] : keys) {

@@ -39,7 +39,7 @@
 //   DIR/STEM.h5         the same table, one 1-D dataset per column in group /table
 //                       (strings; parameter_number and value doubles, NaN = not a number;
 //                       seed int64), the study file's text as attribute study_text
-//   DIR/STEM_TEST_QUANTITY.png  youngs_modulus, poisson_ratio, peak_stress, strain_at_end
+//   DIR/STEM_TEST_QUANTITY.png  youngs_modulus, poisson_ratio, peak_stress, strain_at_end, broken_tension
 //                       against the parameter value: each seed's points and their mean
 // Tables are written .partial and renamed when complete.
 #pragma once
