@@ -232,3 +232,29 @@ TEST(StudyShipped, QuickStiffnessRatioStudyGivesFallingEAndRisingPoisson)
 
 }  // namespace
 }  // namespace adem
+
+namespace adem {
+namespace {
+
+// A seeds-only study (parameter run.seed): each seed packs its own specimen, so the
+// particle positions differ and so do the measured moduli; the seed column is the value.
+TEST(StudySeeds, EachSeedPacksItsOwnSpecimen)
+{
+    const fs::path dir = test::scratch_dir("study_seeds");
+    write_study(dir, "[study]\nname = \"lambda\"\nscene = \"scene/tiny.toml\"\nparameter = \"run.seed\"\nvalues = [1, 2]\n"
+                     "quick = { set = { \"specimen.diameter\" = 0.03, \"specimen.height\" = 0.03 } }\n"
+                     "[output]\ndirectory = \"out\"\n");
+    ASSERT_EQ(test::run_cli("study -q --quick lambda.toml", dir).exit_code, 0);
+    std::map<std::string, std::string> youngs, seed;
+    for (const auto& row : read_csv(dir / "out" / "lambda_quick.csv"))
+        if (row[6] == "youngs_modulus") youngs[row[2]] = row[7], seed[row[2]] = row[4];
+    ASSERT_EQ(youngs.size(), 2u);
+    EXPECT_EQ(seed.at("1"), "1");
+    EXPECT_EQ(seed.at("2"), "2");
+    // Two random packings of ~70 balls: equal moduli to all 17 digits only if the seed was ignored.
+    EXPECT_NE(youngs.at("1"), youngs.at("2"));
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace adem
