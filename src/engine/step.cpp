@@ -280,10 +280,17 @@ void integrate(World& w)
     w.energy.damping += damping;
 }
 
-void check_time_step(const World& w)
+// At every rebuild: refuse a dt above the estimate, or (auto_dt_safety > 0) follow it.
+// A changed dt applies from the next step on; the kick of that step uses the new dt
+// (first order at the change, as any variable-step leapfrog without averaging).
+void check_time_step(World& w)
 {
     if (w.settings.allow_unstable_dt) return;
     const TimeStepEstimate est = estimate_critical_time_step(w);
+    if (w.settings.auto_dt_safety > 0.0 && std::isfinite(est.dt)) {
+        w.settings.dt = w.settings.auto_dt_safety * est.dt;
+        return;
+    }
     if (w.settings.dt > est.dt) {
         std::ostringstream msg;
         msg << "step " << w.step << ": time step dt = " << w.settings.dt

@@ -52,6 +52,8 @@ struct Settings {
     int energy_check_every = 100;     // steps between energy blow-up checks
     double blowup_factor = 1.0e4;     // stop when E_kin + E_stored > factor x energy budget
     int threads = 1;                  // force-loop threads; results do not depend on it
+    double auto_dt_safety = 0.0;      // 0: fixed dt, refused above the estimate; > 0: dt = this x the
+                                      // estimate, recomputed at every neighbour-list rebuild (PFC style)
 };
 
 // Energy ledger (physics.md §7): what came in, what is stored, what is moving.

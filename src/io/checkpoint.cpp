@@ -117,6 +117,7 @@ template <> struct Fields<Settings> {
         f(pre + "skin", "m", s.skin);
         f(pre + "energy_check_every", "-", s.energy_check_every);
         f(pre + "blowup_factor", "-", s.blowup_factor);
+        f(pre + "auto_dt_safety", "-", s.auto_dt_safety);
         f(pre + "threads", "-", s.threads);
     }
 };

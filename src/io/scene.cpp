@@ -850,7 +850,7 @@ void read_specimen(Reader& r, const toml::table& root, Scene& s, const std::map<
     if (!t) return;
     r.known_keys(*t, "specimen", {"material", "diameter", "height", "solid_fraction", "seed", "equilibrium_ratio",
                                   "settle_ratio", "seating_stress", "remove_mould", "wall_friction", "friction_during_packing",
-                                  "file", "grading"});
+                                  "file", "grading", "clumps"});
     SpecimenSpec& sp = *s.specimen;
     PackingSpec& p = sp.packing;
     if (auto m = material_ref(r, *t, "specimen", materials)) p.material = s.world.materials[*m];
@@ -865,6 +865,15 @@ void read_specimen(Reader& r, const toml::table& root, Scene& s, const std::map<
     if (auto v = r.number(*t, "specimen", "wall_friction", false, "-", non_negative)) p.wall_friction = *v;
     if (auto v = r.number(*t, "specimen", "friction_during_packing", false, "-", non_negative)) p.friction_during_packing = *v;
     if (auto v = r.text(*t, "specimen", "file", false)) s.specimen_file = *v;
+    if (const toml::table* c = r.table(*t, "specimen", "clumps", false)) {   // two-ball clumps (lab/specimen.hpp)
+        r.known_keys(*c, "specimen.clumps", {"fraction", "aspect_ratio"});
+        sp.clump_fraction = r.number(*c, "specimen.clumps", "fraction", true, "-", [](double f) {
+            return f >= 0.0 && f <= 1.0 ? std::string() : std::string("must be in [0, 1]");
+        }).value_or(0.0);
+        sp.clump_aspect_ratio = r.number(*c, "specimen.clumps", "aspect_ratio", true, "-", [](double a) {
+            return a >= 1.0 && a <= 3.0 ? std::string() : std::string("must be in [1, 3] (length / width)");
+        }).value_or(1.0);
+    }
     if (dt_safety) sp.dt_safety = *dt_safety;
     p.dt_safety = std::min(p.dt_safety, sp.dt_safety);
     p.local_damping = std::max(p.local_damping, s.world.settings.local_damping);
@@ -1097,7 +1106,9 @@ std::string scene_reference()
                    equilibrium_ratio (packing, default 1e-3), seating_stress [Pa] (platen stress the
                    bonds are made at, default 1e4), settle_ratio (default 1e-3), remove_mould (default
                    true), wall_friction, friction_during_packing, file (where the prepared specimen is
-                   saved and reused; default DIR/STEM_specimen.h5). [bonds] then needs gap_tolerance [m].
+                   saved and reused; default DIR/STEM_specimen.h5), clumps = { fraction, aspect_ratio }
+                   (that share of the spheres replaced by two-ball clumps of the same volume, length /
+                   width in [1, 3]). [bonds] then needs gap_tolerance [m].
 [specimen.grading] sieve [m] (list), passing [%] (one per sieve, 100 at the largest), cutoff [m]
                    (finer particles are mastic), source (citation text)
 [[test]]           kind = "uniaxial": strain_rate [1/s], target_strain [-], unload (default true),

@@ -4,7 +4,12 @@
 #include "engine/step.hpp"
 #include "lab/gauges.hpp"
 
+#include <gsl/gsl_rng.h>
+
 #include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
 #include <ostream>
 #include <stdexcept>
 
@@ -35,7 +40,7 @@ std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int6
     w.settings.local_damping = alpha;
     if (!w.prepared) prepare(w);
     const SpecimenGauges g = specimen_gauges(w);
-    const double v_max = 1.0e-5 * g.height0 / w.settings.dt;   // 1e-5 H0 per step
+    const double v_max = 1.0e-4 * g.height0 / w.settings.dt;   // 1e-4 H0 per step
     std::int64_t k = 0;
     for (;; ++k) {
         const double top = platen_stress(w, g, g.top);
@@ -62,6 +67,37 @@ std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int6
     return k;
 }
 
+std::size_t replace_with_clumps(World& w, double fraction, double aspect_ratio, std::uint64_t seed)
+{
+    if (fraction <= 0.0) return 0;
+    std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
+    gsl_rng_set(rng.get(), static_cast<unsigned long>(seed ^ 0xC1A3F00Dull));
+    std::size_t made = 0;
+    std::vector<Ball> old = std::move(w.balls);
+    w.balls.clear();
+    for (const Ball& b : old) {
+        const double u = gsl_rng_uniform(rng.get());
+        // A uniformly random rotation (Shoemake): three uniforms to a unit quaternion.
+        const double u1 = gsl_rng_uniform(rng.get()), u2 = gsl_rng_uniform(rng.get()), u3 = gsl_rng_uniform(rng.get());
+        if (b.fixed || b.clump >= 0 || u >= fraction) {
+            w.balls.push_back(b);
+            continue;
+        }
+        const double two_pi = 2.0 * std::numbers::pi;
+        const Quat q(std::sqrt(1.0 - u1) * std::sin(two_pi * u2), std::sqrt(1.0 - u1) * std::cos(two_pi * u2),
+                     std::sqrt(u1) * std::sin(two_pi * u3), std::sqrt(u1) * std::cos(two_pi * u3));
+        const double density = b.mass / (4.0 / 3.0 * std::numbers::pi * b.radius * b.radius * b.radius);
+        add_two_ball_clump(w.balls, w.clumps, b.position, b.radius, aspect_ratio, q.normalized(), density, b.material);
+        ++made;
+    }
+    w.contacts.clear();
+    w.burgers_contacts.clear();
+    w.wall_contacts.clear();
+    w.needs_detection = true;
+    w.prepared = false;
+    return made;
+}
+
 World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::ostream* progress)
 {
     World w = pack_specimen(spec.packing, report.packing);
@@ -69,6 +105,18 @@ World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::os
         *progress << "packed " << report.packing.particles << " particles to solid fraction "
                   << report.packing.solid_fraction << " in " << report.packing.seconds << " s (unbalanced ratio "
                   << report.packing.unbalanced_ratio << ")\n";
+    // From here on dt follows the estimate at every rebuild (contacts form under load).
+    w.settings.auto_dt_safety = spec.dt_safety;
+    if (spec.clump_fraction > 0.0) {
+        report.clumps = replace_with_clumps(w, spec.clump_fraction, spec.clump_aspect_ratio, spec.packing.seed);
+        World probe = w;   // smaller pebbles and clump inertia: a new time step (physics.md §7.3)
+        probe.settings.dt = 0.0;
+        probe.settings.allow_unstable_dt = true;
+        prepare(probe);
+        w.settings.dt = spec.dt_safety * estimate_critical_time_step(probe).dt;
+        if (progress) *progress << "replaced " << report.clumps << " spheres by two-ball clumps (aspect ratio "
+                                << spec.clump_aspect_ratio << ")\n";
+    }
     {
         const SpecimenGauges g = specimen_gauges(w);
         w.settings.allow_unstable_dt = false;

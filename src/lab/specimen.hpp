@@ -2,6 +2,10 @@
 // mould removed for unconfined tests, and settled again.
 //
 // 1. pack_specimen(): graded spheres in the mould between two platens, in equilibrium.
+// 1a. Clumps (optional): a seeded random fraction of the spheres is replaced, each by a
+//    two-ball clump of the same volume and the given aspect ratio (bodies/clump.hpp),
+//    centred where the sphere was, with a uniformly random orientation. The longer
+//    bodies overlap their neighbours; the seating below pushes them apart.
 // 1b. Seating: the top platen is servo-controlled (as in lab/lab_tests.hpp) from the
 //    packing stress down to seating_stress, with the mould still on, and the packing
 //    settled there (|sigma_top - sigma_s| <= 5 %, ratio < settle_ratio), so the bonds are
@@ -13,7 +17,9 @@
 //    radial contact forces the mould held: it is cycled with local damping until
 //    unbalanced_force_ratio() < settle_ratio.
 // 4. The World is reset to a start: time 0, step 0, energy ledger zero, velocities
-//    and spins zero, not prepared; dt = dt_safety x the estimate with the bonds.
+//    and spins zero, not prepared; dt = dt_safety x the estimate with the bonds, and
+//    Settings::auto_dt_safety = dt_safety: the tests follow the estimate at every
+//    neighbour-list rebuild, as new contacts form under load.
 #pragma once
 #include "engine/bonding.hpp"
 #include "specimen/packing.hpp"
@@ -27,6 +33,8 @@ struct SpecimenSpec {
     PackingSpec packing;
     BallBallLaw contact_law = BallBallLaw::linear;   // ball-ball law of the tests
     BurgersContactSpec burgers_contact;              // when contact_law is burgers
+    double clump_fraction = 0.0;       // share of the spheres replaced by two-ball clumps [0, 1]
+    double clump_aspect_ratio = 1.5;   // length / width of a clump (>= 1) [-]
     std::optional<BondSpec> bonds;     // none: an unbonded granular specimen
     double gap_tolerance = 0.0;        // [m]
     bool remove_mould = true;
@@ -39,6 +47,7 @@ struct SpecimenSpec {
 
 struct SpecimenReport {
     PackingReport packing;
+    std::size_t clumps = 0;             // spheres replaced by clumps
     double packing_stress = 0.0;        // top platen stress after packing [Pa]
     double seated_stress = 0.0;         // after seating [Pa]
     std::int64_t seating_steps = 0;
@@ -51,6 +60,10 @@ struct SpecimenReport {
 
 // Throws InputError (bad spec) or std::runtime_error (cannot be made).
 World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::ostream* progress = nullptr);
+
+// Replaces a seeded random `fraction` of the (free) spheres of w by two-ball clumps of
+// the same volume (bodies/clump.hpp); pair lists are rebuilt. Returns how many.
+std::size_t replace_with_clumps(World& w, double fraction, double aspect_ratio, std::uint64_t seed);
 
 // Servo the top platen to `stress` [Pa] and settle; returns the steps taken.
 std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int64_t max_steps);

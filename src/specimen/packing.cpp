@@ -155,8 +155,14 @@ double unbalanced_force_ratio(const World& w)
     double net = 0.0;
     std::size_t free = 0;
     for (std::size_t i = 0; i < w.balls.size(); ++i) {
-        if (w.balls[i].fixed) continue;
+        if (w.balls[i].fixed || w.balls[i].clump >= 0) continue;
         net += w.force[i].norm();
+        ++free;
+    }
+    // A clump is one body: its pebbles' forces balance only in sum (physics.md §7.2).
+    for (std::size_t c = 0; c < w.clumps.size() && c < w.clump_force.size(); ++c) {
+        if (w.clumps[c].fixed) continue;
+        net += w.clump_force[c].norm();
         ++free;
     }
     if (free == 0) return 0.0;

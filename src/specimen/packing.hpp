@@ -82,7 +82,8 @@ std::vector<Problem> check(const PackingSpec& s, const std::string& prefix);
 // Throws InputError on a bad spec, std::runtime_error when the packing cannot be made.
 World pack_specimen(const PackingSpec& spec, PackingReport& report);
 
-// Unbalanced-force ratio, the mean variant of PFC's ratio: mean over free balls of
+// Unbalanced-force ratio, the mean variant of PFC's ratio: mean over free bodies (a
+// clump counts once, with the sum of its pebbles' contact forces) of
 // |sum of contact forces on the ball| divided by the mean over touching contacts
 // (ball-ball and ball-wall) of |contact force| (normal k_n U_n and stored shear).
 // Meant for runs without gravity or applied loads; 0 when no contact touches (nothing

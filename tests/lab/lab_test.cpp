@@ -237,5 +237,43 @@ TEST(LabRestart, ASavedAndLoadedSpecimenGivesTheSameNumbers)
     EXPECT_EQ(ra.youngs_modulus, rb.youngs_modulus);
 }
 
+TEST(LabClumps, SpheresReplacedByRigidTwoBallClumpsOfTheSameMass)
+{
+    // Issue 4 item 2: every sphere replaced by a two-ball clump of the same volume (aspect
+    // ratio 1.5, bodies/clump.hpp): one clump per sphere, two pebbles each, the true solid
+    // mass kept (density scaled, physics.md §7.2 choice) to round-off; the clumps stay rigid
+    // through a test (pebble distance to 1e-12 of itself: the exact rotation of §7.2).
+    SpecimenSpec spec = small_specimen(false);
+    spec.packing.mould_diameter_m = spec.packing.mould_height_m = 30e-3;
+    spec.packing.solid_fraction = 0.50;
+    spec.clump_fraction = 1.0;
+    spec.clump_aspect_ratio = 1.5;
+    PackingReport spheres;
+    const World packed = pack_specimen(spec.packing, spheres);
+    double sphere_mass = 0.0;
+    for (const Ball& b : packed.balls) sphere_mass += b.mass;
+    SpecimenReport r;
+    World w = prepare_specimen(spec, r);
+    ASSERT_EQ(r.clumps, packed.balls.size());
+    ASSERT_EQ(w.clumps.size(), packed.balls.size());
+    EXPECT_EQ(w.balls.size(), 2 * packed.balls.size());
+    double clump_mass = 0.0;
+    for (const Clump& c : w.clumps) clump_mass += c.mass;
+    EXPECT_NEAR(clump_mass / sphere_mass, 1.0, 1e-12);
+    std::vector<double> d0;
+    for (const Clump& c : w.clumps) d0.push_back((w.balls[c.pebbles[1]].position - w.balls[c.pebbles[0]].position).norm());
+    const UniaxialResult u = run_uniaxial(w, small_strain_test(1.0));
+    double worst = 0.0;
+    for (std::size_t k = 0; k < w.clumps.size(); ++k) {
+        const Clump& c = w.clumps[k];
+        const double d = (w.balls[c.pebbles[1]].position - w.balls[c.pebbles[0]].position).norm();
+        worst = std::max(worst, std::abs(d - d0[k]) / d0[k]);
+    }
+    std::printf("clump specimen: %zu clumps, %zu bonds, E = %.3e Pa, pebble distance drift %.1e\n", w.clumps.size(),
+                w.bond_count(), u.youngs_modulus, worst);
+    EXPECT_LT(worst, 1e-12);
+    EXPECT_GT(u.youngs_modulus, 0.0);
+}
+
 }  // namespace
 }  // namespace adem
