@@ -310,12 +310,12 @@ RunInput read_run(Reader& r, const toml::table& root, Scene& s, bool lab)
         if (t->get("steps") || t->get("duration"))
             r.problem(t->get("steps") ? "run.steps" : "run.duration", "", "not used with [specimen]: each [[test]] sets its own length");
         if (t->get("dt")) r.problem("run.dt", "", "not used with [specimen]: give run.dt_safety (default 0.8)");
-        return in;
+    } else {
+        if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
+            r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
+        if (!t->get("dt") == !t->get("dt_safety"))
+            r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)");
     }
-    if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
-        r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
-    if (!t->get("dt") == !t->get("dt_safety"))
-        r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)");
     if (auto v = r.integer(*t, "run", "seed", false, 0)) s.seed = static_cast<std::uint64_t>(*v);
     if (auto v = r.number(*t, "run", "local_damping", false, "-", [](double a) {
             return a >= 0.0 && a < 1.0 ? std::string() : std::string("must be in [0, 1)");

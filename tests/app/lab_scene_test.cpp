@@ -162,6 +162,18 @@ TEST(LabSceneInput, EachBadValueIsOneProblemNamingItsField)
     }
 }
 
+TEST(LabSceneInput, RunTableSettingsReachTheSpecimenAndTheTests)
+{
+    // [run] seed seeds the packing and the strength draws; local_damping is the tests'.
+    std::string text = small_scene;
+    text.replace(text.find("seed = 3"), 8, "seed = 3\nlocal_damping = 0.3");
+    const Scene s = parse_scene(text, "case.toml");
+    ASSERT_TRUE(s.specimen && s.specimen->bonds);
+    EXPECT_EQ(s.specimen->packing.seed, 3u);
+    EXPECT_EQ(s.specimen->bonds->seed, 3u);
+    EXPECT_EQ(s.world.settings.local_damping, 0.3);
+}
+
 TEST(LabSceneInput, BadInputThroughTheProgramWritesNothing)
 {
     const auto dir = test::scratch_dir("lab_scene_bad");
