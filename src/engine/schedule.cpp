@@ -1,33 +1,13 @@
 // engine/schedule.cpp -- timed changes (engine/schedule.hpp).
 #include "engine/schedule.hpp"
 
+#include "engine/step.hpp"
+
 #include <cmath>
 
 namespace adem {
 
 namespace {
-
-double sign(double x) { return (x > 0.0) - (x < 0.0); }
-
-// After prepare() the net load at t^n (stage 4b of step.cpp, physics.md §7.4) already
-// holds the old applied load; recompute it for ball i so the kick at t^n and the
-// energy ledger both see the new one.
-void refresh_net_load(World& w, BallId i)
-{
-    if (!w.prepared || w.net_force.size() != w.balls.size()) return;   // prepare() will compute it
-    const Ball& b = w.balls[i];
-    if (b.fixed) return;
-    Vec3 f = w.force[i] + b.mass * w.settings.gravity + b.applied_force;
-    Vec3 m = w.moment[i] + b.applied_moment;
-    const double alpha = w.settings.local_damping;
-    if (alpha > 0.0)
-        for (int d = 0; d < 3; ++d) {
-            f[d] -= alpha * std::abs(f[d]) * sign(b.velocity[d]);
-            m[d] -= alpha * std::abs(m[d]) * sign(b.spin[d]);
-        }
-    w.net_force[i] = f;
-    w.net_moment[i] = m;
-}
 
 void apply(const ScheduledChange& c, World& w)
 {
@@ -39,8 +19,10 @@ void apply(const ScheduledChange& c, World& w)
         if (c.spin) b.spin = *c.spin;
         if (c.force) b.applied_force = *c.force;
         if (c.moment) b.applied_moment = *c.moment;
-        if (c.force || c.moment) refresh_net_load(w, i);
     }
+    // After prepare() the net loads at t^n already hold the old applied loads: recompute
+    // them so the kick at t^n and the energy ledger see the new ones.
+    if (!c.balls.empty() && (c.force || c.moment)) refresh_body_loads(w);
     if (c.wall >= 0) {
         require(static_cast<std::size_t>(c.wall) < w.walls.size(), "scheduled change of a wall that does not exist");
         if (c.velocity) w.walls[c.wall].velocity = *c.velocity;

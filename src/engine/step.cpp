@@ -321,6 +321,11 @@ void compute_loads(World& w, double dt_increments)
 
 }  // namespace
 
+void refresh_body_loads(World& w)
+{
+    if (w.prepared && w.net_force.size() == w.balls.size()) body_loads(w);   // else prepare() computes them
+}
+
 void prepare(World& w)
 {
     w.force.assign(w.balls.size(), Vec3::Zero());

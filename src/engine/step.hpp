@@ -16,6 +16,11 @@ void prepare(World& w);
 // stored velocities are v^{n+1/2}.
 void advance(World& w);
 
+// Recomputes the net loads at t^n (gravity, applied loads, local damping; clumps' totals)
+// from the contact loads already in w.force / w.moment: after a change of applied loads
+// between steps (engine/schedule.hpp), so the next kick and the energy ledger see it.
+void refresh_body_loads(World& w);
+
 // The velocity and spin at t^n, v^n = v^{n-1/2} + dt/2 a^n (physics.md §7.1); a clump's
 // pebble moves with its clump: v_p^n = V^n + omega^n x (x_p - X) (physics.md §7.2).
 Vec3 synchronous_velocity(const World& w, BallId i);

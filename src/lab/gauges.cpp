@@ -91,6 +91,19 @@ double radial_strain(const World& w, const SpecimenGauges& g)
     return den > 0.0 ? num / den : 0.0;
 }
 
+double platen_stiffness(const World& w, int k)
+{
+    double sum = 0.0;
+    for (const auto& c : w.wall_contacts) {
+        if (c.wall != k) continue;
+        double h;
+        Vec3 normal;
+        w.walls[k].surface(w.balls[c.ball].position, h, normal);
+        if (h < w.balls[c.ball].radius) sum += c.params.k_n;
+    }
+    return sum;
+}
+
 void remove_wall(World& w, int k)
 {
     w.walls.erase(w.walls.begin() + k);

@@ -36,6 +36,10 @@ double axial_stress(const World& w, const SpecimenGauges& g);         // [Pa]
 double platen_stress(const World& w, const SpecimenGauges& g, int wall);   // one platen's [Pa]
 double radial_strain(const World& w, const SpecimenGauges& g);        // [-]
 
+// Sum of the normal springs k_n of the balls touching wall k now [N/m] (the stiffness a
+// servo-controlled platen sees first, lab/lab_tests.hpp).
+double platen_stiffness(const World& w, int k);
+
 // Removes wall k (e.g. the mould before an unconfined test): its contacts go, the other
 // walls' contacts keep their states with their indices renumbered.
 void remove_wall(World& w, int k);

@@ -168,14 +168,7 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
     std::size_t hold_steps = 0;
     for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * dt; ++k) {
         // Servo: the platen's contact stiffness now (physics.md §1.1 springs of the wall pairs).
-        double k_platen = 0.0;
-        for (const auto& c : w.wall_contacts) {
-            if (c.wall != g.top) continue;
-            double h;
-            Vec3 normal;
-            w.walls[g.top].surface(w.balls[c.ball].position, h, normal);
-            if (h < w.balls[c.ball].radius) k_platen += c.params.k_n;
-        }
+        const double k_platen = platen_stiffness(w, g.top);
         const double ramp = std::min(1.0, (w.time + dt - (t0 - spec.ramp_time)) / spec.ramp_time);
         const double target = sigma_0 + (spec.stress - sigma_0) * ramp;
         const double error = target - platen_stress(w, g, g.top);

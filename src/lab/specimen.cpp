@@ -49,14 +49,7 @@ std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int6
             throw std::runtime_error("seating: top platen stress " + format_number(top) + " Pa, target "
                                      + format_number(stress) + " Pa, not reached in " + std::to_string(max_steps)
                                      + " steps");
-        double k_platen = 0.0;   // the servo of lab/lab_tests.hpp, gain 0.5
-        for (const auto& c : w.wall_contacts) {
-            if (c.wall != g.top) continue;
-            double h;
-            Vec3 normal;
-            w.walls[g.top].surface(w.balls[c.ball].position, h, normal);
-            if (h < w.balls[c.ball].radius) k_platen += c.params.k_n;
-        }
+        const double k_platen = platen_stiffness(w, g.top);   // the servo of lab/lab_tests.hpp, gain 0.5
         double v = k_platen > 0.0 ? 0.5 * g.area0 * (stress - top) / (k_platen * w.settings.dt) : v_max;
         v = std::clamp(v, -v_max, v_max);
         w.walls[g.top].velocity = Vec3(0.0, 0.0, -v);
