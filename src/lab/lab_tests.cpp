@@ -149,7 +149,7 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
     if (!w.prepared) prepare(w);
     const SpecimenGauges g = specimen_gauges(w);
     const auto start = clock_type::now();
-    const double dt = w.settings.dt;
+    const double& dt = w.settings.dt;   // follows the estimate when auto_dt_safety is set
     const double max_speed = spec.max_speed > 0.0 ? spec.max_speed : 0.01 * g.height0 / spec.ramp_time;
     const double sigma_0 = platen_stress(w, g, g.top);   // seating stress left by the preparation
     const double t0 = w.time + spec.ramp_time;   // hold starts [s]
