@@ -6,3 +6,13 @@ target_include_directories(adem_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(adem_oracles PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_link_libraries(adem_oracles PUBLIC Eigen3::Eigen GSL::gsl ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB}
   ${SUNDIALS_DENSE_LS_LIB} ${SUNDIALS_DENSE_MAT_LIB})
+
+# The verification suite of `asphalt-dem verify`: the table of cases (suite/cases.cpp),
+# the cases by group (cases/*.cpp), the runner and report (suite/*.cpp).
+file(GLOB ADEM_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/suite/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cpp)
+add_library(adem_verify STATIC ${ADEM_VERIFY_SOURCES})
+target_include_directories(adem_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(adem_verify PUBLIC adem adem_oracles)
+target_compile_definitions(adem_verify PRIVATE ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(asphalt-dem PRIVATE adem_verify)

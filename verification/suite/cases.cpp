@@ -1,0 +1,19 @@
+// verification/suite/cases.cpp -- the table of cases, in reading order: the laws
+// (seed Eqs. 1-8), two balls, chains, impacts and time steps, the Burger's model,
+// the elastic micromechanics and the continuum check, then laboratory data.
+// Each group lives in verification/cases/GROUP.cpp and returns its cases in order.
+#include "suite/case.hpp"
+
+namespace adem::verify {
+
+std::vector<Case> all_cases()
+{
+    std::vector<Case> cases;
+    auto add = [&cases](std::vector<Case> group) {
+        for (auto& c : group) cases.push_back(std::move(c));
+    };
+    (void)add;   // groups are added below as they land
+    return cases;
+}
+
+}  // namespace adem::verify
