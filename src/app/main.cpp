@@ -1,10 +1,11 @@
-// app/main.cpp -- the command line: asphalt-dem run | check | study | scene-help.
+// app/main.cpp -- the command line: asphalt-dem run | check | study | verify | scene-help.
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
 #include "io/lab_run.hpp"
 #include "io/run.hpp"
 #include "io/scene.hpp"
 #include "io/study.hpp"
+#include "suite/suite.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -17,11 +18,18 @@ namespace {
 // Progress only on a terminal, never in CI.
 bool interactive() { return isatty(fileno(stderr)) && std::getenv("CI") == nullptr; }
 
-int run_command(const std::string& path, const std::string& output_dir, bool quiet)
+int run_command(const std::string& path, const std::string& output_dir, bool quiet, std::int64_t checkpoint_every,
+                const std::string& restart)
 {
     adem::Scene scene = adem::read_scene(path);
     adem::RunOptions options;
     options.output_directory = output_dir;
+    options.checkpoint_every = checkpoint_every;
+    options.restart = restart;
+    if (scene.specimen && (checkpoint_every > 0 || !restart.empty()))
+        throw adem::InputError(path, {{"--checkpoint-every / --restart", "given for a [specimen] scene",
+                                       "scene runs only: a [specimen] scene's tests start from its saved specimen "
+                                       "(STEM_specimen.h5), which is their checkpoint"}});
     options.progress = !quiet && interactive();
     options.verbose = !quiet;
     if (scene.specimen) {   // a graded specimen made at run time, then its [[test]]s
@@ -48,6 +56,9 @@ int run_command(const std::string& path, const std::string& output_dir, bool qui
                   << "  history and snapshots: " << r.h5.string() << "\n"
                   << "  history as CSV:        " << r.csv.string() << "\n"
                   << "  ParaView:              " << r.xdmf.string() << "\n";
+    if (!quiet && checkpoint_every > 0)
+        std::cout << "  checkpoint:            " << adem::checkpoint_path(scene, options).string()
+                  << " (the last one saved; continue with --restart)\n";
     return 0;
 }
 
@@ -90,6 +101,25 @@ int study_command(const std::string& path, const std::string& output_dir, bool q
     return 0;
 }
 
+// Exit 0 when every selected case passed (skipped ones do not fail), 4 when one failed.
+int verify_command(bool full, const std::string& only, const std::string& output_dir, bool quiet,
+                   const std::string& data_dir)
+{
+    namespace verify = adem::verify;
+    verify::SuiteOptions options;
+    if (!output_dir.empty()) options.output_dir = output_dir;
+    options.source_dir = verify::default_source_dir();
+    options.data_dir = data_dir.empty() ? verify::default_data_dir(options.source_dir) : std::filesystem::path(data_dir);
+    options.full = full;
+    options.only = only;
+    options.progress = !quiet;
+    const verify::SuiteResult r = verify::run_suite(verify::all_cases(), options);
+    std::cout << (r.failed == 0 ? "PASSED" : "FAILED") << ": " << r.cases.size() << " case(s), " << r.passed
+              << " passed, " << r.failed << " failed, " << r.skipped << " skipped in " << r.seconds << " s\n"
+              << "  report: " << r.report.string() << "\n  data:   " << r.json.string() << "\n";
+    return r.failed == 0 ? 0 : 4;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -106,6 +136,15 @@ int main(int argc, char** argv)
     run->add_option("scene", scene_path, "scene file, e.g. verification/scenes/two_ball_stretch.toml")->required();
     run->add_option("-o,--output-dir", output_dir, "directory for the results (default: the scene's output.directory)");
     run->add_flag("-q,--quiet", quiet, "print nothing but errors");
+    std::int64_t checkpoint_every = 0;
+    std::string restart;
+    run->add_option("--checkpoint-every", checkpoint_every,
+                    "save DIR/NAME_checkpoint.h5 every N steps (the World, the schedule and the history so far)")
+        ->check(CLI::PositiveNumber);
+    run->add_option("--restart", restart,
+                    "continue the run saved in this checkpoint (made from the same scene file): the same numbers "
+                    "as the run that was never stopped")
+        ->check(CLI::ExistingFile);
 
     std::string check_path;
     CLI::App* check = app.add_subcommand("check", "Validate a scene file and print what it builds and its time step "
@@ -121,13 +160,28 @@ int main(int argc, char** argv)
     study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
     study->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
+    std::string verify_only, verify_dir, verify_data;
+    bool verify_full = false;
+    CLI::App* verify = app.add_subcommand(
+        "verify", "Run the verification cases (each compares the engine with a closed form, a reference solution, "
+                  "a conservation law or a convergence order) and write DIR/report.md, DIR/verification.json and "
+                  "DIR/NAME/ figures. Exit code: 0 every case passed (skipped ones do not fail), 4 some case "
+                  "failed, 2 no case selected or bad input.");
+    verify->add_flag("--full", verify_full, "run every case, the wider sweeps too (default: the quick set)");
+    verify->add_option("--only", verify_only, "run only the cases whose name contains TEXT");
+    verify->add_option("-o,--output-dir", verify_dir, "directory for the report (default: results/verification)");
+    verify->add_option("--data", verify_data, "laboratory data folder (default: SOURCE/../shared/data if present; "
+                                              "cases needing it are skipped without it)");
+    verify->add_flag("-q,--quiet", quiet, "no line per case, only the totals and the file paths");
+
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
 
     CLI11_PARSE(app, argc, argv);
     try {
-        if (*run) return run_command(scene_path, output_dir, quiet);
+        if (*run) return run_command(scene_path, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path);
         if (*study) return study_command(study_path, study_dir, quick, quiet);
+        if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data);
         if (*scene_help) {
             std::cout << adem::scene_reference();
             return 0;

@@ -9,6 +9,10 @@
 //                       to its teaching page verification/pages/NAME.md
 //   NAME/               each case's figures and files
 // Both files are written .partial and renamed when complete.
+//
+// A case passes when it ran (not skipped), threw nothing and has at least one check, all
+// passed; a skipped case neither passes nor fails. The suite passes when no case failed.
+// No case selected (--only matching nothing) is an input error (InputError, exit 2).
 #pragma once
 #include "suite/case.hpp"
 
@@ -43,5 +47,16 @@ struct SuiteResult {
 };
 
 SuiteResult run_suite(const std::vector<Case>& cases, const SuiteOptions& options);
+
+// The source tree this program was built from (the ADEM_SOURCE_DIR compile definition).
+std::filesystem::path default_source_dir();
+// SOURCE/../shared/data when that folder exists, else empty (cases needing it skip).
+std::filesystem::path default_data_dir(const std::filesystem::path& source_dir);
+
+// The check nearest to failing (a failed one first, else the largest error/tolerance);
+// nullptr when there are none.
+const Check* worst_check(const std::vector<Check>& checks);
+// One line: "quantity: error E (kind), tolerance T".
+std::string describe_check(const Check& c);
 
 }  // namespace adem::verify
