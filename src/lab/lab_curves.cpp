@@ -298,6 +298,7 @@ BurgersSweepFit fit_burgers_dynamic_modulus(const DynamicModulusSweep& sweep)
     fdf.p = 4;
     fdf.params = &data;
 
+    std::vector<double> costs;
     BurgersSweepFit best;
     best.cost = std::numeric_limits<double>::infinity();
     const std::unique_ptr<gsl_vector, decltype(&gsl_vector_free)> q0(gsl_vector_alloc(4), gsl_vector_free);
@@ -311,6 +312,7 @@ BurgersSweepFit fit_burgers_dynamic_modulus(const DynamicModulusSweep& sweep)
         const gsl_vector* r = gsl_multifit_nlinear_residual(work.get());
         double cost = 0.0;
         for (std::size_t k = 0; k < 2 * n; ++k) cost += 0.5 * gsl_vector_get(r, k) * gsl_vector_get(r, k);
+        costs.push_back(cost);
         if (std::isfinite(cost) && cost < best.cost) {
             best.cost = cost;
             best.moduli = from_log(gsl_multifit_nlinear_position(work.get()));
@@ -319,6 +321,9 @@ BurgersSweepFit fit_burgers_dynamic_modulus(const DynamicModulusSweep& sweep)
     if (!std::isfinite(best.cost))
         throw std::runtime_error("Burger's fit at " + std::to_string(sweep.temperature)
                                  + " C: no starting point gave a finite misfit");
+
+    for (double c : costs)
+        if (c <= best.cost * (1.0 + 1e-6) + 1e-12) ++best.starts_at_best;   // 1e-12: exact data
 
     double s_g = 0.0, s_d = 0.0;
     for (std::size_t k = 0; k < n; ++k) {

@@ -122,6 +122,7 @@ struct BurgersSweepFit {
     double cost = 0.0;                // 1/2 sum of the weighted squared residuals
     int starts = 0;                   // starting points tried
     int converged_starts = 0;         // of which GSL reported convergence
+    int starts_at_best = 0;           // of which ended within 1e-6 (relative, or 1e-12 absolute) of the best cost
 };
 
 // Not good enough when the |G*| misfit exceeds 10 % or the phase misfit 5 deg.
