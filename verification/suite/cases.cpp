@@ -4,6 +4,8 @@
 // Each group lives in verification/cases/GROUP.cpp and returns its cases in order.
 #include "suite/case.hpp"
 
+#include "cases/elastic.hpp"
+
 namespace adem::verify {
 
 std::vector<Case> all_cases()
@@ -13,6 +15,7 @@ std::vector<Case> all_cases()
         for (auto& c : group) cases.push_back(std::move(c));
     };
     (void)add;   // groups are added below as they land
+    add(elastic_cases());
     return cases;
 }
 
