@@ -4,6 +4,8 @@
 // Each group lives in verification/cases/GROUP.cpp and returns its cases in order.
 #include "suite/case.hpp"
 
+#include "cases/burgers.hpp"
+#include "cases/continuum.hpp"
 #include "cases/elastic.hpp"
 
 namespace adem::verify {
@@ -16,6 +18,8 @@ std::vector<Case> all_cases()
     };
     (void)add;   // groups are added below as they land
     add(elastic_cases());
+    add(burgers_cases());
+    add(continuum_cases());
     return cases;
 }
 
