@@ -8,3 +8,10 @@ endforeach()
 # Smoke run of B1 and B2 (smaller blocks, fewer steps, both checks, 1 vs 2 threads).
 add_test(NAME bench_quick COMMAND b1_b2 --quick)
 set_tests_properties(bench_quick PROPERTIES LABELS unit TIMEOUT 60)
+
+# Speed/accuracy of the speed-up tricks on the default specimen (speed_accuracy.md).
+# --quick (~20 s): a 30 mm specimen, short tests; exit 1 unless dt 0.8 vs 0.4 and Burger's time
+# scaling x 3 stay within 1 %, loading rate x 3 stiffens E by > 5 %, density x 10 gives E_kin/W x 7-13.
+target_compile_definitions(speed_accuracy PRIVATE ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME speed_accuracy_quick COMMAND speed_accuracy --quick --work ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy_quick)
+set_tests_properties(speed_accuracy_quick PROPERTIES LABELS unit TIMEOUT 120)
