@@ -950,12 +950,16 @@ CaseResult bond_bending_creep(const CaseContext& ctx)
         }
         if (alpha > 0.0)
             for (std::size_t i = 0; i + 1 < lags.size(); ++i)
-                // lag ~ alpha T_n / tau_m: halves per doubling of tau_m; the frozen ringing phase
-                // scatters it by 2.5 % at alpha 0.7 and 10 % at 0.3 (tests/burgers measured).
+                // lag ~ alpha T_n / tau_m: halves per doubling of tau_m. The damping stops acting
+                // when the ringing's spin no longer reverses; the ringing's phase at that moment
+                // scatters the lag by ~10 % (a round-off change of M0 moves the 200 T_n lag at
+                // alpha 0.7 from 2.19e-3 to 1.94e-3 tau_m), so the ratio is 2 (1 +- 0.2).
                 res.checks.push_back(absolute_check("alpha_d " + fmt(alpha) + ": lag ratio tau_m " + fmt(ps[i]) + " / " +
                                                         fmt(ps[i + 1]) + " T_n (lag ~ 1/tau_m)",
-                                                    2.0, lags[i] / lags[i + 1], alpha > 0.5 ? 0.1 : 0.4, "ratio"));
-        summary += "alpha " + fmt(alpha) + ": lag*tau_m/T_n " + fmt(lags[0] * ps[0]) + "; ";
+                                                    2.0, lags[i] / lags[i + 1], 0.4, "ratio"));
+        summary += "alpha " + fmt(alpha) + ": lag/tau_m";
+        for (double l : lags) summary += " " + fmt(l);
+        summary += "; ";
     }
     draw(ctx, res, "bending_creep",
          {"C6.3 free ball under a constant moment: rotation vs M0 J_b(t) (alpha_d 0.7, tau_m = 100 T_n)", "t / tau_m",
@@ -1148,7 +1152,7 @@ CaseResult mass_stability(const CaseContext& ctx)
     double rho = 0.0, rho3 = 0.0, map = 0.0;
     int runs = 0;
     PlotSpec plot{"C7.4 spectral radius of a mass on a Burger's channel (engine map), over tau_m/dt and tau_k/dt",
-                  "log10(tau_m / dt) (+ small offset per tau_k/dt)", "spectral radius of the (v, P, u_k) block [-]", {}};
+                  "log10(tau_m / dt) (+ small offset per tau_k/dt)", "log10(1 - spectral radius of the (v, P, u_k) block) [-]", {}};
     for (double beta : betas) {
         Points pts;
         for (double tm : taus)
@@ -1156,7 +1160,8 @@ CaseResult mass_stability(const CaseContext& ctx)
                 for (double ratio : ratios) {
                     const StabilityRun r = mass_on_channel(beta, tm, taus[ik], ratio, steps);
                     rho = std::max(rho, r.rho), rho3 = std::max(rho3, r.rho3), map = std::max(map, r.map_error);
-                    pts.emplace_back(std::log10(tm) + 0.08 * (ik - 0.5 * (taus.size() - 1.0)), r.rho3);
+                    pts.emplace_back(std::log10(tm) + 0.08 * (ik - 0.5 * (taus.size() - 1.0)),
+                                     std::log10(std::max(1.0 - r.rho3, 1e-17)));   // 1e-17: exactly 1
                     ++runs;
                 }
         plot.series.push_back(series("dt = " + fmt(beta) + " sqrt(m/K_m)", pts, "points pt 7 ps 0.8"));
