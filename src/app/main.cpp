@@ -103,12 +103,12 @@ int study_command(const std::string& path, const std::string& output_dir, bool q
 
 // Exit 0 when every selected case passed (skipped ones do not fail), 4 when one failed.
 int verify_command(bool full, const std::string& only, const std::string& output_dir, bool quiet,
-                   const std::string& data_dir)
+                   const std::string& data_dir, const std::string& source_dir)
 {
     namespace verify = adem::verify;
     verify::SuiteOptions options;
     if (!output_dir.empty()) options.output_dir = output_dir;
-    options.source_dir = verify::default_source_dir();
+    options.source_dir = source_dir.empty() ? verify::default_source_dir() : std::filesystem::path(source_dir);
     options.data_dir = data_dir.empty() ? verify::default_data_dir(options.source_dir) : std::filesystem::path(data_dir);
     options.full = full;
     options.only = only;
@@ -160,7 +160,7 @@ int main(int argc, char** argv)
     study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
     study->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
-    std::string verify_only, verify_dir, verify_data;
+    std::string verify_only, verify_dir, verify_data, verify_source;
     bool verify_full = false;
     CLI::App* verify = app.add_subcommand(
         "verify", "Run the verification cases (each compares the engine with a closed form, a reference solution, "
@@ -172,6 +172,8 @@ int main(int argc, char** argv)
     verify->add_option("-o,--output-dir", verify_dir, "directory for the report (default: results/verification)");
     verify->add_option("--data", verify_data, "laboratory data folder (default: SOURCE/../shared/data if present; "
                                               "cases needing it are skipped without it)");
+    verify->add_option("--source", verify_source, "the source tree whose scenes and pages the cases use "
+                                                  "(default: the tree this program was built from)");
     verify->add_flag("-q,--quiet", quiet, "no line per case, only the totals and the file paths");
 
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
@@ -181,7 +183,7 @@ int main(int argc, char** argv)
         if (*run) return run_command(scene_path, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path);
         if (*study) return study_command(study_path, study_dir, quick, quiet);
-        if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data);
+        if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source);
         if (*scene_help) {
             std::cout << adem::scene_reference();
             return 0;
