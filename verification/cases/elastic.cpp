@@ -819,7 +819,8 @@ double discrete_sine(double v0, double dt, double omega_dt, int n)
 CaseResult central_difference(const CaseContext& ctx)
 {
     CaseResult r;
-    const double v0 = 1.0e-3;
+    // 0.1 m/s: amplitude 0.5 um << R, and 1e8 x the round-off eps |x| of the absolute position
+    const double v0 = 0.1;
     std::vector<PlotSeries> series;
     for (const double wdt : {0.1, 1.0, 1.999}) {
         Oscillator o = oscillator(wdt, 0.0, Vec3(v0, 0, 0), Vec3::Zero());
@@ -856,7 +857,7 @@ CaseResult central_difference(const CaseContext& ctx)
     {   // above the limit: cos phi = 1 - (omega dt)^2/2 < -1, phi = pi + i psi, cosh psi = (omega dt)^2/2 - 1:
         // x^n = (-1)^(n+1) v0 dt sinh(n psi)/sinh(psi), growing as e^(n psi); 50 steps keep |x| << R,
         // beyond that the ball would pass through the held one and the geometry is no longer linear
-        const double wdt = 2.01;
+        const double wdt = 2.01, v0 = 1.0e-3;
         Oscillator o = oscillator(wdt, 0.0, Vec3(v0, 0, 0), Vec3::Zero());
         const int steps = 50;
         for (int n = 1; n <= steps; ++n) advance(o.w);
