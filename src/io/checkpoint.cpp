@@ -762,6 +762,42 @@ std::string utc_now()
 
 constexpr const char* format_name = "asphalt-dem checkpoint";
 
+void write_progress(hid_t root, const CheckpointInfo::RunProgress& p)
+{
+    h5::Id g = h5::create_group(root, "run", /*track_order=*/true);
+    h5::write_attribute(g.get(), "step", p.step);
+    h5::write_attribute(g.get(), "schedule_next", static_cast<std::int64_t>(p.schedule_next));
+    const std::size_t cols = p.history_columns.size();
+    std::vector<double> flat;
+    flat.reserve(p.history.size() * cols);
+    for (const auto& row : p.history) {
+        if (row.size() != cols) throw CheckpointError("run progress: a history row has " + std::to_string(row.size())
+                                                      + " values for " + std::to_string(cols) + " columns");
+        flat.insert(flat.end(), row.begin(), row.end());
+    }
+    h5::write_dataset<double>(g.get(), "history", flat, {p.history.size(), cols}, "see history_columns");
+    h5::write_strings(g.get(), "history_columns", p.history_columns);
+}
+
+CheckpointInfo::RunProgress read_progress(const Reader& r)
+{
+    CheckpointInfo::RunProgress p;
+    h5::Id g = h5::open_group(r.root, "run");
+    p.step = h5::read_int_attribute(g.get(), "step");
+    const std::int64_t next = h5::read_int_attribute(g.get(), "schedule_next");
+    if (p.step < 0 || next < 0) bad(r.file, "/run", "negative step or schedule_next");
+    p.schedule_next = static_cast<std::size_t>(next);
+    p.history_columns = h5::read_strings(g.get(), "history_columns");
+    std::vector<hsize_t> dims;
+    const std::vector<double> flat = h5::read_dataset<double>(g.get(), "history", &dims);
+    if (dims.size() != 2 || dims[1] != p.history_columns.size())
+        bad(r.file, "/run/history", "shape does not match history_columns");
+    for (hsize_t i = 0; i < dims[0]; ++i)
+        p.history.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(i * dims[1]),
+                               flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * dims[1]));
+    return p;
+}
+
 template <class W>
 void write_world(hid_t root, const W& w, const CheckpointInfo& info)
 {
@@ -805,6 +841,7 @@ void write_world(hid_t root, const W& w, const CheckpointInfo& info)
     }
     for_each_pair_set(w, [&](const char* name, const auto& set) { write_table(root, name, set); });
     write_table(root, "breakages", w.breakages);
+    if (info.progress) write_progress(root, *info.progress);
 }
 
 template <class W>
@@ -822,6 +859,8 @@ W read_world(const Reader& r, CheckpointInfo* info)
         info->scene = h5::read_string_attribute(root, "scene");
         info->seed = h5::read_uint_attribute(root, "seed");
         info->note = h5::read_string_attribute(root, "note");
+        info->progress.reset();
+        if (h5::exists(root, "run")) info->progress = read_progress(r);
     }
 
     W w;

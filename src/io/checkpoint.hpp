@@ -28,6 +28,9 @@
 //   /contacts, /burgers_contacts, /wall_contacts, /bonds, /burgers_bonds
 //                     pair tables: a, b (or wall, ball), params/<field>, state/<field>
 //   /breakages        table: step, time, a, b, point, mode, sigma_max, tau_max
+//   /run              (a checkpoint of `asphalt-dem run`, CheckpointInfo::progress only)
+//                     attributes step, schedule_next; history (R x C doubles),
+//                     history_columns (C strings): the history recorded so far
 // Not in the World, so not in the file: a run's Schedule (engine/schedule.hpp) and
 // the scene's output settings; the caller restores those (scene text is kept).
 #pragma once
@@ -35,8 +38,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace adem {
 
@@ -45,6 +50,15 @@ struct CheckpointInfo {
     std::string scene;        // the scene text the World was built from (may be empty)
     std::uint64_t seed = 0;   // random seed used to build it
     std::string note;         // free text
+
+    // Where a scene run (io/run.hpp) stood, so that it continues as if never stopped.
+    struct RunProgress {
+        std::int64_t step = 0;                        // steps of the run taken
+        std::size_t schedule_next = 0;                // Schedule::next (engine/schedule.hpp)
+        std::vector<std::string> history_columns;     // names, as io/run.hpp history_columns()
+        std::vector<std::vector<double>> history;     // the rows recorded so far
+    };
+    std::optional<RunProgress> progress;
 };
 
 // A checkpoint that cannot be written or read; the message names the file and,

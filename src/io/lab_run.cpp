@@ -63,7 +63,7 @@ World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary&
     World w = prepare_specimen(*s.specimen, rep, verbose ? &std::cout : nullptr);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fs::create_directories(file.parent_path().empty() ? fs::path(".") : file.parent_path());
-    save_checkpoint(w, file, {s.text, s.specimen->packing.seed, s.specimen_fingerprint});
+    save_checkpoint(w, file, {s.text, s.specimen->packing.seed, s.specimen_fingerprint, {}});
     const std::string t = "specimen";
     rows.push_back({t, "particles", static_cast<double>(rep.packing.particles), "-"});
     rows.push_back({t, "solid_fraction", rep.packing.solid_fraction, "-"});

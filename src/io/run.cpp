@@ -1,6 +1,7 @@
 #include "io/run.hpp"
 
 #include "engine/step.hpp"
+#include "io/checkpoint.hpp"
 #include "oracles/burgers_closed_form.hpp"
 
 #include <algorithm>
@@ -171,39 +172,85 @@ std::vector<double> history_row(const Scene& s, const World& w)
     return row;
 }
 
+std::filesystem::path checkpoint_path(const Scene& s, const RunOptions& options)
+{
+    const std::filesystem::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
+    return dir / (s.output.stem + "_checkpoint.h5");
+}
+
+namespace {
+
+// Replaces the scene's World by the one saved in `file` and returns where the run stood.
+CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& file)
+{
+    CheckpointInfo info;
+    World w = load_checkpoint(file, &info);
+    auto refuse = [&](const std::string& value, const std::string& allowed) {
+        throw InputError(file.string(), {{"restart", value, allowed}});
+    };
+    if (!info.progress) refuse("a checkpoint without /run", "a checkpoint written by `asphalt-dem run --checkpoint-every`");
+    if (info.scene != s.text)
+        refuse("made from another scene text", "the checkpoint of a run of " + s.path + " as it is now");
+    CheckpointInfo::RunProgress p = std::move(*info.progress);
+    std::vector<std::string> names;
+    for (const auto& c : history_columns(s)) names.push_back(c.name);
+    if (p.history_columns != names) refuse("other history columns", "the columns of this scene's history");
+    if (p.step >= s.steps || p.schedule_next > s.schedule.changes.size())
+        refuse("step " + std::to_string(p.step), "a step before the scene's last, " + std::to_string(s.steps));
+    s.world = std::move(w);
+    s.schedule.next = p.schedule_next;
+    return p;
+}
+
+}  // namespace
+
 RunSummary run_scene(Scene& s, const RunOptions& options)
 {
     using clock = std::chrono::steady_clock;
+    std::optional<CheckpointInfo::RunProgress> resumed;
+    if (!options.restart.empty()) resumed = restore_run(s, options.restart);   // saved prepared
     World& w = s.world;
-    prepare(w);
+    if (!resumed) prepare(w);
     RunSummary summary;
     summary.dt = w.settings.dt;
     summary.dt_estimate = estimate_critical_time_step(w).dt;
 
     const std::filesystem::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
-    const std::map<std::string, std::string> provenance = {
+    std::map<std::string, std::string> provenance = {
         {"program", "asphalt-dem"}, {"version", ADEM_VERSION}, {"scene_path", s.path},
         {"scene_name", s.name},     {"seed", std::to_string(s.seed)},
         {"build", __DATE__ " " __TIME__}};
+    if (resumed) {
+        provenance["restarted_from"] = options.restart.string();
+        provenance["restart_step"] = std::to_string(resumed->step);
+    }
     ResultWriter writer(dir / s.output.stem, s.text, provenance);
 
     History history;
     history.columns = history_columns(s);
-    history.rows.push_back(history_row(s, w));
+    if (resumed) history.rows = std::move(resumed->history);
+    else history.rows.push_back(history_row(s, w));
     writer.add_snapshot(snapshot_of(w));
+    const std::int64_t first = resumed ? resumed->step + 1 : 1;
 
     const auto start = clock::now();
     auto last_print = start;
-    for (std::int64_t k = 1; k <= s.steps; ++k) {
+    for (std::int64_t k = first; k <= s.steps; ++k) {
         apply_due(s.schedule, w);   // changes due at t^{k-1}: motion over the coming step
         advance(w);
         if (k % s.output.history_every == 0 || k == s.steps) history.rows.push_back(history_row(s, w));
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
             writer.add_snapshot(snapshot_of(w));
+        if (options.checkpoint_every > 0 && k % options.checkpoint_every == 0 && k < s.steps) {
+            CheckpointInfo info{s.text, s.seed, "asphalt-dem run " + s.path + ", after step " + std::to_string(k), {}};
+            info.progress = CheckpointInfo::RunProgress{k, s.schedule.next, {}, history.rows};
+            for (const auto& c : history.columns) info.progress->history_columns.push_back(c.name);
+            save_checkpoint(w, checkpoint_path(s, options), info);
+        }
         if (options.progress && clock::now() - last_print > std::chrono::milliseconds(500)) {
             last_print = clock::now();
             const double elapsed = std::chrono::duration<double>(last_print - start).count();
-            const double rate = k / elapsed;
+            const double rate = static_cast<double>(k - first + 1) / elapsed;
             std::fprintf(stderr, "\rstep %lld/%lld  t = %.4g s  %.3g steps/s  %.0f s left   ",
                          static_cast<long long>(k), static_cast<long long>(s.steps), w.time, rate,
                          (s.steps - k) / rate);

@@ -12,6 +12,9 @@ struct RunOptions {
     std::filesystem::path output_directory;   // overrides scene.output.directory when not empty
     bool progress = false;                    // progress line on stderr (terminal only)
     bool verbose = false;                     // [specimen] scenes: what is made and measured, on stdout
+    // Scene runs only (not [specimen] scenes, whose tests start from the saved specimen):
+    std::int64_t checkpoint_every = 0;        // > 0: save DIR/STEM_checkpoint.h5 every this many steps
+    std::filesystem::path restart;            // continue the run saved in this checkpoint
 };
 
 struct RunSummary {
@@ -29,6 +32,19 @@ std::vector<double> history_row(const Scene& s, const World& w);
 
 // Throws InputError (bad scene), InstabilityError (the run went unstable; nothing is
 // left on disk that looks complete) or std::runtime_error (I/O).
+//
+// Checkpoints and restart: with checkpoint_every = N the run saves the World, the
+// schedule's position and the history so far to DIR/STEM_checkpoint.h5 after every
+// N-th step (not after the last; each save replaces the one before, atomically). A run
+// started with restart = that file continues from its step with advance() alone
+// (io/checkpoint.hpp), so its history, its breakages and its final state are bitwise
+// those of the run that was never stopped. The checkpoint must have been made from the
+// same scene text (else InputError). The restarted run's NAME.h5 holds the whole
+// history; its snapshots start at the restart step (the earlier ones were in the
+// stopped run's files), and /provenance names the checkpoint and its step.
 RunSummary run_scene(Scene& s, const RunOptions& options);
+
+// DIR/STEM_checkpoint.h5 of a scene run.
+std::filesystem::path checkpoint_path(const Scene& s, const RunOptions& options);
 
 }  // namespace adem

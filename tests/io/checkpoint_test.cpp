@@ -452,7 +452,7 @@ TEST_P(CheckpointCase, RoundTripEveryMemberExact)
     ASSERT_FALSE(w.bond_count() == 0 || w.wall_contacts.empty() || w.contact_candidates() == 0);
 
     const fs::path p = scratch("round_trip.h5");
-    const CheckpointInfo info{"[run]\ndt = 1e-7\n# \xc3\xa9\n", 0xFFFFFFFFFFFFFFF1ull, "round trip"};
+    const CheckpointInfo info{"[run]\ndt = 1e-7\n# \xc3\xa9\n", 0xFFFFFFFFFFFFFFF1ull, "round trip", {}};
     save_checkpoint(w, p, info);
     CheckpointInfo back;
     const World r = load_checkpoint(p, &back);
@@ -474,7 +474,7 @@ TEST_P(CheckpointCase, RestartIsBitwiseTheUninterruptedRun)
     run(first, n);
     const std::size_t broken_before = first.breakages.size();
     const fs::path p = scratch("restart.h5");
-    save_checkpoint(first, p, {"", 7, "after N steps"});
+    save_checkpoint(first, p, {"", 7, "after N steps", {}});
     first = World{};          // nothing of the first half survives but the file
     World restarted = load_checkpoint(p);
     run(restarted, n);

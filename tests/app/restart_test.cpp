@@ -1,0 +1,129 @@
+// Restart from a checkpoint through the program (io/run.hpp): `asphalt-dem run --restart`
+// continues a run saved by `--checkpoint-every` with bitwise the numbers of the run that
+// was never stopped. The history CSV is written with 17 significant digits, so equal
+// files mean equal doubles; the final snapshot and the breakage log are read from HDF5.
+#include "io/hdf5_file.hpp"
+#include "support/cli.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <string>
+
+namespace adem {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string file_text(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::vector<double> last_snapshot(const fs::path& h5, const std::string& dataset)
+{
+    h5::Id file = h5::open_file_read_only(h5);
+    h5::Id snaps = h5::open_group(file.get(), "snapshots");
+    H5G_info_t info;
+    h5::check_status(H5Gget_info(snaps.get(), &info), "H5Gget_info", h5.string());
+    std::int64_t last = -1;   // snapshots are named by their step
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        char name[64];
+        H5Lget_name_by_idx(snaps.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+        last = std::max<std::int64_t>(last, std::stoll(name));
+    }
+    return h5::read_dataset<double>(snaps.get(), std::to_string(last) + "/" + dataset);
+}
+
+// Runs `scene` once uninterrupted and once with checkpoints every `every` steps, then
+// continues from the last checkpoint; returns the directory of the continued run.
+struct Pair {
+    fs::path full, part;
+    std::string stem;
+};
+Pair run_both(const std::string& tag, const fs::path& scene, const std::string& stem, int every)
+{
+    const fs::path dir = test::scratch_dir("restart_" + tag);
+    const std::string s = "'" + scene.string() + "'";
+    const test::CliResult full = test::run_cli("run -q " + s + " -o full", dir);
+    EXPECT_EQ(full.exit_code, 0) << full.output;
+    const test::CliResult saved = test::run_cli("run -q " + s + " -o part --checkpoint-every " + std::to_string(every), dir);
+    EXPECT_EQ(saved.exit_code, 0) << saved.output;
+    const fs::path checkpoint = dir / "part" / (stem + "_checkpoint.h5");
+    EXPECT_TRUE(fs::exists(checkpoint));
+    const test::CliResult cont = test::run_cli("run -q " + s + " -o part --restart '" + checkpoint.string() + "'", dir);
+    EXPECT_EQ(cont.exit_code, 0) << cont.output;
+    return {dir / "full", dir / "part", stem};
+}
+
+// 222 balls, 1007 parallel bonds, contacts forming under a moving platen: the checkpoint
+// must carry detection state, contact and bond histories and the energy ledger. The
+// shipped scene shortened to 6000 steps (kept fast under the sanitizers).
+TEST(RestartIdentity, BondedBlockContinuesBitwise)
+{
+    std::string text = file_text(test::source_path("verification/scenes/bonded_block_compression.toml"));
+    const std::string steps = "steps = 20000";
+    ASSERT_NE(text.find(steps), std::string::npos);
+    text.replace(text.find(steps), steps.size(), "steps = 6000");
+    const fs::path dir = test::scratch_dir("restart_block_scene");
+    std::ofstream(dir / "block.toml") << text;
+    const Pair p = run_both("block", dir / "block.toml", "bonded_block_compression", 2500);   // saved at 2500, 5000
+    const std::string a = file_text(p.full / (p.stem + ".csv"));
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == file_text(p.part / (p.stem + ".csv"))) << "history differs after the restart";
+    for (const char* d : {"balls/position", "balls/velocity", "balls/spin", "bonds/force_n", "bonds/moment_s"})
+        EXPECT_EQ(last_snapshot(p.full / (p.stem + ".h5"), d), last_snapshot(p.part / (p.stem + ".h5"), d)) << d;
+}
+
+// The Burger's bond loaded then unloaded by a [[schedule]] reversal at step 800 (t1 = 2 s).
+// A restart at step 700 must apply the reversal still to come and keep the four channels'
+// Kelvin states; a restart at step 1400 must know the reversal is done (the closed-form
+// reference columns follow the schedule's position, physics.md §5.2).
+TEST(RestartIdentity, BurgersBondAcrossAScheduledReversal)
+{
+    const std::string text = file_text(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    const std::string steps = "steps = 1600";
+    ASSERT_NE(text.find(steps), std::string::npos);
+    for (const auto& [total, every] : {std::pair{1200, 700}, std::pair{1600, 700}}) {   // last saves: 700, 1400
+        std::string t = text;
+        t.replace(t.find(steps), steps.size(), "steps = " + std::to_string(total));
+        const fs::path dir = test::scratch_dir("restart_burgers_scene_" + std::to_string(total));
+        const fs::path scene = dir / "rate.toml";
+        std::ofstream(scene) << t;
+        const Pair p = run_both("burgers_" + std::to_string(total), scene, "two_ball_burgers_rate", every);
+        const std::string a = file_text(p.full / (p.stem + ".csv"));
+        ASSERT_FALSE(a.empty());
+        EXPECT_TRUE(a == file_text(p.part / (p.stem + ".csv"))) << "history differs after the restart, " << total;
+    }
+}
+
+// A checkpoint of another scene text, or of a specimen, is refused with the field named,
+// and nothing is written.
+TEST(RestartInput, ForeignCheckpointIsRefused)
+{
+    const fs::path dir = test::scratch_dir("restart_refused");
+    const std::string rate = "'" + test::source_path("verification/scenes/two_ball_burgers_rate.toml").string() + "'";
+    const std::string stretch = "'" + test::source_path("verification/scenes/two_ball_stretch.toml").string() + "'";
+    ASSERT_EQ(test::run_cli("run -q " + rate + " -o a --checkpoint-every 1000", dir).exit_code, 0);
+    const test::CliResult r =
+        test::run_cli("run -q " + stretch + " -o b --restart a/two_ball_burgers_rate_checkpoint.h5", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("restart"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("another scene text"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "b" / "two_ball_stretch.h5"));
+    EXPECT_FALSE(fs::exists(dir / "b" / "two_ball_stretch.csv"));
+
+    // A [specimen] scene's tests start from its saved specimen; --restart is refused there.
+    const std::string lab = "'" + test::source_path("paper/scenes/dense_graded.toml").string() + "'";
+    const test::CliResult s = test::run_cli("run -q " + lab + " -o c --restart a/two_ball_burgers_rate_checkpoint.h5", dir);
+    EXPECT_EQ(s.exit_code, 2) << s.output;
+    EXPECT_NE(s.output.find("--restart"), std::string::npos) << s.output;
+    EXPECT_FALSE(fs::exists(dir / "c"));
+}
+
+}  // namespace
+}  // namespace adem
