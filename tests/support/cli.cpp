@@ -13,7 +13,12 @@ namespace adem::test {
 
 CliResult run_cli(const std::string& args, const std::filesystem::path& dir)
 {
-    const std::string cmd = "cd '" + dir.string() + "' && CI=true '" ADEM_CLI "' " + args + " 2>&1";
+    return run_shell("CI=true '" ADEM_CLI "' " + args, dir);
+}
+
+CliResult run_shell(const std::string& command, const std::filesystem::path& dir)
+{
+    const std::string cmd = "cd '" + dir.string() + "' && " + command + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) throw std::runtime_error("popen failed: " + cmd);
     CliResult r;

@@ -15,6 +15,9 @@ struct CliResult {
 // Runs `asphalt-dem ARGS` with the working directory `dir`; CI=true keeps it quiet.
 CliResult run_cli(const std::string& args, const std::filesystem::path& dir);
 
+// Runs a shell command line with the working directory `dir` (stdout and stderr together).
+CliResult run_shell(const std::string& command, const std::filesystem::path& dir);
+
 // A fresh empty directory under the system temp dir, unique to this test.
 std::filesystem::path scratch_dir(const std::string& name);
 

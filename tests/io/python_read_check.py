@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+# Does Python read what asphalt-dem writes? Run by tests/app/lab_scene_test.cpp on the
+# lab outputs (Debian's python3 with python3-h5py and numpy, from .ci/install-deps):
+#   python_read_check.py NAME.h5 NAME.csv
+# Checks, as a user's script would see them:
+#   - NAME.h5: the scene text (root attribute 'scene'), /provenance attributes, /history/<column> 1-D doubles each
+#     with a "units" attribute, /snapshots/<step>/balls/position N x 3 with radius N,
+#     /breakages datasets of equal length;
+#   - NAME.csv: header "name [unit]" per column, parsed by the csv module;
+#   - the CSV and the HDF5 history are the same numbers (the CSV has 17 significant
+#     digits, so float() of its text is the stored double exactly) with the same units.
+# Prints one line per problem and exits 1 on any.
+import csv
+import sys
+
+import h5py
+import numpy as np
+
+
+def main(h5_path, csv_path):
+    problems = []
+    with h5py.File(h5_path, "r") as f:
+        if not isinstance(f.attrs.get("scene"), str) or not f.attrs["scene"]:
+            problems.append(f"{h5_path}: no scene text (root attribute 'scene')")
+        for key in ("history", "snapshots", "breakages", "provenance"):
+            if key not in f:
+                problems.append(f"{h5_path}: no /{key}")
+        hist = {}
+        units = {}
+        for name, d in f["history"].items():
+            if d.ndim != 1 or d.dtype != np.float64:
+                problems.append(f"/history/{name}: shape {d.shape} type {d.dtype}, expected 1-D float64")
+            if "units" not in d.attrs:
+                problems.append(f"/history/{name}: no units attribute")
+            hist[name] = d[()]
+            units[name] = d.attrs.get("units", b"")
+            if isinstance(units[name], bytes):
+                units[name] = units[name].decode()
+        snaps = f["snapshots"]
+        if len(snaps) == 0:
+            problems.append("/snapshots is empty")
+        for step, g in snaps.items():
+            pos, rad = g["balls/position"], g["balls/radius"]
+            if pos.ndim != 2 or pos.shape[1] != 3 or rad.shape != (pos.shape[0],):
+                problems.append(f"/snapshots/{step}: position {pos.shape}, radius {rad.shape}")
+        lengths = {name: d.shape[0] for name, d in f["breakages"].items()}
+        if len(set(lengths.values())) > 1:
+            problems.append(f"/breakages: columns of different lengths {lengths}")
+
+    with open(csv_path, newline="") as fh:
+        rows = list(csv.reader(row for row in fh if not row.startswith("#")))
+    header, body = rows[0], rows[1:]
+    for j, cell in enumerate(header):
+        name, _, unit = cell.partition(" [")
+        unit = unit.rstrip("]")
+        if name not in hist:
+            problems.append(f"{csv_path}: column {name} is not in /history")
+            continue
+        if unit != units[name]:
+            problems.append(f"{name}: unit '{unit}' in the CSV, '{units[name]}' in HDF5")
+        values = np.array([float(r[j]) for r in body])
+        if values.shape != hist[name].shape or not np.array_equal(values, hist[name]):
+            problems.append(f"{name}: CSV and HDF5 values differ")
+    if len(header) != len(hist):
+        problems.append(f"{len(header)} CSV columns, {len(hist)} HDF5 history columns")
+
+    for p in problems:
+        print(p)
+    if not problems:
+        print(f"python reads {h5_path} and {csv_path}: {len(hist)} columns x {len(body)} rows, "
+              f"{len(lengths) and max(lengths.values())} breakage records")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2]))
