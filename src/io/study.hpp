@@ -22,7 +22,7 @@
 // Only keys the scene already has can be set (a typo is an error, not a new key);
 // integers are accepted for float keys. Each variant's text is the scene re-emitted by
 // toml++ and validated by parse_scene like any scene, before anything is run or written.
-// Clumps vs spheres cannot be studied yet: the packing makes spheres only.
+// Clumps vs spheres: parameter "specimen.clumps.fraction" (the base scene names the key).
 //
 // Output, DIR = output.directory, STEM = name (name_quick with --quick):
 //   DIR/STEM/value_<i>_seed_<s>/  the lab run of each variant (io/lab_run.hpp files)
