@@ -7,6 +7,7 @@
 #include "cases/burgers.hpp"
 #include "cases/continuum.hpp"
 #include "cases/elastic.hpp"
+#include "cases/laboratory.hpp"
 
 namespace adem::verify {
 
@@ -20,6 +21,7 @@ std::vector<Case> all_cases()
     add(elastic_cases());
     add(burgers_cases());
     add(continuum_cases());
+    add(laboratory_cases());
     return cases;
 }
 
