@@ -9,6 +9,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -323,10 +324,14 @@ void plot_alignment(const std::filesystem::path& png, const LabCurve& measured, 
     spec.y_scale = scale_of(measured.y_unit, yu);
     spec.x_label = measured.x_name + " [" + xu + "]";
     spec.y_label = measured.y_name + " [" + yu + "]";
-    spec.title = curve_kind_name(measured.kind) + ": RMSE " + format_number(a.rmse) + " " + measured.y_unit + " ("
-                 + format_number(100.0 * a.rmse_relative) + " % of the peak), peak error "
-                 + format_number(100.0 * a.peak_error_relative) + " %, x at peak error " + format_number(a.x_at_peak_error)
-                 + " " + measured.x_unit;
+    auto g4 = [](double x) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.4g", x);
+        return std::string(buf);
+    };
+    spec.title = curve_kind_name(measured.kind) + ": RMSE " + g4(a.rmse) + " " + measured.y_unit + " ("
+                 + g4(100.0 * a.rmse_relative) + " % of the peak), peak error " + g4(100.0 * a.peak_error_relative)
+                 + " %, x at peak error " + g4(a.x_at_peak_error) + " " + measured.x_unit;
     PlotSeries m{"measured", {}, "points pt 7 ps 1"};
     for (std::size_t i = 0; i < measured.x.size(); ++i) m.points.emplace_back(measured.x[i], measured.y[i]);
     PlotSeries s{"simulated", {}, "lines"};

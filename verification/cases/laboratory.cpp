@@ -161,13 +161,13 @@ CaseResult import_fit(const CaseContext& ctx)
 // (physics.md §9.2) loaded at a constant strain rate to t1 = 3 s and unloaded at the same
 // rate: sigma = eps_dot Phi(t), then eps_dot [Phi(t) - 2 Phi(t - t1)]; its peak is at t1.
 // It is written to CSV in kPa and read back. The "simulated" curves are the same history
-// scaled by s = 1.05 (A: on the same times) and also delayed by a = 0.15 s (B: on a 20x
+// scaled by s = 1.05 (A: on the same times) and also delayed by a = 0.16 s (B: on a 20x
 // finer grid), so the right RMSE, peak error and time-at-peak error are known.
 CaseResult alignment(const CaseContext& ctx)
 {
     CaseResult r;
     const oracle::BurgersMaterial m{.e1 = 2e9, .eta1 = 4e9, .e2 = 1e9, .eta2 = 0.5e9};
-    const double eps_dot = 1e-4, t1 = 3.0, s = 1.05, a = 0.15;
+    const double eps_dot = 1e-4, t1 = 3.0, s = 1.05, a = 0.16;   // a is not a multiple of h below
     auto sigma = [&](double t) {
         return t <= t1 ? oracle::ramp_stress(m, eps_dot, t) : oracle::ramp_unload_stress(m, eps_dot, t1, t);
     };
@@ -221,9 +221,9 @@ CaseResult alignment(const CaseContext& ctx)
     const oracle::RelaxationSpectrum sp = oracle::relaxation_spectrum(oracle::as_constants(m));
     const double h = t1 / 800.0;
     const double interp_bound = s * 3.0 * eps_dot * (sp.a1 * sp.r1 + sp.a2 * sp.r2) * h * h / 8.0;
-    r.checks.push_back(relative_check("B: measured points in the common range [-]", 59.0,
+    r.checks.push_back(relative_check("B: measured points in the common range [-]", 58.0,
                                       static_cast<double>(al_b.points), 0.0));
-    r.checks.push_back(absolute_check("B: RMSE, scaled by 1.05 and delayed by 0.15 s [Pa] (tolerance: linear "
+    r.checks.push_back(absolute_check("B: RMSE, scaled by 1.05 and delayed by 0.16 s [Pa] (tolerance: linear "
                                       "interpolation bound)",
                                       rmse_b, al_b.rmse, interp_bound, "Pa"));
     r.checks.push_back(relative_check("B: peak error [Pa]", (s - 1.0) * peak, al_b.peak_error, 1e-12));
@@ -233,7 +233,7 @@ CaseResult alignment(const CaseContext& ctx)
     plot_alignment(ctx.output_dir / "alignment_scaled_delayed.png", measured, sim_b, al_b);
     r.figures = {ctx.output_dir / "alignment_scaled.png", ctx.output_dir / "alignment_scaled_delayed.png"};
     r.summary = "RMSE " + num(al_b.rmse) + " Pa (" + num(100 * al_b.rmse_relative, "%.2f")
-                + " % of the peak) for 1.05x and 0.15 s; peak +" + num(100 * al_b.peak_error_relative, "%.2f")
+                + " % of the peak) for 1.05x and 0.16 s; peak +" + num(100 * al_b.peak_error_relative, "%.2f")
                 + " %, time at peak +" + num(al_b.x_at_peak_error, "%.3f") + " s, as constructed";
     return r;
 }
