@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 
 namespace adem::verify {
@@ -42,7 +43,13 @@ TEST(BurgersVerification, EveryQuickCasePasses)
         if (!c.quick) continue;
         const CaseContext ctx = context_for(c);
         const auto start = std::chrono::steady_clock::now();
-        const CaseResult r = c.run(ctx);
+        CaseResult r;
+        try {
+            r = c.run(ctx);
+        } catch (const std::exception& e) {   // the runner marks such a case failed; go on with the rest
+            ADD_FAILURE() << c.name << " threw: " << e.what();
+            continue;
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         total += seconds;
         EXPECT_FALSE(r.skipped.has_value()) << c.name;
