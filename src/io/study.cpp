@@ -378,7 +378,7 @@ Study read_study(const std::string& path, bool quick)
     known(root, "", {"study", "output"});
     const toml::table* t = root["study"].as_table();
     if (!t) throw InputError(path, {{"study", "", "is required: a [study] table"}});
-    known(*t, "study", {"name", "description", "scene", "parameter", "values", "seeds", "quick"});
+    known(*t, "study", {"name", "description", "scene", "parameter", "values", "seeds", "set", "quick"});
     st.name = fs::path(path).stem().string();
     if (const toml::node* n = t->get("name")) {
         if (auto s = n->value_exact<std::string>(); s && !s->empty() && s->find('/') == std::string::npos) st.name = *s;
@@ -409,7 +409,17 @@ Study read_study(const std::string& path, bool quick)
     }
     std::vector<std::uint64_t> seeds;
     if (const toml::node* n = t->get("seeds")) seeds = read_seeds(*n, "study.seeds", problems);
-    std::vector<std::pair<std::string, const toml::node*>> overrides;
+    struct Override {
+        std::string field, key;   // "study.set" or "study.quick.set"; the scene's key path
+        const toml::node* value;
+    };
+    std::vector<Override> overrides;   // study.set, then quick's set
+    auto read_set = [&](const toml::node& n, const std::string& field) {
+        if (const toml::table* set = n.as_table())
+            for (auto&& [k, v] : *set) overrides.push_back({field, std::string(k.str()), &v});
+        else problems.push_back({field, value_text(n, true), "must be a table { \"key.path\" = value, ... }"});
+    };
+    if (const toml::node* n = t->get("set")) read_set(*n, "study.set");
     if (const toml::node* q = t->get("quick")) {
         const toml::table* qt = q->as_table();
         if (!qt) problems.push_back({"study.quick", value_text(*q, true), "must be a table { values, seeds, set }"});
@@ -424,12 +434,7 @@ Study read_study(const std::string& path, bool quick)
                     }
                 }
                 if (const toml::node* n = qt->get("seeds")) seeds = read_seeds(*n, "study.quick.seeds", problems);
-                if (const toml::node* n = qt->get("set")) {
-                    if (const toml::table* set = n->as_table())
-                        for (auto&& [k, v] : *set) overrides.emplace_back(std::string(k.str()), &v);
-                    else problems.push_back({"study.quick.set", value_text(*n, true),
-                                             "must be a table { \"key.path\" = value, ... }"});
-                }
+                if (const toml::node* n = qt->get("set")) read_set(*n, "study.quick.set");
             }
         }
     }
@@ -463,9 +468,9 @@ Study read_study(const std::string& path, bool quick)
         const toml::node& value = *values->get(i);
         for (std::uint64_t seed : seeds) {
             toml::table root_v = base_root;
-            for (const auto& [key, v] : overrides)
-                if (std::string why = set_at(root_v, key, *v); !why.empty())
-                    problems.push_back({"study.quick.set." + key, value_text(*v, true), why});
+            for (const auto& o : overrides)
+                if (std::string why = set_at(root_v, o.key, *o.value); !why.empty())
+                    problems.push_back({o.field + "." + o.key, value_text(*o.value, true), why});
             if (!seed_only) {
                 const toml::value<std::int64_t> s(static_cast<std::int64_t>(seed));
                 if (!root_v.get("run")) root_v.insert("run", toml::table{});

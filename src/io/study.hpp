@@ -15,6 +15,8 @@
 //                      (added when absent: parse_scene takes a [specimen] scene's packing
 //                      seed from there and does not read its run.seed) (default: the
 //                      scene's seed)
+//            set       inline table { "key.path" = value, ... }: other keys changed in every
+//                      variant (full and quick; quick's own set is applied after it)
 //            quick     inline table { values, seeds, set = { "key.path" = value, ... } }:
 //                      what --quick runs instead (each absent part: the full study's);
 //                      `set` changes other keys of every variant (a smaller specimen)

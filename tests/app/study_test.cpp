@@ -191,6 +191,10 @@ TEST(StudyInput, BadStudiesAreRefusedAndNothingIsWritten)
         {"bad_seeds", study_text("\"bonds.radius_multiplier\"", "[0.3]", "seeds = [1, -2]\n"), "study.seeds"},
         {"repeated_seeds", study_text("\"bonds.radius_multiplier\"", "[0.3]", "seeds = [1, 1]\n"), "study.seeds"},
         {"bad_value", study_text("\"bonds.radius_multiplier\"", "[1.5]", ""), "bonds.radius_multiplier"},
+        {"bad_set_key", study_text("\"bonds.radius_multiplier\"", "[0.3]", "set = { \"specimen.diametre\" = 0.03 }\n"),
+         "study.set.specimen.diametre"},
+        {"bad_set_value", study_text("\"bonds.radius_multiplier\"", "[0.3]", "set = { \"specimen.solid_fraction\" = 0.9 }\n"),
+         "specimen.solid_fraction"},
         {"unreadable_scene",
          "[study]\nscene = \"nowhere.toml\"\nparameter = \"bonds.radius_multiplier\"\nvalues = [0.3]\n", "study.scene"},
     };
