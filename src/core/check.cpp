@@ -11,7 +11,7 @@ static std::string join_problems(const std::string& file, const std::vector<Prob
     for (std::size_t i = 0; i < problems.size(); ++i) {
         const Problem& p = problems[i];
         if (i) out << '\n';
-        out << "scene error: " << file << ": " << p.field;
+        out << "input error: " << file << ": " << p.field;
         if (!p.value.empty()) out << " = " << p.value;
         out << ": " << p.allowed;
     }

@@ -158,7 +158,7 @@ TEST(InputBurgersCli, BadViscosityExitsNonZeroAndWritesNothing)
     }
     const test::CliResult r = test::run_cli("run bad.toml", dir);
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("scene error: bad.toml: bonds.kelvin_viscosity = -2.5e+07: must be > 0"), std::string::npos)
+    EXPECT_NE(r.output.find("input error: bad.toml: bonds.kelvin_viscosity = -2.5e+07: must be > 0"), std::string::npos)
         << r.output;
     EXPECT_EQ(test::list_files(dir), "bad.toml\n") << "no output may be written on bad input";
 }

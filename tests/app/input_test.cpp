@@ -172,7 +172,7 @@ TEST(InputCli, BadSceneExitsNonZeroAndWritesNothing)
     }
     const test::CliResult r = test::run_cli("run bad.toml", dir);
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("scene error: bad.toml: bonds.radius_multiplier = 1.5: must be in (0, 1]"),
+    EXPECT_NE(r.output.find("input error: bad.toml: bonds.radius_multiplier = 1.5: must be in (0, 1]"),
               std::string::npos)
         << r.output;
     EXPECT_EQ(test::list_files(dir), "bad.toml\n") << "no output may be written on bad input";

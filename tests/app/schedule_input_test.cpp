@@ -147,7 +147,7 @@ TEST_P(InputScheduleBadEntry, CliExitsTwoAndWritesNothing)
     }
     const test::CliResult r = test::run_cli("run bad.toml", dir);
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("scene error: bad.toml: " + c.field), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("input error: bad.toml: " + c.field), std::string::npos) << r.output;
     EXPECT_EQ(test::list_files(dir), "bad.toml\n") << "no output may be written on bad input";
 }
 
