@@ -32,7 +32,9 @@ void plot_lines(const std::filesystem::path& png, const PlotSpec& spec)
         gp << "set output " << quoted(partial.string()) << "\n";
         gp << "set title " << quoted(spec.title) << "\n";
         gp << "set xlabel " << quoted(spec.x_label) << "\nset ylabel " << quoted(spec.y_label) << "\n";
-        gp << "set grid\nset key top left\n";
+        gp << "set grid\nset key " << spec.key << "\n";
+        if (spec.log_x) gp << "set logscale x\n";
+        if (spec.log_y) gp << "set logscale y\n";
         gp << "plot ";
         for (std::size_t k = 0; k < spec.series.size(); ++k)
             gp << (k ? ", " : "") << "'-' using 1:2 with " << spec.series[k].style << " lw 2 title "
@@ -47,8 +49,11 @@ void plot_lines(const std::filesystem::path& png, const PlotSpec& spec)
         }
         gp << "set output\n";
     }   // closing the pipe waits for gnuplot to finish the file
-    if (!std::filesystem::exists(partial) || std::filesystem::file_size(partial) == 0)
-        throw std::runtime_error("gnuplot did not write " + png.string());
+    if (!std::filesystem::exists(partial) || std::filesystem::file_size(partial) == 0) {
+        std::error_code ec;
+        std::filesystem::remove(partial, ec);   // nothing that looks like a figure is left behind
+        throw std::runtime_error("gnuplot did not write " + png.string() + " (a plot command it refused?)");
+    }
     std::filesystem::rename(partial, png);
 }
 

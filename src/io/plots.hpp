@@ -22,6 +22,8 @@ struct PlotSpec {
     std::string title, x_label, y_label;   // labels carry their units, e.g. "axial strain [-]"
     std::vector<PlotSeries> series;
     double x_scale = 1.0, y_scale = 1.0;   // values are plotted times these (e.g. 1e-6 for MPa)
+    bool log_x = false, log_y = false;     // logarithmic axes (then every plotted value must be > 0)
+    std::string key = "top left";          // gnuplot's legend position: "bottom right", "outside", "off" ...
 };
 
 void plot_lines(const std::filesystem::path& png, const PlotSpec& spec);
