@@ -2,6 +2,7 @@
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
 #include "io/lab_run.hpp"
+#include "io/paper.hpp"
 #include "io/run.hpp"
 #include "io/scene.hpp"
 #include "io/study.hpp"
@@ -101,6 +102,18 @@ int study_command(const std::string& path, const std::string& output_dir, bool q
     return 0;
 }
 
+int paper_command(adem::PaperOptions options, const std::string& studies, const std::string& output_dir)
+{
+    if (!studies.empty()) options.studies_dir = studies;
+    options.output_dir = output_dir;
+    const adem::PaperResult r = adem::run_paper(options);
+    std::cout << "paper" << (options.quick ? " (quick)" : "") << ": " << r.figures.size() << " figure(s) in "
+              << r.wall_seconds << " s:\n";
+    for (const adem::PaperFigure& f : r.figures) std::cout << "  " << (options.output_dir / f.file).string() << "\n";
+    std::cout << "  " << r.figures_md.string() << "\n";
+    return 0;
+}
+
 // Exit 0 when every selected case passed (skipped ones do not fail), 4 when one failed.
 int verify_command(bool full, const std::string& only, const std::string& output_dir, bool quiet,
                    const std::string& data_dir, const std::string& source_dir)
@@ -176,6 +189,17 @@ int main(int argc, char** argv)
                                                   "(default: the tree this program was built from)");
     verify->add_flag("-q,--quiet", quiet, "no line per case, only the totals and the file paths");
 
+    adem::PaperOptions paper_options;
+    paper_options.studies_dir = adem::verify::default_source_dir() / "paper" / "studies";
+    std::string paper_studies, paper_dir = "results/paper";
+    CLI::App* paper = app.add_subcommand("paper", "Run every study of paper/studies (sorted by name) and collect the "
+                                                  "paper-comparison figures and DIR/figures.md into one folder.");
+    paper->add_flag("--quick", paper_options.quick, "run each study's quick version (about 2 min in all)");
+    paper->add_option("-o,--output-dir", paper_dir, "directory for the figures (default: results/paper); the study "
+                                                    "runs go to DIR/studies");
+    paper->add_option("--studies", paper_studies, "folder of study files (default: paper/studies of the source tree)");
+    paper->add_flag("-q,--quiet", paper_options.quiet, "print only the figure list");
+
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
 
     CLI11_PARSE(app, argc, argv);
@@ -184,6 +208,7 @@ int main(int argc, char** argv)
         if (*check) return check_command(check_path);
         if (*study) return study_command(study_path, study_dir, quick, quiet);
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source);
+        if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {
             std::cout << adem::scene_reference();
             return 0;
