@@ -76,11 +76,20 @@ PlotSpec creep_overlay(const std::vector<CurveSource>& sources)
 {
     PlotSpec p = history_overlay(sources, "time", "axial_strain");
     p.title = "creep: axial strain under a constant axial stress";
-    p.x_label = "time [ms]";
+    p.x_label = "time from the end of the stress ramp [ms]";
     p.y_label = "axial strain [-]";
     p.x_scale = 1e3;
     return p;
 }
+
+namespace {
+std::string short_count(double v)
+{
+    std::ostringstream s;
+    s << static_cast<long long>(v);
+    return s.str();
+}
+}  // namespace
 
 PlotSpec breakage_overlay(const std::vector<CurveSource>& sources)
 {
@@ -88,6 +97,13 @@ PlotSpec breakage_overlay(const std::vector<CurveSource>& sources)
     p.title = "bond breakage during uniaxial loading and unloading";
     p.x_label = "axial strain [-]";
     p.y_label = "broken bonds [-]";
+    bool any = false;
+    for (PlotSeries& s : p.series) {
+        const double last = s.points.empty() ? 0.0 : s.points.back().second;
+        any = any || last > 0.0;
+        s.title += " (" + short_count(last) + " broken)";
+    }
+    if (!any) p.title += ": no bond broke in these runs";
     return p;
 }
 

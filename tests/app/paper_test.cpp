@@ -58,6 +58,7 @@ TEST(PaperFigures, StressStrainOverlayHasOneLinearCurvePerRate)
     // breakage against strain: the unloading branch comes back at the same strains with more breakages
     const PlotSpec b = breakage_overlay(sources);
     ASSERT_EQ(b.series.size(), 2u);
+    EXPECT_EQ(b.series[0].title, "0 /s (20 broken)");   // 2n rows after the first, one breakage each
     EXPECT_DOUBLE_EQ(b.series[0].points[n + 3].second, n + 3.0);
     EXPECT_NEAR(b.series[0].points[n + 3].first, peak * (n - 3) / n, 1e-12 * peak);
     // creep overlay: time [ms] on x; time = strain / rate on the loading branch
