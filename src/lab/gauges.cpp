@@ -1,6 +1,8 @@
 // lab/gauges.cpp -- specimen measurements (see gauges.hpp for the definitions).
 #include "lab/gauges.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,6 +17,22 @@ double radial_distance(const Vec3& x, const Vec3& axis_point)
 }
 
 }  // namespace
+
+std::vector<char> held_balls(const World& w)
+{
+    std::vector<char> held(w.balls.size(), 0);
+    for_each_bond_set(w, [&](const auto& set) {
+        for (const auto& b : set) held[b.a] = held[b.b] = 1;
+    });
+    auto touching = [&](BallId a, BallId b) {
+        return (w.balls[b].position - w.balls[a].position).norm() < w.balls[a].radius + w.balls[b].radius;
+    };
+    for_each_contact_set(w, [&](const auto& set) {
+        for (const auto& c : set)
+            if (touching(c.a, c.b)) held[c.a] = held[c.b] = 1;
+    });
+    return held;
+}
 
 SpecimenGauges specimen_gauges(const World& w)
 {
@@ -41,17 +59,7 @@ SpecimenGauges specimen_gauges(const World& w)
     g.area0 = std::numbers::pi * g.radius0 * g.radius0;
     // Balls held by nothing (no bond, no touching contact) are not part of the specimen's
     // surface: an undamped loose ball drifts at its own speed and would bias the fit.
-    std::vector<char> held(w.balls.size(), 0);
-    for_each_bond_set(w, [&](const auto& set) {
-        for (const auto& b : set) held[b.a] = held[b.b] = 1;
-    });
-    auto touching = [&](BallId a, BallId b) {
-        return (w.balls[b].position - w.balls[a].position).norm() < w.balls[a].radius + w.balls[b].radius;
-    };
-    for_each_contact_set(w, [&](const auto& set) {
-        for (const auto& c : set)
-            if (touching(c.a, c.b)) held[c.a] = held[c.b] = 1;
-    });
+    const std::vector<char> held = held_balls(w);
     for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
         const double r0 = radial_distance(w.balls[i].position, g.axis_point);
         if (r0 >= g.radius0 - d_max && held[i]) {
@@ -82,8 +90,10 @@ double axial_stress(const World& w, const SpecimenGauges& g)
 
 double radial_strain(const World& w, const SpecimenGauges& g)
 {
+    const std::vector<char> held = held_balls(w);   // a ball broken free leaves the gauge
     double num = 0.0, den = 0.0;
     for (std::size_t k = 0; k < g.shell.size(); ++k) {
+        if (!held[g.shell[k]]) continue;
         const double r = radial_distance(w.balls[g.shell[k]].position, g.axis_point);
         num += (r - g.shell_r0[k]) * g.shell_r0[k];
         den += g.shell_r0[k] * g.shell_r0[k];

@@ -7,8 +7,13 @@
 //                   forces over the initial area A0 = pi R0^2 (compression positive)
 //   radial strain   eps_r = sum (r - r0) r0 / sum r0^2 over the lateral shell (balls whose
 //                   initial radial distance r0 >= R0 - d_max, held by a bond or a touching
-//                   contact at the start): the least-squares fit of
-//                   r = (1 + eps_r) r0, i.e. a lateral gauge (expansion positive)
+//                   contact at the start) still held now: the least-squares fit of
+//                   r = (1 + eps_r) r0, i.e. a lateral gauge (expansion positive). A ball
+//                   broken free flies off undamped and leaves the gauge; small bonded
+//                   fragments that spall stay in it (after the default specimen's 12 bond
+//                   breaks they take the gauge to 1.5 times the axial strain at the peak,
+//                   while the median shell ball has moved 0.54 times as far): read the
+//                   radial strain after breakage with that in mind.
 // R0 = the largest r0 + its ball's radius; d_max the largest ball diameter.
 #pragma once
 #include "engine/world.hpp"
@@ -35,6 +40,9 @@ double axial_strain(const World& w, const SpecimenGauges& g);         // [-]
 double axial_stress(const World& w, const SpecimenGauges& g);         // [Pa]
 double platen_stress(const World& w, const SpecimenGauges& g, int wall);   // one platen's [Pa]
 double radial_strain(const World& w, const SpecimenGauges& g);        // [-]
+
+// Balls held by a bond or a touching contact now (1), else 0; indexed by ball id.
+std::vector<char> held_balls(const World& w);
 
 // Sum of the normal springs k_n of the balls touching wall k now [N/m] (the stiffness a
 // servo-controlled platen sees first, lab/lab_tests.hpp).

@@ -134,6 +134,31 @@ UniaxialSpec small_strain_test(double rate)
     return u;
 }
 
+// The radial gauge (lab/gauges.hpp) is the least-squares fit of r = (1 + eps_r) r0 over the
+// held lateral shell: a uniform radial stretch by eps gives eps exactly (to round-off,
+// 1e-12), and a shell ball whose bonds broke and that flew off (here moved out to 3 r0)
+// leaves the gauge instead of adding its 200 % to it.
+TEST(LabGauges, RadialStrainIsTheShellStretchAndIgnoresABallBrokenFree)
+{
+    World w = elastic_specimen();
+    const SpecimenGauges g = specimen_gauges(w);
+    ASSERT_GT(g.shell.size(), 10u);
+    const double eps = 1.0e-3;
+    auto stretch = [&](BallId i, double factor) {
+        Vec3& x = w.balls[i].position;
+        x.x() = g.axis_point.x() + factor * (x.x() - g.axis_point.x());
+        x.y() = g.axis_point.y() + factor * (x.y() - g.axis_point.y());
+    };
+    for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) stretch(i, 1.0 + eps);
+    EXPECT_NEAR(radial_strain(w, g), eps, 1e-12);
+
+    const BallId k = g.shell.front();
+    std::erase_if(w.bonds, [k](const auto& b) { return b.a == k || b.b == k; });
+    stretch(k, 3.0 / (1.0 + eps));   // r = 3 r0, clear of every neighbour
+    EXPECT_FALSE(held_balls(w)[k]);
+    EXPECT_NEAR(radial_strain(w, g), eps, 1e-12);
+}
+
 TEST(LabVoigt, ElasticSpecimenFollowsTheTrendsAndStaysBelowTheBound)
 {
     // physics.md §8.2 (C8.2): E_DEM <= E_V for a linear elastic assembly (no slip: small

@@ -82,8 +82,9 @@ TEST(VerifyTable, NamesUniqueAndEveryCaseHasItsPage)
         EXPECT_EQ(text.rfind("# ", 0), 0u) << c.name << ": the page starts with its title";
         for (const char* h : {"\n## Theory", "\n## The scene", "\n## Expected result", "\n## What the plot shows"})
             EXPECT_NE(text.find(h), std::string::npos) << c.name << ".md lacks " << h + 1;
-        if (c.name.rfind("elastic_", 0) == 0)
+        if (c.name.rfind("elastic_", 0) == 0) {
             EXPECT_NE(index.str().find("(" + c.name + ".md)"), std::string::npos) << c.name << " not in pages/README.md";
+        }
     }
 }
 
