@@ -14,4 +14,9 @@ set_tests_properties(bench_quick PROPERTIES LABELS unit TIMEOUT 60)
 # scaling x 3 stay within 1 %, loading rate x 3 stiffens E by > 5 %, density x 10 gives E_kin/W x 7-13.
 target_compile_definitions(speed_accuracy PRIVATE ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME speed_accuracy_quick COMMAND speed_accuracy --quick --work ${CMAKE_CURRENT_BINARY_DIR}/speed_accuracy_quick)
-set_tests_properties(speed_accuracy_quick PROPERTIES LABELS unit TIMEOUT 120)
+# 120 s is six times its Release run; the sanitized build runs it 7-8 times slower.
+if(ADEM_SANITIZE)
+  set_tests_properties(speed_accuracy_quick PROPERTIES LABELS unit TIMEOUT 900)
+else()
+  set_tests_properties(speed_accuracy_quick PROPERTIES LABELS unit TIMEOUT 120)
+endif()

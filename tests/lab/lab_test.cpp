@@ -270,7 +270,9 @@ TEST(LabClumps, SpheresReplacedByRigidTwoBallClumpsOfTheSameMass)
     // through a test (pebble distance to 1e-12 of itself: the exact rotation of §7.2).
     SpecimenSpec spec = small_specimen(false);
     spec.packing.mould_diameter_m = spec.packing.mould_height_m = 30e-3;
-    spec.packing.solid_fraction = 0.50;
+    // Packed at 0.52, not looser: a 0.50 packing of clumps creeps under the seating platen
+    // for 864 200 steps before its unbalanced-force ratio stays below 1e-3 (0.52: 200 100).
+    spec.packing.solid_fraction = 0.52;
     spec.clump_fraction = 1.0;
     spec.clump_aspect_ratio = 1.5;
     PackingReport spheres;
