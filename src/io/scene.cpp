@@ -63,6 +63,8 @@ public:
         if (!problems_.empty()) throw InputError(file_, problems_);
     }
     bool ok() const { return problems_.empty(); }
+    // The unit of every number read so far, by key path ("bonds.kelvin_modulus" -> "Pa").
+    const std::map<std::string, std::string>& units() const { return units_; }
 
     // Unknown keys are errors, with the nearest known key as a hint.
     void known_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys)
@@ -98,6 +100,7 @@ public:
             if (required) problem(join(path, key), "", "missing; required [" + unit + "]");
             return std::nullopt;
         }
+        units_[join(path, key)] = unit;
         std::optional<double> v;
         if (auto d = n->as_floating_point()) v = d->get();
         else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
@@ -281,6 +284,7 @@ public:
 private:
     std::string file_;
     std::vector<Problem> problems_;
+    std::map<std::string, std::string> units_;
 };
 
 const auto positive = [](double v) { return v > 0.0 ? std::string() : std::string("must be > 0"); };
@@ -1007,6 +1011,7 @@ Scene parse_scene(const std::string& text, const std::string& path)
         if (r.ok()) read_output(r, root, s);
         read_tests(r, root, s);
         r.finish();
+        s.key_units = r.units();
         s.world.ball_wall_law = true;   // platens (and the mould while packing)
         if (s.specimen) {
             s.specimen->contact_law = s.world.ball_ball_law;
@@ -1022,6 +1027,7 @@ Scene parse_scene(const std::string& text, const std::string& path)
     if (r.ok()) read_output(r, root, s);
     if (r.ok()) read_schedule(r, root, s, boundaries);
     r.finish();
+    s.key_units = r.units();
 
     // The time step: given, or a fraction of the estimate at the initial configuration.
     World& w = s.world;

@@ -14,6 +14,7 @@
 #include "lab/specimen.hpp"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,9 @@ struct Scene {
     std::string specimen_file;          // reuse / save the prepared specimen here ("" = output dir)
     std::string specimen_fingerprint;   // the tables that make it (a saved one must match)
     std::vector<LabTest> tests;
+    // The unit each number of the file was read in, by key path: "bonds.kelvin_modulus" -> "Pa",
+    // "test[0].strain_rate" -> "1/s" (studies label their axes with it).
+    std::map<std::string, std::string> key_units;
 };
 
 // Reads, validates and builds. Throws InputError listing every problem.

@@ -302,6 +302,20 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
     const bool numeric = std::all_of(study.variants.begin(), study.variants.end(),
                                      [](const StudyVariant& v) { return v.value_number.has_value(); });
     std::string x_label = study.parameter;
+    double x_scale = 1.0;
+    if (numeric && !study.variants.empty()) {   // the unit the scene reader read the key in
+        std::set<std::string> units;
+        std::stringstream keys(study.parameter);
+        for (std::string key; std::getline(keys, key, '+');) {
+            const auto& known = study.variants.front().scene.key_units;
+            const auto u = known.find(key);
+            units.insert(u == known.end() ? "-" : u->second);
+        }
+        std::string unit = units.size() == 1 ? *units.begin() : "-";
+        if (unit == "Pa") { unit = "MPa"; x_scale = 1e-6; }
+        else if (unit == "m") { unit = "mm"; x_scale = 1e3; }
+        x_label += " [" + unit + "]";
+    }
     if (!numeric) {
         x_label += " (";
         std::set<std::size_t> done;
@@ -337,6 +351,7 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
         PlotSpec p;
         p.title = study.name + ": " + test + " " + quantity;
         p.x_label = x_label;
+        p.x_scale = x_scale;
         p.y_scale = unit == "Pa" ? 1e-6 : 1.0;
         p.y_label = quantity + " [" + (unit == "Pa" ? std::string("MPa") : unit) + "]";
         PlotSeries mean{"mean over seeds", {}, "linespoints pointtype 7"};

@@ -183,6 +183,24 @@ TEST(LabSceneInput, RunTableSettingsReachTheSpecimenAndTheTests)
     EXPECT_EQ(s.world.settings.local_damping, 0.3);
 }
 
+TEST(LabSceneInput, EveryNumberKeepsTheUnitItWasReadIn)
+{
+    // Studies label their x axis with these (io/study.cpp plot_study); the units are the
+    // reader's own, named in scene-help.
+    const Scene s = parse_scene(small_scene, "case.toml");
+    const std::map<std::string, std::string> expected = {
+        {"materials.aggregate.density", "kg/m^3"}, {"materials.aggregate.friction", "-"},
+        {"specimen.diameter", "m"},                {"bonds.modulus", "Pa"},
+        {"bonds.tensile_strength.value", "Pa"},    {"test[0].strain_rate", "1/s"},
+        {"test[1].stress", "Pa"},                  {"test[1].ramp_time", "s"}};
+    for (const auto& [key, unit] : expected) {
+        const auto found = s.key_units.find(key);
+        ASSERT_NE(found, s.key_units.end()) << key;
+        EXPECT_EQ(found->second, unit) << key;
+    }
+    EXPECT_EQ(s.key_units.count("bonds.kelvin_modulus"), 0u);   // only keys the file has
+}
+
 TEST(LabSceneInput, BadInputThroughTheProgramWritesNothing)
 {
     const auto dir = test::scratch_dir("lab_scene_bad");
