@@ -66,7 +66,7 @@ TEST(ContinuumFit, RecoversBurgersConstantsFromTheClosedForm)
         t.push_back(3.0 * i / 120.0);
         s.push_back(oracle::ramp_stress(truth, eps_dot, t.back()));
     }
-    const BurgersFit f = fit_burgers_loading(t, s, eps_dot, {3.2e9, 2.4e9, 1.4e9, 0.35e9});
+    const BurgersFit f = fit_burgers_constant_rate(t, s, eps_dot, {3.2e9, 2.4e9, 1.4e9, 0.35e9});
     std::printf("fit: E1 %.12e eta1 %.12e E2 %.12e eta2 %.12e, %zu iterations, rms %.2e Pa\n", f.material.e1,
                 f.material.eta1, f.material.e2, f.material.eta2, f.fit.iterations, f.fit.rms_residual);
     EXPECT_EQ(f.fit.status, 0);
@@ -74,6 +74,32 @@ TEST(ContinuumFit, RecoversBurgersConstantsFromTheClosedForm)
     EXPECT_NEAR(f.material.eta1 / truth.eta1, 1.0, 1e-6);
     EXPECT_NEAR(f.material.e2 / truth.e2, 1.0, 1e-6);
     EXPECT_NEAR(f.material.eta2 / truth.eta2, 1.0, 1e-6);
+}
+
+TEST(ContinuumFit, RecoversBurgersConstantsFromLoadingAndUnloading)
+{
+    // The same binder loaded to t1 = 3 s and unloaded at the same rate to its zero-stress
+    // time t0 (physics.md §9.2, sigma = eps_dot [Phi(t) - 2 Phi(t - t1)]), fitted from each
+    // of two starts, one of them far off (times x 10 and x 0.1): noise-free, so the best fit
+    // must return the constants; asserted 1e-6 as above.
+    const oracle::BurgersMaterial truth{2e9, 4e9, 1e9, 0.5e9};
+    const double eps_dot = 1e-5, t1 = 3.0, t0 = oracle::zero_stress_time(truth, t1);
+    std::vector<double> t, s;
+    for (int i = 1; i <= 160; ++i) {
+        t.push_back(t0 * i / 160.0);
+        s.push_back(t.back() <= t1 ? oracle::ramp_stress(truth, eps_dot, t.back())
+                                   : oracle::ramp_unload_stress(truth, eps_dot, t1, t.back()));
+    }
+    double first_over_best = 0.0;
+    const BurgersFit f = fit_burgers_constant_rate_best(
+        t, s, eps_dot, {{3e9, 30e9, 1.5e9, 0.04e9}, {3.2e9, 2.4e9, 1.4e9, 0.35e9}}, t1, &first_over_best);
+    std::printf("fit: E1 %.12e eta1 %.12e E2 %.12e eta2 %.12e; chi2 of the far start / best %.3g\n", f.material.e1,
+                f.material.eta1, f.material.e2, f.material.eta2, first_over_best);
+    EXPECT_NEAR(f.material.e1 / truth.e1, 1.0, 1e-6);
+    EXPECT_NEAR(f.material.eta1 / truth.eta1, 1.0, 1e-6);
+    EXPECT_NEAR(f.material.e2 / truth.e2, 1.0, 1e-6);
+    EXPECT_NEAR(f.material.eta2 / truth.eta2, 1.0, 1e-6);
+    EXPECT_GE(first_over_best, 1.0);   // the best is never worse than the first start
 }
 
 TEST(ContinuumFit, StandardErrorsCoverTheTruthUnderNoise)
@@ -90,7 +116,7 @@ TEST(ContinuumFit, StandardErrorsCoverTheTruthUnderNoise)
         t.push_back(3.0 * i / 200.0);
         s.push_back(oracle::ramp_stress(truth, eps_dot, t.back()) + noise(rng));
     }
-    const BurgersFit f = fit_burgers_loading(t, s, eps_dot, {3e9, 3e9, 1.5e9, 0.4e9});
+    const BurgersFit f = fit_burgers_constant_rate(t, s, eps_dot, {3e9, 3e9, 1.5e9, 0.4e9});
     const double fit[4] = {f.material.e1, f.material.eta1, f.material.e2, f.material.eta2};
     const double se[4] = {f.standard_error.e1, f.standard_error.eta1, f.standard_error.e2, f.standard_error.eta2};
     const double tr[4] = {truth.e1, truth.eta1, truth.e2, truth.eta2};
