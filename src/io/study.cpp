@@ -301,8 +301,10 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
     std::vector<fs::path> out;
     const bool numeric = std::all_of(study.variants.begin(), study.variants.end(),
                                      [](const StudyVariant& v) { return v.value_number.has_value(); });
-    std::string x_label = study.parameter;
+    std::string x_label;   // the keys set to each value: "specimen.diameter = specimen.height"
+    for (char c : study.parameter) x_label += c == '+' ? std::string(" = ") : std::string(1, c);
     double x_scale = 1.0;
+    bool log_x = false;
     if (numeric && !study.variants.empty()) {   // the unit the scene reader read the key in
         std::set<std::string> units;
         std::stringstream keys(study.parameter);
@@ -315,6 +317,10 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
         if (unit == "Pa") { unit = "MPa"; x_scale = 1e-6; }
         else if (unit == "m") { unit = "mm"; x_scale = 1e3; }
         x_label += " [" + unit + "]";
+        // Values spanning a decade or more (a geometric series of moduli, viscosities) on a log axis.
+        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+        for (const StudyVariant& v : study.variants) lo = std::min(lo, *v.value_number), hi = std::max(hi, *v.value_number);
+        log_x = lo > 0.0 && hi >= 10.0 * lo;
     }
     if (!numeric) {
         x_label += " (";
@@ -352,6 +358,7 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
         p.title = study.name + ": " + test + " " + quantity;
         p.x_label = x_label;
         p.x_scale = x_scale;
+        p.log_x = log_x;
         p.y_scale = unit == "Pa" ? 1e-6 : 1.0;
         p.y_label = quantity + " [" + (unit == "Pa" ? std::string("MPa") : unit) + "]";
         PlotSeries mean{"mean over seeds", {}, "linespoints pointtype 7"};
