@@ -14,10 +14,9 @@
 namespace adem {
 namespace {
 
-// Design gradations [PTF2025]; source in tests/specimen/grading_test.cpp.
+// Design gradation [PTF2025] (dense graded); source in tests/specimen/grading_test.cpp.
 const std::vector<double> sieve_mm = {50, 37.5, 25, 19, 12.5, 9.5, 4.75, 2.36, 0.6, 0.3, 0.075};
 const std::vector<double> dense_pct = {100, 100, 100, 100, 99, 90, 64, 41, 21, 16, 6.6};
-const std::vector<double> sma_pct = {100, 100, 100, 100, 90, 61, 26, 21, 15, 13, 9};
 
 PackingSpec spec(const std::vector<double>& pct, double cutoff, double d, double h, double phi, std::uint64_t seed = 1)
 {
@@ -228,20 +227,6 @@ TEST(PackingPlacement, BoundedAttemptsFailClearly)
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("could not place ball"), std::string::npos) << e.what();
     }
-}
-
-TEST(PackingExplore, Print)
-{
-    const char* e = std::getenv("PHI");
-    if (!e) GTEST_SKIP() << "set PHI, CUT [mm], D [mm], H [mm] (SMA for the SMA grading) to print one packing";
-    PackingSpec s = spec(std::getenv("SMA") ? sma_pct : dense_pct, std::atof(std::getenv("CUT")) * 1e-3,
-                         std::atof(std::getenv("D")) * 1e-3, std::atof(std::getenv("H")) * 1e-3, std::atof(e));
-    s.progress = &std::cout;
-    PackingReport r;
-    pack_specimen(s, r);
-    std::cout << "N " << r.particles << " phi " << r.solid_fraction << " ratio " << r.unbalanced_ratio << " steps " << r.steps
-              << " s " << r.seconds << " d " << r.largest_d << " " << r.smallest_d << " ov " << r.mean_overlap_over_radius
-              << " held " << r.growth_held_steps << " touching " << r.touching_contacts << "\n";
 }
 
 }  // namespace
