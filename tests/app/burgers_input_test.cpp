@@ -3,6 +3,7 @@
 // naming the field and its value; [output] reference needs a tracked Burger's bond.
 #include "io/scene.hpp"
 #include "support/cli.hpp"
+#include "support/scene_support.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -66,15 +67,7 @@ std::string replaced(const std::string& from, const std::string& to)
     return s;
 }
 
-std::vector<Problem> problems_of(const std::string& text)
-{
-    try {
-        parse_scene(text, "case.toml");
-    } catch (const InputError& e) {
-        return e.problems();
-    }
-    return {};
-}
+using test::problems_of;
 
 struct BadField {
     std::string from, to;   // one edit of the valid scene

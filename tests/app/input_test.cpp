@@ -3,6 +3,7 @@
 // writes no output file.
 #include "io/scene.hpp"
 #include "support/cli.hpp"
+#include "support/scene_support.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -68,15 +69,7 @@ std::string replaced(const std::string& from, const std::string& to)
 }
 
 // The problems of a scene text, as "field = value: allowed" lines.
-std::vector<Problem> problems_of(const std::string& text)
-{
-    try {
-        parse_scene(text, "case.toml");
-    } catch (const InputError& e) {
-        return e.problems();
-    }
-    return {};
-}
+using test::problems_of;
 
 struct BadField {
     std::string from, to;   // one edit of the valid scene

@@ -4,6 +4,7 @@
 // clear problem each, exit 2, nothing written.
 #include "io/scene.hpp"
 #include "support/cli.hpp"
+#include "support/scene_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -129,15 +130,7 @@ TEST(LabScene, MakesTestsAndReusesTheSpecimen)
     EXPECT_NE(refused.output.find("specimen.file"), std::string::npos) << refused.output;
 }
 
-std::vector<Problem> problems_of(const std::string& text)
-{
-    try {
-        parse_scene(text, "case.toml");
-    } catch (const InputError& e) {
-        return e.problems();
-    }
-    return {};
-}
+using test::problems_of;
 
 TEST(LabSceneInput, EachBadValueIsOneProblemNamingItsField)
 {

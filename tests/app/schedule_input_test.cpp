@@ -4,6 +4,7 @@
 // change of the tracked bond's balls is refused before the run, not reported wrongly after.
 #include "io/scene.hpp"
 #include "support/cli.hpp"
+#include "support/scene_support.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -104,15 +105,7 @@ std::string replaced(const std::string& from, const std::string& to)
     return s;
 }
 
-std::vector<Problem> problems_of(const std::string& text)
-{
-    try {
-        parse_scene(text, "case.toml");
-    } catch (const InputError& e) {
-        return e.problems();
-    }
-    return {};
-}
+using test::problems_of;
 
 const std::string reversal = "at = 2.0\nboundary = 0\nvelocity = [1.0e-6, 0.0, 0.0]";
 const std::string wall_entry = "at = 1.0\nwall = 0\nvelocity = [0.0, 0.0, 1.0e-3]";

@@ -7,6 +7,7 @@
 #include "io/scene.hpp"
 #include "laws/burgers_contact.hpp"
 #include "support/burgers_support.hpp"
+#include "support/scene_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -275,15 +276,7 @@ c_kelvin = 2.5e4
 shear_ratio = 2.5
 )";
 
-std::vector<Problem> problems_of(const std::string& text)
-{
-    try {
-        parse_scene(text, "case.toml");
-    } catch (const InputError& e) {
-        return e.problems();
-    }
-    return {};
-}
+using test::problems_of;
 
 std::string edited(const std::string& from, const std::string& to)
 {

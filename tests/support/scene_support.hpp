@@ -1,0 +1,13 @@
+// support/scene_support.hpp -- what the scene reader says about a scene text.
+#pragma once
+#include "core/check.hpp"
+
+#include <string>
+#include <vector>
+
+namespace adem::test {
+
+// Every problem parse_scene() reports for `text` (read as "case.toml"); empty when valid.
+std::vector<Problem> problems_of(const std::string& text);
+
+}  // namespace adem::test
