@@ -92,6 +92,15 @@ struct Specimen {
 
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
+// The one-minute load average (Linux /proc/loadavg), or -1 where there is none.
+double load_average()
+{
+    std::ifstream in("/proc/loadavg");
+    double one = -1.0;
+    in >> one;
+    return in ? one : -1.0;
+}
+
 double rel(double x, double ref) { return ref != 0.0 ? (x - ref) / ref : 0.0; }
 
 // Scenes of a temporary study of `scene` (io/study.hpp sets and validates the keys).
@@ -257,8 +266,10 @@ void plot_pareto(const fs::path& png, const std::vector<Row>& rows, const std::s
 {
     PlotSpec p;
     p.title = title;
-    p.x_label = "log10 (CPU seconds of both tests, one thread)";
-    p.y_label = "log10 (worst |error| of peak, E, creep strain)";
+    p.x_label = "CPU seconds of both tests, one thread [s]";
+    p.y_label = "worst |relative error| of peak stress, E, creep strain [-]";
+    p.log_x = p.log_y = true;
+    p.key = "bottom left";
     std::vector<std::string> tricks;
     for (const Row& r : rows)
         if (!r.is_reference && std::find(tricks.begin(), tricks.end(), r.trick) == tricks.end()) tricks.push_back(r.trick);
@@ -266,13 +277,13 @@ void plot_pareto(const fs::path& png, const std::vector<Row>& rows, const std::s
         PlotSeries s{t == "particles" ? "particles (error against the 60 mm mould)" : t, {}, "linespoints pointsize 1.5"};
         for (const Row& r : rows)
             if (r.trick == t && !r.is_reference && r.out.cpu > 0.0)
-                s.points.emplace_back(std::log10(r.out.cpu), std::log10(std::max(worst(r), 1e-5)));
+                s.points.emplace_back(r.out.cpu, std::max(worst(r), 1e-5));
         p.series.push_back(s);
     }
     for (const Row& r : rows)
         if (r.is_reference && r.trick == "reference") {
             PlotSeries s{"reference (" + r.setting + "; error 0, drawn at the floor)", {}, "points pointtype 7 pointsize 2"};
-            s.points.emplace_back(std::log10(r.out.cpu), -5.0);
+            s.points.emplace_back(r.out.cpu, 1e-5);
             p.series.push_back(s);
             break;
         }
@@ -291,6 +302,7 @@ const Row* cheapest_within(const std::vector<Row>& rows, const std::string& tric
 int run(const Options& o)
 {
     const auto start = std::chrono::steady_clock::now();
+    const double load_at_start = load_average();
     const std::string quick_set =
         "{ \"specimen.solid_fraction\" = 0.54, \"test[0].target_strain\" = 0.002, \"test[1].duration\" = 0.02 }";
     const double size_fraction = 0.54;   // the particle-count series
@@ -441,8 +453,9 @@ int run(const Options& o)
                "Density scaling multiplies the masses after packing (the specimen is the same). Errors are signed, "
                "relative to the reference: peak axial stress and Young's modulus of the uniaxial test, axial strain at "
                "the end of the creep hold. Cost: steps and the process CPU time of both tests (one thread); wall "
-               "seconds are shown but the machine is shared (nice 10, load 6-8 on 2 cores), so only steps and CPU "
-               "time compare. E_kin/W: the largest kinetic energy over the platens' work during loading.\n\n"
+               "seconds are shown but depend on what else runs (load average " << fmt("%.1f", load_at_start) << " at the "
+               "start, " << fmt("%.1f", load_average()) << " at the end), so only steps and CPU time compare. "
+               "E_kin/W: the largest kinetic energy over the platens' work during loading.\n\n"
             << md.str();
     }
     std::cout << "\n" << md.str() << "wrote " << report.string() << " and " << png.string() << "\n";
