@@ -4,6 +4,8 @@ foreach(src ${ADEM_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE adem)
 endforeach()
+# burgers_bench times the channel update against the closed forms of verification/oracles.
+target_link_libraries(burgers_bench PRIVATE adem_oracles)
 
 # Smoke run of B1 and B2 (smaller blocks, fewer steps, both checks, 1 vs 2 threads).
 add_test(NAME bench_quick COMMAND b1_b2 --quick)

@@ -5,7 +5,7 @@
 //
 // Prints one figure line per scene and thread count; exits non-zero when a check
 // fails. --quick runs smaller blocks for fewer steps (CTest smoke run).
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 #include "engine/step.hpp"
 #include "specimen/lattice.hpp"
 
@@ -96,8 +96,8 @@ B1 make_b1(int cube_in_radii, int threads)
     w.ball_wall_law = false;
     w.settings.local_damping = 0.7;
     w.settings.threads = threads;
-    prepare(w);                                    // dt = 0 passes the check; set it now
-    w.settings.dt = 0.5 * estimate_critical_time_step(w).dt;
+    w.settings.dt_safety = 0.5;                    // dt = 0.5 x the estimate
+    prepare(w);
     return s;
 }
 
@@ -218,7 +218,7 @@ World make_b2(int cells, int threads)
             wall.friction = mu;
             w.walls.push_back(wall);
         }
-    w.settings.dt = 2.0e-7;
+    w.settings.dt_fixed = 2.0e-7;
     w.settings.threads = threads;
     prepare(w);
     return w;

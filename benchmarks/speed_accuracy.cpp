@@ -5,10 +5,10 @@
 //   speed_accuracy [--quick] [--scene FILE] [--work DIR] [--report FILE.md]
 //
 // One specimen per mould size (and seed) is packed and bonded once, through the study
-// machinery (io/study.hpp sets the key paths; io/lab_run.hpp makes or reuses the specimen
+// machinery (drivers/study.hpp sets the key paths; drivers/lab_run.hpp makes or reuses the specimen
 // checkpoint by fingerprint). Every trick then starts from a copy of that same prepared
 // World and changes only the tests:
-//   dt fraction    Settings::auto_dt_safety (dt = f x the estimate at every rebuild)
+//   dt fraction    Settings::dt_safety with dt_follows_estimate (dt = f x the estimate at every rebuild)
 //   density x s    every ball's mass and inertia x s (the specimen was packed at x 1);
 //                  the stable dt grows as sqrt(s)
 //   rate x s       strain rate x s, creep ramp and hold / s; viscosities unchanged
@@ -23,10 +23,10 @@
 // --quick: a 30 mm specimen, short tests, and checks (exit 1 when one fails).
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
-#include "io/lab_run.hpp"
+#include "drivers/lab_run.hpp"
 #include "io/plots.hpp"
 #include "io/scene.hpp"
-#include "io/study.hpp"
+#include "drivers/study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -103,7 +103,7 @@ double load_average()
 
 double rel(double x, double ref) { return ref != 0.0 ? (x - ref) / ref : 0.0; }
 
-// Scenes of a temporary study of `scene` (io/study.hpp sets and validates the keys).
+// Scenes of a temporary study of `scene` (drivers/study.hpp sets and validates the keys).
 std::vector<StudyVariant> study_variants(const Options& o, const std::string& name, const std::string& parameter,
                                          const std::string& values, const std::string& seeds, const std::string& quick_set,
                                          bool apply_quick)
@@ -174,7 +174,8 @@ World tweaked(const Specimen& sp, const Tweak& t)
     World w = sp.world;
     w.settings.local_damping = sp.scene.world.settings.local_damping;
     w.settings.threads = 1;
-    w.settings.auto_dt_safety = t.dt_safety;
+    w.settings.dt_safety = t.dt_safety;   // dt = this x the estimate at every rebuild
+    w.settings.dt_follows_estimate = true;
     for (Ball& b : w.balls) {
         b.mass *= t.density;
         b.inertia *= t.density;
@@ -320,8 +321,9 @@ int run(const Options& o)
     rows.push_back(measure("reference", "dt fraction " + fmt("%.2g", ref_fraction), ref_fraction, base, ref_tweak));
     rows.back().is_reference = true;
     const Outcome reference = rows.back().out;
-    Tweak def;   // the scene's dt fraction (the specimen keeps it as auto_dt_safety)
-    def.dt_safety = base.world.settings.auto_dt_safety > 0.0 ? base.world.settings.auto_dt_safety : 0.8;
+    Tweak def;   // the scene's dt fraction (the specimen follows the estimate with it)
+    const Settings& made = base.world.settings;
+    def.dt_safety = made.dt_follows_estimate && made.dt_safety > 0.0 ? made.dt_safety : 0.8;
     const Row def_row = measure("dt fraction", fmt("%.2g", def.dt_safety), def.dt_safety, base, def);
 
     const std::vector<double> fractions = o.quick ? std::vector<double>{} : std::vector<double>{0.2, 0.4, 0.95};

@@ -4,7 +4,7 @@
 include(GoogleTest)
 file(GLOB_RECURSE ADEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB ADEM_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_library(adem_test_support STATIC ${ADEM_TEST_SUPPORT} ${CMAKE_CURRENT_SOURCE_DIR}/support/empty.cpp)
+add_library(adem_test_support STATIC ${ADEM_TEST_SUPPORT})
 target_include_directories(adem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adem_test_support PUBLIC adem adem_oracles GTest::gtest)
 target_compile_definitions(adem_test_support PUBLIC

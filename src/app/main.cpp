@@ -1,11 +1,11 @@
 // app/main.cpp -- the command line: asphalt-dem run | check | study | verify | scene-help.
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
-#include "io/lab_run.hpp"
-#include "io/paper.hpp"
-#include "io/run.hpp"
+#include "drivers/lab_run.hpp"
+#include "drivers/paper.hpp"
+#include "drivers/run.hpp"
 #include "io/scene.hpp"
-#include "io/study.hpp"
+#include "drivers/study.hpp"
 #include "suite/suite.hpp"
 
 #include <CLI/CLI.hpp>
@@ -46,10 +46,6 @@ int run_command(const std::string& path, const std::string& output_dir, bool qui
         }
         return 0;
     }
-    if (!quiet)
-        std::cout << "scene " << scene.name << ": " << scene.world.balls.size() << " balls, "
-                  << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "
-                  << scene.steps << " steps of dt = " << scene.world.settings.dt << " s\n";
     const adem::RunSummary r = adem::run_scene(scene, options);
     if (!quiet)
         std::cout << "done: " << r.steps << " steps, simulated " << r.simulated_time << " s in " << r.wall_seconds
@@ -74,7 +70,7 @@ int check_command(const std::string& path)
                   << " test(s); the specimen is made at run time\n";
         return 0;
     }
-    adem::prepare(scene.world);
+    adem::prepare_scene(scene);
     const adem::TimeStepEstimate est = adem::estimate_critical_time_step(scene.world);
     std::cout << "scene " << scene.name << " is valid: " << scene.world.balls.size() << " balls, "
               << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "

@@ -6,7 +6,7 @@
 // Existing pairs keep their state across rebuilds; pairs that leave the list are
 // apart by more than the skin, so their contact state is already empty.
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 
 #include <utility>
 #include <vector>

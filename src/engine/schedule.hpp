@@ -7,7 +7,7 @@
 // the load at t^n, used for the kick at t^n. The caller runs apply_due() before each
 // advance(); the schedule is not part of the World.
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 
 #include <optional>
 #include <vector>
@@ -16,6 +16,7 @@ namespace adem {
 
 struct ScheduledChange {
     double time = 0.0;               // [s]
+    std::size_t entry = 0;           // its index among the scene's [[schedule]] entries (for messages)
     std::vector<BallId> balls;       // balls it acts on (may be empty)
     int wall = -1;                   // wall it acts on (velocity only); -1: none
     std::optional<Vec3> velocity;    // prescribed balls and walls [m/s]

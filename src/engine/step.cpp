@@ -12,25 +12,20 @@ namespace {
 
 BodyMotion motion_of(const Ball& b) { return {b.position, b.velocity, b.spin}; }
 
-// One pair's loads on its two balls (stage 4 terms): a gets F and branch_a x F + M,
-// b gets -F and branch_b x (-F) - M.
-struct PairLoad {
-    Vec3 force = Vec3::Zero();      // on a [N]
-    Vec3 moment_a = Vec3::Zero();   // [N m]
-    Vec3 moment_b = Vec3::Zero();   // [N m]
-    bool active = false;            // carries load this step
-    bool broken = false;            // a bond that breaks this step (physics.md §2.3)
-};
-
 PairLoad pair_load(const ContactGeometry& g, const Vec3& f, const Vec3& m)
 {
-    return {f, g.branch_a.cross(f) + m, g.branch_b.cross(-f) - m, true, false};
+    PairLoad l;
+    l.force = f;
+    l.moment_a = g.branch_a.cross(f) + m;
+    l.moment_b = g.branch_b.cross(-f) - m;
+    l.active = true;
+    return l;
 }
 
 // Stages 2-3 for one homogeneous ball-pair set, on threads: every pair updates its own
 // state and writes its loads to its own slot; stage 4 then sums the slots in pair order,
 // so the thread count cannot change the numbers. A bond that breaks keeps its old state
-// here (bond_stage() re-evaluates it for the log and removes it).
+// and records in its slot how it broke (bond_stage() logs it and removes the bond).
 template <class Law>
 void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<PairLoad>& loads, double dt)
 {
@@ -43,14 +38,20 @@ void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<
         const Ball& b = w.balls[p.b];
         const ContactGeometry g = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
         const auto r = Law::update(p.params, p.state, g, dt);
-        if constexpr (requires { r.broken; }) {
+        if constexpr (BondLaw<Law>) {
             if (r.broken) {
-                loads[k] = PairLoad{};
-                loads[k].broken = true;
+                PairLoad& l = loads[k];
+                l = PairLoad{};
+                l.broken = true;
+                l.mode = r.mode;
+                l.sigma_max = r.sigma_max;
+                l.tau_max = r.tau_max;
+                l.point = g.point;
                 continue;
             }
             loads[k] = pair_load(g, r.force_on_a, r.couple_on_a);
         } else {
+            static_assert(ContactLaw<Law>);
             loads[k] = r.active ? pair_load(g, r.force_on_a, r.couple_on_a) : PairLoad{};
         }
         p.state = r.state;
@@ -74,26 +75,21 @@ void accumulate(World& w, const std::vector<Pair>& pairs, const std::vector<Pair
 template <class Law>
 void contact_stage(World& w, std::vector<BallPair<Law>>& contacts, double dt)
 {
-    static std::vector<PairLoad> loads;   // reused every step: the hot loop never allocates
-    update_ball_pairs(w, contacts, loads, dt);
-    accumulate(w, contacts, loads);
+    update_ball_pairs(w, contacts, w.pair_loads, dt);
+    accumulate(w, contacts, w.pair_loads);
 }
 
 template <class Law>
 void bond_stage(World& w, std::vector<BallPair<Law>>& bonds, double dt)
 {
-    static std::vector<PairLoad> loads;
-    update_ball_pairs(w, bonds, loads, dt);
+    const std::vector<PairLoad>& loads = w.pair_loads;
+    update_ball_pairs(w, bonds, w.pair_loads, dt);
     accumulate(w, bonds, loads);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         const auto& bond = bonds[k];
-        if (loads[k].broken) {                                       // physics.md §2.3, §6.3
-            const Ball& a = w.balls[bond.a];
-            const Ball& b = w.balls[bond.b];
-            const ContactGeometry g = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
-            const auto r = Law::update(bond.params, bond.state, g, dt);
-            w.breakages.push_back({w.step, w.time, bond.a, bond.b, g.point, r.mode, r.sigma_max, r.tau_max});
+        if (const PairLoad& l = loads[k]; l.broken) {                   // physics.md §2.3, §6.3
+            w.breakages.push_back({w.step, w.time, bond.a, bond.b, l.point, l.mode, l.sigma_max, l.tau_max});
             continue;
         }
         if (kept != k) bonds[kept] = bond;
@@ -280,15 +276,21 @@ void integrate(World& w)
     w.energy.damping += damping;
 }
 
-// At every rebuild: refuse a dt above the estimate, or (auto_dt_safety > 0) follow it.
+// The one time-step rule (physics.md §7.3): dt = dt_safety x the estimated stable limit.
+void set_time_step(World& w, const TimeStepEstimate& est)
+{
+    w.settings.dt = w.settings.dt_safety * est.dt;
+}
+
+// At every rebuild: refuse a dt above the estimate, or (dt_follows_estimate) follow it.
 // A changed dt applies from the next step on; the kick of that step uses the new dt
 // (first order at the change, as any variable-step leapfrog without averaging).
 void check_time_step(World& w)
 {
     if (w.settings.allow_unstable_dt) return;
     const TimeStepEstimate est = estimate_critical_time_step(w);
-    if (w.settings.auto_dt_safety > 0.0 && std::isfinite(est.dt)) {
-        w.settings.dt = w.settings.auto_dt_safety * est.dt;
+    if (w.settings.dt_follows_estimate && std::isfinite(est.dt)) {
+        set_time_step(w, est);
         return;
     }
     if (w.settings.dt > est.dt) {
@@ -298,6 +300,23 @@ void check_time_step(World& w)
             << "); lower run.dt or run.dt_safety, or set run.allow_unstable_dt = true for a stability study";
         throw InstabilityError(msg.str());
     }
+}
+
+// The time step a run starts with, from the rule the caller set (Settings).
+void start_time_step(World& w)
+{
+    const Settings& st = w.settings;
+    require((st.dt_fixed > 0.0) != (st.dt_safety > 0.0),
+            "exactly one of Settings::dt_fixed and Settings::dt_safety must be > 0");
+    if (st.dt_fixed > 0.0) {
+        w.settings.dt = st.dt_fixed;
+        return;
+    }
+    const TimeStepEstimate est = estimate_critical_time_step(w);
+    if (!std::isfinite(est.dt))
+        throw NoTimeStepEstimate("no ball moves or has a spring, so there is no time-step estimate to take "
+                                 "a fraction of: give a fixed time step");
+    set_time_step(w, est);
 }
 
 // Stages 1-4 at the current positions x^n, with increments over `dt_increments`
@@ -320,6 +339,13 @@ void compute_loads(World& w, double dt_increments)
 }
 
 }  // namespace
+
+TimeStepEstimate follow_estimate(World& w)
+{
+    const TimeStepEstimate est = estimate_critical_time_step(w);
+    if (std::isfinite(est.dt)) set_time_step(w, est);
+    return est;
+}
 
 void refresh_body_loads(World& w)
 {
@@ -347,6 +373,7 @@ void prepare(World& w)
     }
     w.needs_detection = true;
     update_neighbour_lists(w);
+    start_time_step(w);
     check_time_step(w);
     compute_loads(w, 0.0);                           // loads at x^0: contacts exist, nothing moved
     const Energies e = energies(w);

@@ -1,14 +1,23 @@
 // engine/step.hpp -- one time step and the checks around it (physics.md §7).
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace adem {
 
-// First detection, loads at rest, initial energy and the time-step check.
-// Throws InstabilityError when dt is above the estimated limit and the scene
-// did not set allow_unstable_dt.
+// Thrown by prepare() when Settings::dt_safety is set but nothing moves or has a spring,
+// so there is no estimate to take a fraction of.
+class NoTimeStepEstimate : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// First detection, the time step from the rule of Settings (dt_fixed, or dt_safety x the
+// estimate), loads at rest, initial energy and the time-step check. Throws
+// InstabilityError when dt is above the estimated limit and the scene did not set
+// allow_unstable_dt, NoTimeStepEstimate as above.
 void prepare(World& w);
 
 // One central-difference step, t^n -> t^{n+1} (physics.md §7.1). Afterwards every
@@ -41,6 +50,13 @@ struct TimeStepEstimate {
     std::string describe() const;
 };
 TimeStepEstimate estimate_critical_time_step(const World& w);
+
+// dt = Settings::dt_safety x the estimate of the World as it is now (physics.md §7.3): the
+// rule prepare() and every rebuild of a World with dt_follows_estimate apply, for code that
+// changes the bodies between steps (packing grows the balls). Leaves dt unchanged when
+// there is no finite estimate; returns the estimate.
+TimeStepEstimate follow_estimate(World& w);
+
 
 // Energies at the current step [J].
 struct Energies {

@@ -110,14 +110,16 @@ template <> struct Fields<Wall> {
 template <> struct Fields<Settings> {
     template <class O, class F> static void visit(O& s, F& f, const std::string& pre)
     {
-        f(pre + "dt", "s", s.dt);
+        f(pre + "dt", "s", s.dt, "in use");
+        f(pre + "dt_fixed", "s", s.dt_fixed, "> 0: the fixed time step");
+        f(pre + "dt_safety", "-", s.dt_safety, "> 0: dt = dt_safety x the estimated limit");
+        f(pre + "dt_follows_estimate", "-", s.dt_follows_estimate, "with dt_safety: at every rebuild");
         f(pre + "local_damping", "-", s.local_damping);
         f(pre + "gravity", "m/s^2", s.gravity);
         f(pre + "allow_unstable_dt", "-", s.allow_unstable_dt);
         f(pre + "skin", "m", s.skin);
         f(pre + "energy_check_every", "-", s.energy_check_every);
         f(pre + "blowup_factor", "-", s.blowup_factor);
-        f(pre + "auto_dt_safety", "-", s.auto_dt_safety);
         f(pre + "threads", "-", s.threads);
     }
 };

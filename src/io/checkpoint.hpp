@@ -34,7 +34,7 @@
 // Not in the World, so not in the file: a run's Schedule (engine/schedule.hpp) and
 // the scene's output settings; the caller restores those (scene text is kept).
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -51,11 +51,11 @@ struct CheckpointInfo {
     std::uint64_t seed = 0;   // random seed used to build it
     std::string note;         // free text
 
-    // Where a scene run (io/run.hpp) stood, so that it continues as if never stopped.
+    // Where a scene run (drivers/run.hpp) stood, so that it continues as if never stopped.
     struct RunProgress {
         std::int64_t step = 0;                        // steps of the run taken
         std::size_t schedule_next = 0;                // Schedule::next (engine/schedule.hpp)
-        std::vector<std::string> history_columns;     // names, as io/run.hpp history_columns()
+        std::vector<std::string> history_columns;     // names, as drivers/run.hpp history_columns()
         std::vector<std::vector<double>> history;     // the rows recorded so far
     };
     std::optional<RunProgress> progress;

@@ -4,7 +4,7 @@
 #include "engine/step.hpp"
 
 #include "core/check.hpp"
-#include "io/csv_out.hpp"
+#include "io/history.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/xdmf.hpp"
 

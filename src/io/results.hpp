@@ -22,7 +22,8 @@
 // /provenance gets version, build and created (UTC) when the caller does not give them.
 // The XDMF layout is described in io/xdmf.hpp.
 #pragma once
-#include "engine/world.hpp"
+#include "io/history.hpp"
+#include "world/world.hpp"
 
 #include <filesystem>
 #include <map>
@@ -31,16 +32,6 @@
 #include <vector>
 
 namespace adem {
-
-struct HistoryColumn {
-    std::string name;   // e.g. "time", "wall.top.force_z"
-    std::string unit;   // e.g. "s", "N", "-"
-};
-
-struct History {
-    std::vector<HistoryColumn> columns;
-    std::vector<std::vector<double>> rows;   // one row per record, one value per column
-};
 
 struct Snapshot {
     std::int64_t step = 0;

@@ -2,290 +2,46 @@
 // names exist as text.
 #include "io/scene.hpp"
 
-#include "engine/bonding.hpp"
-#include "engine/step.hpp"
+#include "io/toml_reader.hpp"
+
+#include "specimen/bonding.hpp"
 #include "specimen/lattice.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 namespace adem {
 
 namespace {
 
-std::size_t edit_distance(const std::string& a, const std::string& b)
+// A list of ball pairs [[a, b], ...] with distinct ids in [0, n); nullopt (and a problem) when malformed.
+std::optional<std::vector<std::pair<BallId, BallId>>> ball_pairs(TomlReader& r, const toml::table& t,
+                                                             const std::string& path, const char* key,
+                                                             std::int64_t n, const std::string& allowed)
 {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-            diag = up;
-        }
+    const toml::node* p = t.get(key);
+    if (!p) return std::vector<std::pair<BallId, BallId>>{};
+    std::vector<std::pair<BallId, BallId>> out;
+    const toml::array* a = p->as_array();
+    bool good = a != nullptr;
+    for (std::size_t k = 0; good && k < a->size(); ++k) {
+        const toml::array* pair = a->get(k)->as_array();
+        good = pair && pair->size() == 2;
+        if (!good) break;
+        auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
+        good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
+        if (good) out.emplace_back(static_cast<BallId>(*x), static_cast<BallId>(*y));
     }
-    return row[b.size()];
+    if (good) return out;
+    r.problem(TomlReader::join(path, key), node_text(*p), allowed);
+    return std::nullopt;
 }
-
-std::string node_text(const toml::node& n)
-{
-    std::ostringstream out;
-    if (auto s = n.as_string()) out << '"' << s->get() << '"';
-    else if (auto d = n.as_floating_point()) out << format_number(d->get());
-    else if (auto i = n.as_integer()) out << i->get();
-    else if (auto b = n.as_boolean()) out << (b->get() ? "true" : "false");
-    else if (n.is_array()) out << toml::toml_formatter(*n.as_array(), toml::format_flags::none);
-    else if (n.is_table()) out << "{...}";
-    return out.str();
-}
-
-// Collects every problem; reads typed values with their constraints.
-class Reader {
-public:
-    explicit Reader(std::string file) : file_(std::move(file)) {}
-
-    void problem(const std::string& field, const std::string& value, const std::string& allowed)
-    {
-        problems_.push_back({field, value, allowed});
-    }
-    void finish() const
-    {
-        if (!problems_.empty()) throw InputError(file_, problems_);
-    }
-    bool ok() const { return problems_.empty(); }
-    // The unit of every number read so far, by key path ("bonds.kelvin_modulus" -> "Pa").
-    const std::map<std::string, std::string>& units() const { return units_; }
-
-    // Unknown keys are errors, with the nearest known key as a hint.
-    void known_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys)
-    {
-        for (auto&& [k, v] : t) {
-            const std::string key(k.str());
-            bool found = false;
-            std::string best;
-            std::size_t best_d = 3;
-            for (const char* known : keys) {
-                if (key == known) found = true;
-                const std::size_t d = edit_distance(key, known);
-                if (d < best_d) { best_d = d; best = known; }
-            }
-            if (!found)
-                problem(join(path, key), node_text(v),
-                        best.empty() ? "unknown key" : "unknown key (did you mean \"" + best + "\"?)");
-        }
-    }
-
-    static std::string join(const std::string& path, const std::string& key)
-    {
-        return path.empty() ? key : path + "." + key;
-    }
-
-    // A number; `rule` returns the empty string when the value is allowed.
-    std::optional<double> number(const toml::table& t, const std::string& path, const char* key,
-                                 bool required, const std::string& unit,
-                                 const std::function<std::string(double)>& rule = {})
-    {
-        const toml::node* n = t.get(key);
-        if (!n) {
-            if (required) problem(join(path, key), "", "missing; required [" + unit + "]");
-            return std::nullopt;
-        }
-        units_[join(path, key)] = unit;
-        std::optional<double> v;
-        if (auto d = n->as_floating_point()) v = d->get();
-        else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-        if (!v) {
-            problem(join(path, key), node_text(*n), "must be a number [" + unit + "]");
-            return std::nullopt;
-        }
-        if (!std::isfinite(*v)) {
-            problem(join(path, key), node_text(*n), "must be finite [" + unit + "]");
-            return std::nullopt;
-        }
-        if (rule) {
-            const std::string why = rule(*v);
-            if (!why.empty()) {
-                problem(join(path, key), node_text(*n), why + " [" + unit + "]");
-                return std::nullopt;
-            }
-        }
-        return v;
-    }
-
-    std::optional<std::int64_t> integer(const toml::table& t, const std::string& path, const char* key,
-                                        bool required, std::int64_t min_value)
-    {
-        const toml::node* n = t.get(key);
-        if (!n) {
-            if (required) problem(join(path, key), "", "missing; required (integer)");
-            return std::nullopt;
-        }
-        auto i = n->as_integer();
-        if (!i) {
-            problem(join(path, key), node_text(*n), "must be an integer");
-            return std::nullopt;
-        }
-        if (i->get() < min_value) {
-            problem(join(path, key), node_text(*n), "must be >= " + std::to_string(min_value));
-            return std::nullopt;
-        }
-        return i->get();
-    }
-
-    std::optional<bool> boolean(const toml::table& t, const std::string& path, const char* key)
-    {
-        const toml::node* n = t.get(key);
-        if (!n) return std::nullopt;
-        if (auto b = n->as_boolean()) return b->get();
-        problem(join(path, key), node_text(*n), "must be true or false");
-        return std::nullopt;
-    }
-
-    std::optional<std::string> text(const toml::table& t, const std::string& path, const char* key,
-                                    bool required)
-    {
-        const toml::node* n = t.get(key);
-        if (!n) {
-            if (required) problem(join(path, key), "", "missing; required (string)");
-            return std::nullopt;
-        }
-        if (auto s = n->as_string()) return s->get();
-        problem(join(path, key), node_text(*n), "must be a string");
-        return std::nullopt;
-    }
-
-    // One of a fixed set of names.
-    std::optional<std::string> choice(const toml::table& t, const std::string& path, const char* key,
-                                      bool required, const std::vector<std::string>& known)
-    {
-        auto s = text(t, path, key, required);
-        if (!s) return s;
-        if (std::find(known.begin(), known.end(), *s) != known.end()) return s;
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        problem(join(path, key), "\"" + *s + "\"", "unknown; known: " + list);
-        return std::nullopt;
-    }
-
-    std::optional<Vec3> vector3(const toml::table& t, const std::string& path, const char* key,
-                                bool required, const std::string& unit)
-    {
-        const toml::node* n = t.get(key);
-        if (!n) {
-            if (required) problem(join(path, key), "", "missing; required: [x, y, z] [" + unit + "]");
-            return std::nullopt;
-        }
-        const toml::array* a = n->as_array();
-        Vec3 v;
-        bool good = a && a->size() == 3;
-        for (std::size_t i = 0; good && i < 3; ++i) {
-            const toml::node& e = *a->get(i);
-            if (auto d = e.as_floating_point()) v[i] = d->get();
-            else if (auto k = e.as_integer()) v[i] = static_cast<double>(k->get());
-            else good = false;
-            good = good && std::isfinite(v[i]);
-        }
-        if (!good) {
-            problem(join(path, key), node_text(*n), "must be three finite numbers [x, y, z] [" + unit + "]");
-            return std::nullopt;
-        }
-        return v;
-    }
-
-    // A list of finite numbers [x0, x1, ...] (at least one).
-    std::optional<std::vector<double>> numbers(const toml::table& t, const std::string& path, const char* key,
-                                               bool required, const std::string& unit)
-    {
-        const toml::node* n = t.get(key);
-        if (!n) {
-            if (required) problem(join(path, key), "", "missing; required: a list of numbers [" + unit + "]");
-            return std::nullopt;
-        }
-        const toml::array* a = n->as_array();
-        std::vector<double> v;
-        bool good = a && !a->empty();
-        for (std::size_t i = 0; good && i < a->size(); ++i) {
-            const toml::node& e = *a->get(i);
-            if (auto d = e.as_floating_point()) v.push_back(d->get());
-            else if (auto k = e.as_integer()) v.push_back(static_cast<double>(k->get()));
-            else good = false;
-            good = good && std::isfinite(v.back());
-        }
-        if (!good) {
-            problem(join(path, key), node_text(*n), "must be a non-empty list of finite numbers [" + unit + "]");
-            return std::nullopt;
-        }
-        return v;
-    }
-
-    // A list of ball pairs [[a, b], ...] with distinct ids in [0, n); nullopt (and a problem) when malformed.
-    std::optional<std::vector<std::pair<BallId, BallId>>> ball_pairs(const toml::table& t, const std::string& path,
-                                                                     const char* key, std::int64_t n,
-                                                                     const std::string& allowed)
-    {
-        const toml::node* p = t.get(key);
-        if (!p) return std::vector<std::pair<BallId, BallId>>{};
-        std::vector<std::pair<BallId, BallId>> out;
-        const toml::array* a = p->as_array();
-        bool good = a != nullptr;
-        for (std::size_t k = 0; good && k < a->size(); ++k) {
-            const toml::array* pair = a->get(k)->as_array();
-            good = pair && pair->size() == 2;
-            if (!good) break;
-            auto x = pair->get(0)->value<std::int64_t>(), y = pair->get(1)->value<std::int64_t>();
-            good = x && y && *x >= 0 && *y >= 0 && *x < n && *y < n && *x != *y;
-            if (good) out.emplace_back(static_cast<BallId>(*x), static_cast<BallId>(*y));
-        }
-        if (good) return out;
-        problem(join(path, key), node_text(*p), allowed);
-        return std::nullopt;
-    }
-
-    const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required)
-    {
-        const toml::node* n = t.get(key);
-        if (!n) {
-            if (required) problem(join(path, key), "", "missing; required table [" + join(path, key) + "]");
-            return nullptr;
-        }
-        if (auto tt = n->as_table()) return tt;
-        problem(join(path, key), node_text(*n), "must be a table");
-        return nullptr;
-    }
-
-    // An array of tables ([[key]]); empty when absent.
-    std::vector<const toml::table*> tables(const toml::table& t, const std::string& path, const char* key)
-    {
-        std::vector<const toml::table*> out;
-        const toml::node* n = t.get(key);
-        if (!n) return out;
-        const toml::array* a = n->as_array();
-        if (!a) {
-            problem(join(path, key), node_text(*n), "must be an array of tables [[" + join(path, key) + "]]");
-            return out;
-        }
-        for (std::size_t i = 0; i < a->size(); ++i) {
-            if (auto tt = a->get(i)->as_table()) out.push_back(tt);
-            else problem(join(path, key) + "[" + std::to_string(i) + "]", node_text(*a->get(i)), "must be a table");
-        }
-        return out;
-    }
-
-private:
-    std::string file_;
-    std::vector<Problem> problems_;
-    std::map<std::string, std::string> units_;
-};
 
 const auto positive = [](double v) { return v > 0.0 ? std::string() : std::string("must be > 0"); };
 const auto non_negative = [](double v) { return v >= 0.0 ? std::string() : std::string("must be >= 0"); };
@@ -298,7 +54,7 @@ struct RunInput {
     std::optional<std::int64_t> steps;
 };
 
-RunInput read_run(Reader& r, const toml::table& root, Scene& s, bool lab)
+RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
 {
     RunInput in;
     const toml::table* t = r.table(root, "", "run", !lab);
@@ -320,6 +76,10 @@ RunInput read_run(Reader& r, const toml::table& root, Scene& s, bool lab)
         if (!t->get("dt") == !t->get("dt_safety"))
             r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)");
     }
+    if (!lab) {   // the engine takes the time step from this rule when the run starts
+        if (in.dt) st.dt_fixed = *in.dt;
+        if (in.dt_safety) st.dt_safety = *in.dt_safety;
+    }
     if (auto v = r.integer(*t, "run", "seed", false, 0)) s.seed = static_cast<std::uint64_t>(*v);
     if (auto v = r.number(*t, "run", "local_damping", false, "-", [](double a) {
             return a >= 0.0 && a < 1.0 ? std::string() : std::string("must be in [0, 1)");
@@ -334,7 +94,7 @@ RunInput read_run(Reader& r, const toml::table& root, Scene& s, bool lab)
 }
 
 // ---- [materials.NAME] ------------------------------------------------------------------
-std::map<std::string, int> read_materials(Reader& r, const toml::table& root, World& w)
+std::map<std::string, int> read_materials(TomlReader& r, const toml::table& root, World& w)
 {
     std::map<std::string, int> index;
     const toml::table* t = r.table(root, "", "materials", true);
@@ -360,7 +120,7 @@ std::map<std::string, int> read_materials(Reader& r, const toml::table& root, Wo
     return index;
 }
 
-std::optional<int> material_ref(Reader& r, const toml::table& t, const std::string& path,
+std::optional<int> material_ref(TomlReader& r, const toml::table& t, const std::string& path,
                                 const std::map<std::string, int>& materials)
 {
     auto name = r.text(t, path, "material", true);
@@ -369,7 +129,7 @@ std::optional<int> material_ref(Reader& r, const toml::table& t, const std::stri
     if (it != materials.end()) return it->second;
     std::string list;
     for (const auto& [k, v] : materials) list += (list.empty() ? "" : ", ") + k;
-    r.problem(Reader::join(path, "material"), "\"" + *name + "\"", "unknown material; defined: " + list);
+    r.problem(TomlReader::join(path, "material"), "\"" + *name + "\"", "unknown material; defined: " + list);
     return std::nullopt;
 }
 
@@ -379,7 +139,7 @@ void add_ball(World& w, const Vec3& x, double radius, int material)
 }
 
 // ---- [[balls]] and [[generate]] ---------------------------------------------------------
-void read_balls(Reader& r, const toml::table& root, World& w, const std::map<std::string, int>& materials)
+void read_balls(TomlReader& r, const toml::table& root, World& w, const std::map<std::string, int>& materials)
 {
     const auto balls = r.tables(root, "", "balls");
     for (std::size_t i = 0; i < balls.size(); ++i) {
@@ -447,7 +207,7 @@ void read_balls(Reader& r, const toml::table& root, World& w, const std::map<std
 
 // ---- [[boundary]]: prescribe motion or loads on a selection -------------------------------
 // Returns each entry's selection (empty when the entry is in error), for [[schedule]].
-std::vector<std::vector<BallId>> read_boundaries(Reader& r, const toml::table& root, World& w)
+std::vector<std::vector<BallId>> read_boundaries(TomlReader& r, const toml::table& root, World& w)
 {
     std::vector<std::vector<BallId>> selections;
     const auto bounds = r.tables(root, "", "boundary");
@@ -511,7 +271,7 @@ std::vector<std::vector<BallId>> read_boundaries(Reader& r, const toml::table& r
 }
 
 // ---- [[walls]] ---------------------------------------------------------------------------
-void read_walls(Reader& r, const toml::table& root, World& w)
+void read_walls(TomlReader& r, const toml::table& root, World& w)
 {
     const auto walls = r.tables(root, "", "walls");
     std::set<std::string> names;
@@ -557,12 +317,12 @@ void read_walls(Reader& r, const toml::table& root, World& w)
 }
 
 // ---- [contacts] and [bonds] -----------------------------------------------------------------
-std::optional<StrengthDistribution> read_strength(Reader& r, const toml::table& parent, const std::string& parent_path,
+std::optional<StrengthDistribution> read_strength(TomlReader& r, const toml::table& parent, const std::string& parent_path,
                                                   const char* key)
 {
     const toml::table* t = r.table(parent, parent_path, key, true);
     if (!t) return std::nullopt;
-    const std::string path = Reader::join(parent_path, key);
+    const std::string path = TomlReader::join(parent_path, key);
     StrengthDistribution d;
     auto kind = r.choice(*t, path, "distribution", true, {"constant", "normal", "weibull"});
     if (!kind) return std::nullopt;
@@ -584,7 +344,7 @@ std::optional<StrengthDistribution> read_strength(Reader& r, const toml::table& 
     return d;
 }
 
-void read_laws(Reader& r, const toml::table& root, Scene& s)
+void read_laws(TomlReader& r, const toml::table& root, Scene& s)
 {
     World& w = s.world;
     if (const toml::table* t = r.table(root, "", "contacts", true)) {
@@ -637,7 +397,7 @@ void read_laws(Reader& r, const toml::table& root, Scene& s)
     auto shear = read_strength(r, *t, "bonds", "shear_strength");
     auto gap = r.number(*t, "bonds", "gap_tolerance", false, "m", non_negative);
     const auto n_balls = static_cast<std::int64_t>(w.balls.size());
-    const auto pairs = r.ball_pairs(*t, "bonds", "pairs", n_balls,
+    const auto pairs = ball_pairs(r, *t, "bonds", "pairs", n_balls,
                                     "must be [[a, b], ...] with distinct ball ids in [0, " + std::to_string(n_balls) + ")")
                            .value_or(std::vector<std::pair<BallId, BallId>>{});
     if (!gap && !t->get("pairs") && !t->get("gap_tolerance"))
@@ -645,31 +405,32 @@ void read_laws(Reader& r, const toml::table& root, Scene& s)
     if (!r.ok() || !tensile || !shear) return;
     spec.tensile = *tensile;
     spec.shear = *shear;
-    if (s.specimen) {   // bonded after packing (lab/specimen.hpp): by gap only
+    if (s.specimen) {   // bonded after packing (specimen/preparation.hpp): by gap only
         if (t->get("pairs")) r.problem("bonds.pairs", "", "not used with [specimen]: the balls are made at run time; give bonds.gap_tolerance [m]");
         if (!gap) r.problem("bonds.gap_tolerance", "", "required with [specimen] [m]");
         s.specimen->bonds = spec;
         s.specimen->gap_tolerance = gap.value_or(0.0);
         return;
     }
+    s.bonds = spec;
     if (!pairs.empty()) bond_pairs(w, spec, pairs);
     if (gap) bond_close_pairs(w, spec, *gap);
 }
 
 // ---- [output] ---------------------------------------------------------------------------
-void read_output(Reader& r, const toml::table& root, Scene& s)
+void read_output(TomlReader& r, const toml::table& root, Scene& s)
 {
     const toml::table* t = r.table(root, "", "output", false);
     s.output.stem = s.name;
     if (!t) return;
     r.known_keys(*t, "output",
-                 {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds", "reference"});
+                 {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds"});
     if (auto v = r.text(*t, "output", "directory", false)) s.output.directory = *v;
     if (auto v = r.text(*t, "output", "stem", false)) s.output.stem = *v;
     if (auto v = r.integer(*t, "output", "history_every", false, 1)) s.output.history_every = static_cast<int>(*v);
     if (auto v = r.integer(*t, "output", "snapshot_every", false, 0)) s.output.snapshot_every = static_cast<int>(*v);
     if (s.specimen) {
-        for (const char* key : {"history_every", "track_balls", "track_bonds", "reference"})
+        for (const char* key : {"history_every", "track_balls", "track_bonds"})
             if (t->get(key))
                 r.problem(std::string("output.") + key, "", "not used with [specimen] (each [[test]] has record_every)");
         return;
@@ -691,7 +452,7 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
             || std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(), same);
     };
     const std::string not_bonds = "must be [[a, b], ...] naming bonds the scene creates";
-    if (auto pairs = r.ball_pairs(*t, "output", "track_bonds", n, not_bonds)) {
+    if (auto pairs = ball_pairs(r, *t, "output", "track_bonds", n, not_bonds)) {
         for (auto [x, y] : *pairs) {
             const BallId a = std::min(x, y), b = std::max(x, y);
             if (!is_bond(a, b)) {
@@ -701,76 +462,14 @@ void read_output(Reader& r, const toml::table& root, Scene& s)
             s.output.track_bonds.emplace_back(a, b);
         }
     }
-    // Closed-form columns next to the simulated ones (io/run.cpp): the first tracked bond
-    // must be a Burger's bond.
-    if (auto v = r.choice(*t, "output", "reference", false, {"burgers_creep", "burgers_rate"})) {
-        const bool burgers = !s.output.track_bonds.empty()
-                          && std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(), [&](const auto& b) {
-                                 return std::pair(b.a, b.b) == s.output.track_bonds.front();
-                             });
-        if (burgers) s.output.reference = *v;
-        else r.problem("output.reference", *v, "needs output.track_bonds whose first bond is a burgers_bond");
-    }
 }
 
 // ---- [[schedule]]: timed changes (engine/schedule.hpp) ------------------------------------
-// The [output] reference columns follow closed forms of one load history: "burgers_creep"
-// a constant pull (no change of the tracked bond's balls), "burgers_rate" a constant rate,
-// optionally reversed once at the same speed (physics.md §5.2). Checked here, in time order.
-std::string vector_text(const Vec3& v)
-{
-    return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
-}
-
-void check_reference_schedule(Reader& r, const Scene& s, const std::vector<std::size_t>& file_index)
-{
-    if (s.output.reference.empty() || s.output.track_bonds.empty()) return;
-    const auto [a, b] = s.output.track_bonds.front();
-    const std::string bond = "bond " + std::to_string(a) + "-" + std::to_string(b);
-    Vec3 va = s.world.balls[a].velocity, vb = s.world.balls[b].velocity;
-    std::optional<std::size_t> reversal;
-    for (std::size_t k = 0; k < s.schedule.changes.size(); ++k) {
-        const ScheduledChange& c = s.schedule.changes[k];
-        const bool has_a = std::find(c.balls.begin(), c.balls.end(), a) != c.balls.end();
-        const bool has_b = std::find(c.balls.begin(), c.balls.end(), b) != c.balls.end();
-        if (!has_a && !has_b) continue;
-        const std::string path = index_path("schedule", file_index[k]);
-        if (s.output.reference == "burgers_creep") {
-            r.problem(path, "", "changes a ball of the tracked " + bond
-                                    + "; output.reference = \"burgers_creep\" follows a constant pull from t = 0");
-            return;
-        }
-        if (reversal) {
-            r.problem(path, "", "a second change of the tracked " + bond + " (the first is "
-                                    + index_path("schedule", file_index[*reversal])
-                                    + "); output.reference = \"burgers_rate\" follows one reversal");
-            return;
-        }
-        if (c.spin || c.force || c.moment || !c.velocity) {
-            r.problem(path, "", "changes spin or loads of the tracked " + bond
-                                    + "; output.reference = \"burgers_rate\" follows only a reversal of its velocity");
-            return;
-        }
-        const Vec3 before = va - vb;
-        if (has_a) va = *c.velocity;
-        if (has_b) vb = *c.velocity;
-        const Vec3 after = va - vb;
-        if ((after + before).norm() > 1e-12 * before.norm()) {
-            r.problem(path + ".velocity", vector_text(*c.velocity),
-                      "output.reference = \"burgers_rate\" follows a reversal at the same speed: the relative "
-                      "velocity of the tracked " + bond + " must become " + vector_text(Vec3((-before).array() + 0.0)) + " [m/s]");
-            return;
-        }
-        reversal = k;
-    }
-}
-
-void read_schedule(Reader& r, const toml::table& root, Scene& s,
+void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
                    const std::vector<std::vector<BallId>>& boundaries)
 {
     const auto entries = r.tables(root, "", "schedule");
     const World& w = s.world;
-    std::vector<std::size_t> file_index;
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const toml::table& t = *entries[i];
         const std::string path = index_path("schedule", i);
@@ -825,29 +524,16 @@ void read_schedule(Reader& r, const toml::table& root, Scene& s,
         }
         if (!at) continue;
         c.time = *at;
+        c.entry = i;
         s.schedule.changes.push_back(c);
-        file_index.push_back(i);
     }
     // Applied in time order; equal times in file order.
-    std::vector<std::size_t> order(file_index.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-        return s.schedule.changes[x].time < s.schedule.changes[y].time;
-    });
-    Schedule sorted;
-    std::vector<std::size_t> sorted_index;
-    for (std::size_t k : order) {
-        sorted.changes.push_back(s.schedule.changes[k]);
-        sorted_index.push_back(file_index[k]);
-    }
-    s.schedule = std::move(sorted);
-    if (r.ok()) check_reference_schedule(r, s, sorted_index);
+    std::stable_sort(s.schedule.changes.begin(), s.schedule.changes.end(),
+                     [](const ScheduledChange& x, const ScheduledChange& y) { return x.time < y.time; });
 }
 
-}  // namespace
-
-// ---- [specimen] and [[test]] (lab/specimen.hpp, lab/lab_tests.hpp) ------------------------
-void read_specimen(Reader& r, const toml::table& root, Scene& s, const std::map<std::string, int>& materials,
+// ---- [specimen] and [[test]] (specimen/preparation.hpp, lab/lab_tests.hpp) ------------------------
+void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::map<std::string, int>& materials,
                    const std::optional<double>& dt_safety, const std::string& fingerprint)
 {
     const toml::table* t = r.table(root, "", "specimen", true);
@@ -869,7 +555,7 @@ void read_specimen(Reader& r, const toml::table& root, Scene& s, const std::map<
     if (auto v = r.number(*t, "specimen", "wall_friction", false, "-", non_negative)) p.wall_friction = *v;
     if (auto v = r.number(*t, "specimen", "friction_during_packing", false, "-", non_negative)) p.friction_during_packing = *v;
     if (auto v = r.text(*t, "specimen", "file", false)) s.specimen_file = *v;
-    if (const toml::table* c = r.table(*t, "specimen", "clumps", false)) {   // two-ball clumps (lab/specimen.hpp)
+    if (const toml::table* c = r.table(*t, "specimen", "clumps", false)) {   // two-ball clumps (specimen/preparation.hpp)
         r.known_keys(*c, "specimen.clumps", {"fraction", "aspect_ratio"});
         sp.clump_fraction = r.number(*c, "specimen.clumps", "fraction", true, "-", [](double f) {
             return f >= 0.0 && f <= 1.0 ? std::string() : std::string("must be in [0, 1]");
@@ -904,7 +590,7 @@ void read_specimen(Reader& r, const toml::table& root, Scene& s, const std::map<
     s.specimen_fingerprint = fingerprint;
 }
 
-void read_tests(Reader& r, const toml::table& root, Scene& s)
+void read_tests(TomlReader& r, const toml::table& root, Scene& s)
 {
     const auto tests = r.tables(root, "", "test");
     if (tests.empty()) r.problem("test", "", "missing; a [specimen] scene needs at least one [[test]] (kind = \"uniaxial\" | \"creep\" | \"none\")");
@@ -971,20 +657,15 @@ std::string specimen_fingerprint(const toml::table& root)
     return out.str();
 }
 
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::string& path)
 {
     Scene s;
     s.path = path;
     s.text = text;
-    toml::table root;
-    try {
-        root = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream where;
-        where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-        throw InputError(path, {{"(syntax)", where.str(), std::string(e.description())}});
-    }
-    Reader r(path);
+    const toml::table root = parse_toml(text, path);
+    TomlReader r(path);
     r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
                             "bonds", "output", "schedule", "specimen", "test"});
     const bool lab = root.get("specimen") != nullptr;   // a graded specimen made at run time, then [[test]]s
@@ -1029,31 +710,12 @@ Scene parse_scene(const std::string& text, const std::string& path)
     r.finish();
     s.key_units = r.units();
 
-    // The time step: given, or a fraction of the estimate at the initial configuration.
-    World& w = s.world;
-    if (run.dt) w.settings.dt = *run.dt;
-    else {
-        World probe = w;
-        probe.settings.dt = 0.0;
-        prepare(probe);
-        const TimeStepEstimate est = estimate_critical_time_step(probe);
-        if (!std::isfinite(est.dt))
-            throw InputError(path, {{"run.dt_safety", format_number(*run.dt_safety),
-                                     "no ball moves or has a spring, so there is no estimate: give run.dt [s]"}});
-        w.settings.dt = *run.dt_safety * est.dt;
-    }
-    s.steps = run.steps ? *run.steps : static_cast<std::int64_t>(std::ceil(*run.duration / w.settings.dt - 1e-9));
+    s.steps = run.steps.value_or(0);   // from run.duration once the time step is known (drivers/run.hpp)
+    s.duration = run.duration;
     return s;
 }
 
-Scene read_scene(const std::string& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, {{"(file)", "", "cannot be opened for reading"}});
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_scene(text.str(), path);
-}
+Scene read_scene(const std::string& path) { return parse_scene(read_input_file(path), path); }
 
 }  // namespace adem
 
@@ -1065,7 +727,7 @@ std::string scene_reference()
 
 [scene]            name (string, required: output file stem), description
 [run]              steps (int >= 1) | duration [s]     -- exactly one
-                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (physics.md 7.3)
+                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (physics.md §7.3)
                    seed (int, strength draws), local_damping alpha_d in [0, 1) (default 0),
                    gravity [m/s^2] (default [0, 0, 0]), allow_unstable_dt (default false: refuse dt above
                    the estimated limit), threads (default 1; results do not depend on it), skin [m]
@@ -1101,12 +763,12 @@ std::string scene_reference()
                    burgers_bond (physics.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity
                    eta1 [Pa s], kelvin_modulus E2 [Pa], kelvin_viscosity eta2 [Pa s] (per-area fibres
                    k = E/(R_a+R_b), c = eta/(R_a+R_b)); stiffness_ratio n_b [-] for springs and dashpots
-                   both: radius_multiplier lambda in (0, 1] (seed Eq. 8),
+                   both: radius_multiplier lambda in (0, 1] (R_bar = lambda min(R_a, R_b), seed Eq. 5),
                    gap_tolerance [m] (bond every pair with gap <= it) and/or pairs = [[a, b], ...],
                    tensile_strength, shear_strength = { distribution = "constant", value [Pa] }
                                                     | { distribution = "normal", mean [Pa], std [Pa] }
                                                     | { distribution = "weibull", shape [-], scale [Pa] }
-[specimen]         a graded specimen made at run time (lab/specimen.hpp; no [[balls]], [[generate]],
+[specimen]         a graded specimen made at run time (specimen/preparation.hpp; no [[balls]], [[generate]],
                    [[walls]], [[boundary]], [[schedule]]): material, diameter, height [m] of the mould,
                    solid_fraction (modelled particles / mould volume, <= 0.70), seed (default run.seed),
                    equilibrium_ratio (packing, default 1e-3), seating_stress [Pa] (platen stress the
@@ -1124,10 +786,7 @@ std::string scene_reference()
                    kind = "none": prepare the specimen only. name (default the kind) sets the file stem.
 [output]           directory (default "out"), stem (default scene.name), history_every (steps, default 1),
                    snapshot_every (steps; 0 = first and last only), track_balls = [ids],
-                   track_bonds = [[a, b], ...], reference = "burgers_creep" | "burgers_rate" (columns
-                   reference.* of the closed form, physics.md §5.2, for the first tracked Burger's bond;
-                   burgers_rate follows at most one [[schedule]] reversal of its balls' relative velocity
-                   at the same speed: F = v [Phi(t) - 2 Phi(t - t1)]; burgers_creep no change of them)
+                   track_bonds = [[a, b], ...]
 )";
 }
 

@@ -9,9 +9,9 @@
 // `asphalt-dem help-scene`.
 #pragma once
 #include "engine/schedule.hpp"
-#include "engine/world.hpp"
+#include "world/world.hpp"
 #include "lab/lab_tests.hpp"
-#include "lab/specimen.hpp"
+#include "specimen/preparation.hpp"
 
 #include <filesystem>
 #include <map>
@@ -27,7 +27,6 @@ struct OutputSpec {
     int snapshot_every = 0;                    // steps between snapshots; 0: first and last only
     std::vector<BallId> track_balls;           // balls whose kinematics go into the history
     std::vector<std::pair<BallId, BallId>> track_bonds;   // bonds whose loads go into the history
-    std::string reference;   // "", "burgers_creep" or "burgers_rate": closed-form columns for track_bonds[0]
 };
 
 // One laboratory test of a [specimen] scene, run on its own copy of the specimen.
@@ -45,9 +44,11 @@ struct Scene {
     std::string name;
     std::string description;
     std::uint64_t seed = 1;
-    std::int64_t steps = 0;
-    World world;               // built, not yet prepared
+    std::int64_t steps = 0;                 // run.steps; from run.duration once dt is known (prepare_scene())
+    std::optional<double> duration;         // run.duration [s]
+    World world;               // built, not yet prepared; its Settings hold the time-step rule
     Schedule schedule;         // [[schedule]]: timed changes; run_scene applies them before each step
+    std::optional<BondSpec> bonds;   // [bonds] as read, for a scene of balls (a [specimen] scene: specimen->bonds)
     OutputSpec output;
     // A [specimen] scene (lab/): the World is empty until the specimen is made at run time.
     std::optional<SpecimenSpec> specimen;

@@ -1,7 +1,7 @@
 // io/xdmf.cpp -- see xdmf.hpp.
 #include "io/xdmf.hpp"
 
-#include "io/csv_out.hpp"
+#include "io/csv.hpp"
 
 #include <fstream>
 #include <stdexcept>

@@ -11,7 +11,7 @@
 // and Burger's bonds and contacts with their instantaneous springs K_m (physics.md §7.3);
 // bending and twisting springs do not enter (no relative rotation in a uniform strain).
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 
 #include <Eigen/Core>
 

@@ -114,21 +114,6 @@ double platen_stiffness(const World& w, int k)
     return sum;
 }
 
-void remove_wall(World& w, int k)
-{
-    w.walls.erase(w.walls.begin() + k);
-    std::vector<WallPair<LinearContact>> kept;
-    for (auto c : w.wall_contacts) {
-        if (c.wall == k) continue;
-        if (c.wall > k) --c.wall;
-        kept.push_back(c);
-    }
-    w.wall_contacts = std::move(kept);   // still sorted by (wall, ball)
-    if (!w.wall_points_at_detection.empty())
-        w.wall_points_at_detection.erase(w.wall_points_at_detection.begin() + k);
-    w.needs_detection = true;
-}
-
 int wall_named(const World& w, const std::string& name)
 {
     for (int k = 0; k < static_cast<int>(w.walls.size()); ++k)

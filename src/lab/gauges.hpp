@@ -16,7 +16,7 @@
 //                   radial strain after breakage with that in mind.
 // R0 = the largest r0 + its ball's radius; d_max the largest ball diameter.
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 
 #include <vector>
 
@@ -47,10 +47,6 @@ std::vector<char> held_balls(const World& w);
 // Sum of the normal springs k_n of the balls touching wall k now [N/m] (the stiffness a
 // servo-controlled platen sees first, lab/lab_tests.hpp).
 double platen_stiffness(const World& w, int k);
-
-// Removes wall k (e.g. the mould before an unconfined test): its contacts go, the other
-// walls' contacts keep their states with their indices renumbered.
-void remove_wall(World& w, int k);
 
 // The index of the wall named `name`, or -1.
 int wall_named(const World& w, const std::string& name);

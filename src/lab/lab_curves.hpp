@@ -1,6 +1,6 @@
 // lab/lab_curves.hpp -- measured laboratory curves: units, alignment of a simulated curve
 // with a measured one, and the Burger's fit of a dynamic-modulus sweep (physics.md §5).
-// Reading them from CSV is io/lab_curves.hpp; nothing here touches a file.
+// Reading them from CSV is io/lab_tables.hpp; nothing here touches a file.
 //
 // Units. A column's unit is named in its header; values are converted to SI on reading
 // (unit_to_si): stress Pa, kPa, MPa, GPa -> Pa; time s, ms, min, h -> s; strain -, %,

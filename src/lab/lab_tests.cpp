@@ -149,7 +149,6 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
     if (!w.prepared) prepare(w);
     const SpecimenGauges g = specimen_gauges(w);
     const auto start = clock_type::now();
-    const double& dt = w.settings.dt;   // follows the estimate when auto_dt_safety is set
     const double max_speed = spec.max_speed > 0.0 ? spec.max_speed : 0.01 * g.height0 / spec.ramp_time;
     const double sigma_0 = platen_stress(w, g, g.top);   // seating stress left by the preparation
     const double t0 = w.time + spec.ramp_time;   // hold starts [s]
@@ -166,17 +165,17 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
     ProgressLine line{progress};
     double err2 = 0.0;
     std::size_t hold_steps = 0;
-    for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * dt; ++k) {
+    for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * w.settings.dt; ++k) {
         // Servo: the platen's contact stiffness now (physics.md §1.1 springs of the wall pairs).
         const double k_platen = platen_stiffness(w, g.top);
-        const double ramp = std::min(1.0, (w.time + dt - (t0 - spec.ramp_time)) / spec.ramp_time);
+        const double ramp = std::min(1.0, (w.time + w.settings.dt - (t0 - spec.ramp_time)) / spec.ramp_time);
         const double target = sigma_0 + (spec.stress - sigma_0) * ramp;
         const double error = target - platen_stress(w, g, g.top);
-        double speed = k_platen > 0.0 ? spec.gain * g.area0 * error / (k_platen * dt) : max_speed;
+        double speed = k_platen > 0.0 ? spec.gain * g.area0 * error / (k_platen * w.settings.dt) : max_speed;
         speed = std::clamp(speed, -max_speed, max_speed);
         w.walls[g.top].velocity = Vec3(0.0, 0.0, -speed);   // positive speed compresses
         advance(w);
-        const int phase = w.time >= t0 - 0.5 * dt ? 1 : 0;
+        const int phase = w.time >= t0 - 0.5 * w.settings.dt ? 1 : 0;
         if (phase == 1) {
             const double e = (platen_stress(w, g, g.top) - spec.stress) / spec.stress;
             out.max_stress_error = std::max(out.max_stress_error, std::abs(e));
@@ -187,7 +186,7 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
         if (k % spec.record_every == 0) rec(phase, target);
         line.print(w, "creep", (w.time - (t0 - spec.ramp_time)) / (t_end - (t0 - spec.ramp_time)), axial_strain(w, g));
     }
-    if (w.time < t_end - 0.5 * dt) throw std::runtime_error("run_creep: max_steps reached before the test ended");
+    if (w.time < t_end - 0.5 * w.settings.dt) throw std::runtime_error("run_creep: max_steps reached before the test ended");
     rec(1, spec.stress);
     for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
     out.rms_stress_error = hold_steps ? std::sqrt(err2 / static_cast<double>(hold_steps)) : 0.0;

@@ -1,5 +1,5 @@
 // laws/burgers_bond.hpp -- the modified Burger's bond (seed §2.3 after Cai et al.;
-// physics.md §6): a bond disk like the parallel bond (seed Eq. 8, physics.md §2.1)
+// physics.md §6): a bond disk like the parallel bond (seed Eqs. 5, 8; physics.md §2.1)
 // whose per-area fibres follow a Burger's law, integrated over the disk into four
 // channels (BurgersChannel, physics.md §5):
 //   normal   input  du_n          output F_n (compression +)   K, C scaled by A
@@ -13,8 +13,9 @@
 // the contact law, all channel states discarded (physics.md §6.3).
 // Elastic limit (c_mn, c_kn -> inf) = parallel bond with K_nb = k_mn, K_sb = k_mn/n_b.
 #pragma once
+#include "laws/bond_disk.hpp"
 #include "laws/burgers_channel.hpp"
-#include "laws/parallel_bond.hpp"
+#include "laws/law.hpp"
 
 namespace adem {
 
@@ -80,12 +81,12 @@ struct BurgersFibre {
     double c_kelvin = 0.0;    // c_kn [Pa s/m]
 };
 
-// The bond of one pair: disk of seed Eq. 8, channels of physics.md §6.1.
+// The bond of one pair: the disk of seed Eqs. 5, 8, channels of physics.md §6.1.
 inline BurgersBond::Params burgers_bond_params(const BurgersFibre& f, double shear_ratio, double radius_multiplier,
                                                double r_a, double r_b, double sigma_c, double tau_c)
 {
     BurgersBond::Params p;
-    const BondDisk disk = bond_disk(radius_multiplier, r_a, r_b);   // seed Eq. 8
+    const BondDisk disk = bond_disk(radius_multiplier, r_a, r_b);   // seed Eqs. 5, 8
     p.radius = disk.radius;
     p.area = disk.area;
     p.inertia = disk.inertia;
@@ -158,6 +159,6 @@ inline std::vector<Problem> BurgersBond::check(const Params& p)
     return out;
 }
 
-static_assert(ContactLaw<BurgersBond>);
+static_assert(BondLaw<BurgersBond>);
 
 }  // namespace adem

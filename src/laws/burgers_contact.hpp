@@ -13,7 +13,7 @@
 // - No tension: a point contact cannot pull. When the update gives F_n < 0 (unloading
 //   faster than the Maxwell dashpot relaxes, physics.md §5.2), F_n is set to 0 (the
 //   dashpot takes up the difference) and the Kelvin state is kept.
-// - Coulomb slip |F_s| <= mu F_n, as seed Eq. 1 / physics.md §1.2; on slip F_s is scaled
+// - Coulomb slip |F_s| <= mu F_n, as the linear contact (physics.md §1.2); on slip F_s is scaled
 //   back and the shear Kelvin state is kept.
 // In-plane vectors (F_s and the shear u_k) are carried into the new plane (physics.md §0.4).
 #pragma once

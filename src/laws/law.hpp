@@ -3,10 +3,12 @@
 // A law is a struct used as a namespace: constant Params, evolving State, a
 // Result of one update, a pure update(params, state, geometry, dt), and a check
 // of its parameters that returns the problems found (empty when valid).
-// Stiffness is what the time-step estimate of physics.md §7.3 needs.
+// Stiffness is what the time-step estimate of physics.md §7.3 needs. Contact laws
+// (ContactLaw) and bond laws (BondLaw) add the Result fields the step reads.
 #pragma once
 #include "core/check.hpp"
 #include "geometry/contact_geometry.hpp"
+#include "laws/bond_disk.hpp"
 
 #include <concepts>
 #include <vector>
@@ -21,16 +23,47 @@ struct PairStiffness {
     double twisting = 0.0;  // [N m/rad]
 };
 
+// Every law: one pure update, a check of its parameters, the stiffness it presents and
+// the energy its springs store. The step (engine/step.cpp) relies on these Result fields:
+//   state        the pair's new state, stored when the pair carries on
+//   force_on_a   force on body a [N]; b receives its negative
+//   couple_on_a  couple on a, besides the force's moment about a's centre [N m]
 template <class L>
-concept ContactLaw = requires(const typename L::Params& p, const typename L::State& s,
-                              const ContactGeometry& g, double dt) {
+concept Law = requires(const typename L::Params& p, const typename L::State& s, const ContactGeometry& g,
+                       double dt, const typename L::Result& r) {
     { L::update(p, s, g, dt) } -> std::same_as<typename L::Result>;
     { L::check(p) } -> std::same_as<std::vector<Problem>>;
     { L::stiffness(p) } -> std::same_as<PairStiffness>;
     { L::stored_energy(p, s) } -> std::same_as<double>;
+    { r.state } -> std::convertible_to<typename L::State>;
+    { r.force_on_a } -> std::convertible_to<Vec3>;
+    { r.couple_on_a } -> std::convertible_to<Vec3>;
 };
 
-// Series combination of two springs (seed Eq. 1); a zero spring gives zero,
+// A contact law acts only while its bodies touch:
+//   active       the bodies touch and the loads apply (false: no load, no memory)
+template <class L>
+concept ContactLaw = Law<L> && requires(const typename L::Result& r) {
+    { r.active } -> std::convertible_to<bool>;
+};
+
+// A bond law carries load until it breaks (seed Eqs. 6-7, physics.md §2.3):
+//   broken       the bond broke in this update: it leaves its set and carries nothing
+//   mode, sigma_max, tau_max   how it broke and the rim stresses that broke it [Pa]
+// and it reports the loads and rim stresses of a stored state (output, measurement).
+template <class L>
+concept BondLaw = Law<L> && requires(const typename L::Params& p, const typename L::State& s,
+                                     const typename L::Result& r) {
+    { r.broken } -> std::convertible_to<bool>;
+    { r.mode } -> std::convertible_to<BreakMode>;
+    { r.sigma_max } -> std::convertible_to<double>;
+    { r.tau_max } -> std::convertible_to<double>;
+    { L::loads(s) } -> std::same_as<BondLoads>;
+    { L::sigma_max(p, s) } -> std::same_as<double>;
+    { L::tau_max(p, s) } -> std::same_as<double>;
+};
+
+// Series combination of two springs (PFC's rule, physics.md §1.1); a zero spring gives zero,
 // an infinite one (rigid wall) gives the other.
 inline double series(double k_a, double k_b)
 {

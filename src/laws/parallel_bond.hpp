@@ -1,10 +1,10 @@
 // laws/parallel_bond.hpp -- linear parallel bond (Potyondy & Cundall 2004;
 // seed Eqs. 2, 4-8; physics.md §2).
 //
-// A disk of radius R_bar = lambda min(R_a, R_b) (seed Eq. 8) centred at the
+// A disk of radius R_bar = lambda min(R_a, R_b) (seed Eq. 5) centred at the
 // contact point, made of per-area springs K_nb = E_bar / (R_a + R_b) (seed Eq. 2)
 // and K_sb = K_nb / n_bar (seed Eq. 4). Integrated over the disk (A, I, J):
-//   dF_n = +K_nb A du_n     (du_n > 0 is approach; F_n > 0 compression)  seed Eq. 5
+//   dF_n = +K_nb A du_n     (du_n > 0 is approach; F_n > 0 compression; K_nb A: seed Eq. 5)
 //   dF_s = -K_sb A du_s     dM_n = -K_sb J dtheta_n     dM_s = -K_nb I dtheta_s
 // Stored F_s, M_s are carried into the new contact plane first (physics.md §0.4).
 // Rim stresses (seed Eqs. 6-7, moment factor 1):
@@ -15,55 +15,10 @@
 // Acts in parallel with the linear contact (engine/step.cpp sums both).
 // Valid for small relative rotations per step (increments are linear in dt).
 #pragma once
+#include "laws/bond_disk.hpp"
 #include "laws/law.hpp"
 
-#include <numbers>
-
 namespace adem {
-
-enum class BreakMode : std::uint8_t { none = 0, tension = 1, shear = 2, both = 3 };
-
-// The loads a bond carries on a, whatever its law (for output and measurement).
-struct BondLoads {
-    double force_n = 0.0;            // compression positive [N]
-    Vec3 force_s = Vec3::Zero();     // [N]
-    double moment_n = 0.0;           // [N m]
-    Vec3 moment_s = Vec3::Zero();    // [N m]
-};
-
-// The disk a bond occupies, shared by every bond law (physics.md §2.1).
-struct BondDisk {
-    double radius = 0.0;    // R_bar = lambda min(R_a, R_b)  [m]
-    double area = 0.0;      // A = pi R_bar^2                [m^2]
-    double inertia = 0.0;   // I = pi R_bar^4 / 4            [m^4]
-    double polar = 0.0;     // J = pi R_bar^4 / 2            [m^4]
-};
-inline BondDisk bond_disk(double radius_multiplier, double r_a, double r_b)
-{
-    BondDisk d;
-    d.radius = radius_multiplier * std::min(r_a, r_b);     // seed Eq. 8
-    const double r2 = d.radius * d.radius;
-    d.area = std::numbers::pi * r2;
-    d.inertia = std::numbers::pi * r2 * r2 / 4.0;
-    d.polar = std::numbers::pi * r2 * r2 / 2.0;
-    return d;
-}
-
-// Extreme stresses on the rim of a bond disk (radius R_bar, area A, moments I and J),
-// shared by every bond law (seed Eqs. 6-7, moment factor 1; physics.md §2.3).
-inline double rim_sigma_max(double area, double inertia, double radius, double force_n, const Vec3& moment_s)
-{
-    return -force_n / area + moment_s.norm() * radius / inertia;   // seed Eq. 6, tension positive
-}
-inline double rim_tau_max(double area, double polar, double radius, const Vec3& force_s, double moment_n)
-{
-    return force_s.norm() / area + std::abs(moment_n) * radius / polar;   // seed Eq. 7
-}
-inline BreakMode break_mode(double sigma_max, double tau_max, double sigma_c, double tau_c)
-{
-    const bool tension = sigma_max >= sigma_c, shear = tau_max >= tau_c;
-    return tension && shear ? BreakMode::both : tension ? BreakMode::tension : shear ? BreakMode::shear : BreakMode::none;
-}
 
 struct ParallelBond {
     struct Params {
@@ -114,7 +69,7 @@ struct ParallelBond {
     static double tau_max(const Params& p, const State& s) { return tau_max(p, s.force_s, s.moment_n); }
 };
 
-// Derived bond constants of one pair (seed Eqs. 2, 4, 8; physics.md §2.1).
+// Derived bond constants of one pair (seed Eqs. 2, 4, 5, 8; physics.md §2.1).
 inline ParallelBond::Params parallel_bond_params(double modulus, double stiffness_ratio,
                                                  double radius_multiplier, double r_a, double r_b,
                                                  double sigma_c, double tau_c)
@@ -150,8 +105,8 @@ ParallelBond::update(const Params& p, const State& s, const ContactGeometry& g, 
     const double dtheta_n = dtheta.dot(n);
     const Vec3 dtheta_s = dtheta - dtheta_n * n;
 
-    next.force_n += p.k_n * p.area * du_n;                  // seed Eq. 5
-    next.force_s -= p.k_s * p.area * du_s;                  // seed Eq. 5 (shear)
+    next.force_n += p.k_n * p.area * du_n;                  // seed Eq. 5: K = K_nb A
+    next.force_s -= p.k_s * p.area * du_s;                  // physics.md §2.2 (shear, K_sb A)
     next.moment_n -= p.k_s * p.polar * dtheta_n;            // twisting on J
     next.moment_s -= p.k_n * p.inertia * dtheta_s;          // bending on I
 
@@ -198,6 +153,6 @@ inline std::vector<Problem> ParallelBond::check(const Params& p)
     return out;
 }
 
-static_assert(ContactLaw<ParallelBond>);
+static_assert(BondLaw<ParallelBond>);
 
 }  // namespace adem

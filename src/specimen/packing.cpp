@@ -1,6 +1,7 @@
 #include "specimen/packing.hpp"
 
 #include "detect/neighbour_list.hpp"
+#include "engine/changes.hpp"
 #include "engine/step.hpp"
 
 #include <algorithm>
@@ -94,7 +95,7 @@ void set_radius(Ball& b, double r, double density)
     b.inertia = 0.4 * b.mass * r * r;
 }
 
-// The pair parameters the detector gives new pairs (seed Eq. 1, physics.md §1.2), for
+// The pair parameters the detector gives new pairs (seed Eq. 1, physics.md §1.1), for
 // every pair: surviving pairs otherwise keep those of the radii at their creation.
 void refresh_pair_params(World& w)
 {
@@ -119,7 +120,7 @@ ContactSums contact_sums(const World& w)
         const Ball& b = w.balls[c.b];
         const double u = a.radius + b.radius - (b.position - a.position).norm();
         if (u <= 0.0) continue;
-        const double f_n = c.params.k_n * u;   // seed Eq. 1
+        const double f_n = c.params.k_n * u;   // physics.md §1.2
         s.force += std::sqrt(f_n * f_n + c.state.shear_force.squaredNorm());
         s.overlap += u / std::min(a.radius, b.radius);
         ++s.touching;
@@ -258,9 +259,9 @@ World pack_specimen(const PackingSpec& spec, PackingReport& report)
     w.ball_wall_law = true;
     w.settings.local_damping = spec.local_damping;
     w.settings.gravity = Vec3::Zero();
-    w.settings.allow_unstable_dt = true;   // dt is set below at every list change
+    w.settings.allow_unstable_dt = true;   // dt follows the estimate below, at every list change
     w.settings.skin = 0.1 * full.back();   // 0.1 x smallest full radius
-    w.settings.dt = 0.0;
+    w.settings.dt_safety = spec.dt_safety;
     prepare(w);
 
     const double r_max = full.front();
@@ -304,7 +305,7 @@ World pack_specimen(const PackingSpec& spec, PackingReport& report)
             scale_at_detection = scale;
         }
         if (w.detections != detections_at_estimate || scale > 1.02 * scale_at_estimate) {
-            w.settings.dt = spec.dt_safety * estimate_critical_time_step(w).dt;
+            follow_estimate(w);
             detections_at_estimate = w.detections;
             scale_at_estimate = scale;
         }
@@ -350,16 +351,9 @@ World pack_specimen(const PackingSpec& spec, PackingReport& report)
     w.materials = {spec.material};
     for (Wall& wl : w.walls) wl.friction = spec.wall_friction;
     refresh_pair_params(w);
-    for (Ball& b : w.balls) {
-        b.velocity = Vec3::Zero();
-        b.spin = Vec3::Zero();
-    }
     w.settings.allow_unstable_dt = false;
-    w.settings.dt = spec.dt_safety * estimate_critical_time_step(w).dt;
-    w.time = 0.0;
-    w.step = 0;
-    w.energy = {};
-    w.prepared = false;
+    follow_estimate(w);
+    restart_at_rest(w);
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     return w;
 }

@@ -16,7 +16,7 @@
 //    exceeds half of max_mean_overlap. After a radius change the pair parameters of
 //    surviving pairs are recomputed here (seed Eq. 1: k_n = 4 R E_c; the detector
 //    builds them only for new pairs), the list is rebuilt when displacement plus
-//    growth may have used the skin, and dt = dt_safety x estimate_critical_time_step()
+//    growth may have used the skin, and follow_estimate() sets dt = dt_safety x the estimate
 //    at every list change or 2 % growth (the engine's own check is switched off
 //    during packing: allow_unstable_dt, as this loop does it instead).
 // 5. Equilibrium at full size: until unbalanced_force_ratio() < equilibrium_ratio.
@@ -26,7 +26,7 @@
 // The World returned: at rest, time and step 0, energy ledger zero, not prepared;
 // material friction and wall_friction in force, dt = dt_safety x estimate.
 #pragma once
-#include "engine/world.hpp"
+#include "world/world.hpp"
 #include "specimen/grading.hpp"
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // Bad input for the Burger's bond keys (style.md §6, physics.md §6.2): a non-positive,
 // non-finite or missing mastic modulus or viscosity, or n_b <= 0, is one clear problem
-// naming the field and its value; [output] reference needs a tracked Burger's bond.
+// naming the field and its value.
 #include "io/scene.hpp"
 #include "support/cli.hpp"
 #include "support/scene_support.hpp"
@@ -55,7 +55,6 @@ shear_strength = { distribution = "constant", value = 1.0e6 }
 [output]
 directory = "out"
 track_bonds = [[0, 1]]
-reference = "burgers_creep"
 )";
 
 std::string replaced(const std::string& from, const std::string& to)
@@ -116,10 +115,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"stiffness_ratio = 2.0\nradius_multiplier", "radius_multiplier", "bonds.stiffness_ratio", ""},
         // A parallel-bond key in a Burger's bond table is unknown there.
         BadField{"maxwell_modulus = 1.0e8", "maxwell_modulus = 1.0e8\nmodulus = 1.0e9", "bonds.modulus", "1e+09"},
-        // [output] reference.
-        BadField{"reference = \"burgers_creep\"", "reference = \"burgers_relax\"", "output.reference",
-                 "\"burgers_relax\""},
-        BadField{"track_bonds = [[0, 1]]\n", "", "output.reference", "burgers_creep"}));
+        // The closed-form columns are gone from the product (verification computes them):
+        // an old scene's [output] reference is an unknown key, not silently ignored.
+        BadField{"track_bonds = [[0, 1]]\n", "track_bonds = [[0, 1]]\nreference = \"burgers_creep\"\n",
+                 "output.reference", "\"burgers_creep\""}));
 
 TEST(InputBurgersBadField, TheValidSceneIsValid) { EXPECT_TRUE(problems_of(valid_scene).empty()); }
 
@@ -128,17 +127,6 @@ TEST(InputBurgersBadField, EveryBadConstantIsReportedAtOnce)
     std::string s = replaced("maxwell_modulus = 1.0e8", "maxwell_modulus = 0.0");
     s.replace(s.find("kelvin_viscosity = 2.5e7"), 24, "kelvin_viscosity = -1.0");
     EXPECT_EQ(problems_of(s).size(), 2u);
-}
-
-// The reference columns are the Burger's closed forms: a parallel bond has none.
-TEST(InputBurgersBadField, ReferenceNeedsABurgersBond)
-{
-    std::string s = replaced("law = \"burgers_bond\"\nmaxwell_modulus = 1.0e8\nmaxwell_viscosity = 1.0e8\n"
-                             "kelvin_modulus = 5.0e7\nkelvin_viscosity = 2.5e7",
-                             "law = \"parallel_bond\"\nmodulus = 1.0e9");
-    const auto problems = problems_of(s);
-    ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0].field, "output.reference");
 }
 
 // Through the program: message format, exit code, nothing written.

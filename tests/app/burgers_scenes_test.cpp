@@ -1,6 +1,6 @@
-// The shipped Burger's bond scenes through `asphalt-dem run`: the simulated history next
-// to the closed-form columns reference.* that [output] reference adds (io/run.cpp,
-// adem::oracle), physics.md §5.2 and §6.
+// The shipped Burger's bond scenes through `asphalt-dem run`: the simulated history against
+// the closed forms (adem::oracle) evaluated here from the scene's constants, physics.md §5.2
+// and §6.
 #include "oracles/burgers_closed_form.hpp"
 #include "support/cli.hpp"
 
@@ -27,25 +27,21 @@ Columns run_scene(const std::string& name) { return test::run_shipped_scene(name
 TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
 {
     const Columns h = run_scene("two_ball_burgers_rate");
-    ASSERT_TRUE(h.count("reference.force_n")) << "reference columns missing";
     const auto& t = h.at("time");
     const auto& f = h.at("bond.0-1.force_n");
-    const auto& ref = h.at("reference.force_n");
-    // The columns' constants are the scene's moduli: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2
-    // (physics.md §6.2 rule 4); closed form recomputed here at every row, round-off only.
+    // The scene's moduli: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2 (physics.md §6.2 rule 4).
     const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
     const oracle::BurgersMaterial mastic{1.0e8, 1.0e8, 5.0e7, 2.5e7};   // scene [bonds]
     const oracle::BurgersConstants c{mastic.e1 * a_over_l, mastic.eta1 * a_over_l, mastic.e2 * a_over_l,
                                      mastic.eta2 * a_over_l};
     const double v = -1.0e-6, t1 = 2.0, dt = 2.5e-3;   // scene: approach rate, [[schedule]] at, run.dt
     ASSERT_NEAR(t.back(), 2.0 * t1, 1e-9);              // loads to t1, unloads to 2 t1
+    std::vector<double> ref(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i)
+        ref[i] = t[i] <= t1 + 0.5 * dt ? oracle::ramp_force(c, v, t[i]) : oracle::ramp_unload_force(c, v, t1, t[i]);
     double peak = 0.0;
     for (double x : ref) peak = std::max(peak, std::abs(x));
     ASSERT_GT(peak, 1.0e-2);   // -2.0e-2 N at t1 (scene header)
-    for (std::size_t i = 0; i < t.size(); ++i) {
-        const double exact = t[i] <= t1 + 0.5 * dt ? oracle::ramp_force(c, v, t[i]) : oracle::ramp_unload_force(c, v, t1, t[i]);
-        ASSERT_NEAR(ref[i], exact, 1e-12 * peak) << "t = " << t[i];
-    }
     double worst = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, std::abs(f[i] - ref[i]));
     const double tol = std::pow(dt / 1.0, 2);   // (dt/tau_m)^2, order 2 (physics.md §5.4)
@@ -62,12 +58,14 @@ TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
     EXPECT_GT(t0_sim, t1);
     EXPECT_LT(t0_sim, 2.0 * t1);
     EXPECT_GT(f.back(), 0.0);   // compression at zero stretch (Phi concave, physics.md §5.2)
-    // The stretch column is the prescribed motion: -(x_0 - x_0(0)) = -v t, then -v (2 t1 - t),
+    // The prescribed motion: the stretch -(x_0 - x_0(0)) is -v t, then -v (2 t1 - t), to the
     // round-off of the stretch at t1.
     const auto& x = h.at("ball.0.position_x");
-    const auto& s = h.at("reference.stretch");
     const double max_stretch = -v * t1;
-    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(-(x[i] - x[0]), s[i], 1e-12 * max_stretch);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const double stretch = t[i] <= t1 + 0.5 * dt ? -v * t[i] : -v * (2.0 * t1 - t[i]);
+        EXPECT_NEAR(-(x[i] - x[0]), stretch, 1e-12 * max_stretch);
+    }
 }
 
 // Creep of a free ball under a constant pull F0 (C5.1): stretch = F0 J(t). The sudden load
@@ -79,19 +77,17 @@ TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
 TEST(BondBurgersScene, CreepFollowsComplianceClosedForm)
 {
     const Columns h = run_scene("two_ball_burgers_creep");
-    ASSERT_TRUE(h.count("reference.stretch")) << "reference columns missing";
+    const auto& t = h.at("time");
     const auto& x = h.at("ball.0.position_x");
-    const auto& s = h.at("reference.stretch");
     const auto& f = h.at("bond.0-1.force_n");
-    const auto& ref_f = h.at("reference.force_n");
     const double f0 = 1.0e-2, k_m = 1.0e8 / 2.0e-3 * std::numbers::pi * 0.25e-6;   // scene header: E1/(2R) A
     const double amplitude = f0 / k_m, per_period = 4;
-    ASSERT_GT(s.back(), 3.0 * amplitude);   // the creep is well above the elastic part
-    // The columns' constants are the scene's moduli (physics.md §6.2 rule 4), round-off only.
+    // The scene's moduli (physics.md §6.2 rule 4): stretch F0 J(t), bond force -F0.
     const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
     const oracle::BurgersConstants c{1.0e8 * a_over_l, 1.2e7 * a_over_l, 5.0e7 * a_over_l, 3.0e6 * a_over_l};
-    EXPECT_NEAR(s.back(), f0 * oracle::creep_compliance(c, h.at("time").back()), 1e-12 * s.back());
-    EXPECT_NEAR(ref_f.back(), -f0, 1e-15);
+    std::vector<double> s(t.size()), ref_f(t.size(), -f0);
+    for (std::size_t i = 0; i < t.size(); ++i) s[i] = f0 * oracle::creep_compliance(c, t[i]);
+    ASSERT_GT(s.back(), 3.0 * amplitude);   // the creep is well above the elastic part
     for (double fraction : {0.25, 0.5, 1.0}) {
         const std::size_t end = static_cast<std::size_t>(fraction * (x.size() - 1));
         const std::size_t begin = end - per_period;

@@ -178,7 +178,7 @@ TEST(LabSceneInput, RunTableSettingsReachTheSpecimenAndTheTests)
 
 TEST(LabSceneInput, EveryNumberKeepsTheUnitItWasReadIn)
 {
-    // Studies label their x axis with these (io/study.cpp plot_study); the units are the
+    // Studies label their x axis with these (drivers/study.cpp plot_study); the units are the
     // reader's own, named in scene-help.
     const Scene s = parse_scene(small_scene, "case.toml");
     const std::map<std::string, std::string> expected = {

@@ -1,6 +1,6 @@
-// The pure parts of `asphalt-dem paper` (io/paper.hpp): history overlays built from lab
+// The pure parts of `asphalt-dem paper` (drivers/paper.hpp): history overlays built from lab
 // history CSVs written here from closed forms, and the figure list.
-#include "io/paper.hpp"
+#include "drivers/paper.hpp"
 #include "support/cli.hpp"
 
 #include <cmath>
@@ -14,7 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A lab history CSV (io/lab_run.hpp columns, with units) of a linear elastic ramp
+// A lab history CSV (drivers/lab_run.hpp columns, with units) of a linear elastic ramp
 // loading to `peak` and back: stress = E * strain, time = strain / rate, `broken`
 // bonds growing linearly with time.
 void write_ramp(const fs::path& csv, double E, double rate, double peak, int n)

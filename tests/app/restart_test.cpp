@@ -1,4 +1,4 @@
-// Restart from a checkpoint through the program (io/run.hpp): `asphalt-dem run --restart`
+// Restart from a checkpoint through the program (drivers/run.hpp): `asphalt-dem run --restart`
 // continues a run saved by `--checkpoint-every` with bitwise the numbers of the run that
 // was never stopped. The history CSV is written with 17 significant digits, so equal
 // files mean equal doubles; the final snapshot and the breakage log are read from HDF5.
@@ -81,8 +81,8 @@ TEST(RestartIdentity, BondedBlockContinuesBitwise)
 
 // The Burger's bond loaded then unloaded by a [[schedule]] reversal at step 800 (t1 = 2 s).
 // A restart at step 700 must apply the reversal still to come and keep the four channels'
-// Kelvin states; a restart at step 1400 must know the reversal is done (the closed-form
-// reference columns follow the schedule's position, physics.md §5.2).
+// Kelvin states; a restart at step 1400 must know the reversal is done (the schedule's
+// position is saved, physics.md §5.2).
 TEST(RestartIdentity, BurgersBondAcrossAScheduledReversal)
 {
     const std::string text = file_text(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));

@@ -1,7 +1,7 @@
 // Bad [[schedule]] input (style.md §6): each invalid entry is one problem naming the field
-// and its value; through the program it exits 2 and writes nothing. The burgers_rate
-// reference follows one reversal at the same speed only (physics.md §5.2), so any other
-// change of the tracked bond's balls is refused before the run, not reported wrongly after.
+// and its value; through the program it exits 2 and writes nothing. (What a [[schedule]]
+// may do to a bond whose closed form a verification case follows is refused by that case:
+// tests/verify/scene_reference_test.cpp.)
 #include "io/scene.hpp"
 #include "support/cli.hpp"
 #include "support/scene_support.hpp"
@@ -93,7 +93,6 @@ shear_strength = { distribution = "constant", value = 1.0e9 }
 [output]
 directory = "out"
 track_bonds = [[0, 1]]
-reference = "burgers_rate"
 )";
 
 std::string replaced(const std::string& from, const std::string& to)
@@ -169,17 +168,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadEntry{wall_entry, wall_entry + "\nforce = [1.0, 0.0, 0.0]", "schedule[1].force", "[ 1.0, 0.0, 0.0 ]"},
         // Velocity and spin only on prescribed balls (ball 2 is free).
         BadEntry{load_entry, "at = 0.5\nboundary = 1\nspin = [0.0, 0.0, 1.0]\nforce", "schedule[2].spin",
-                 "[ 0.0, 0.0, 1.0 ]"},
-        // What reference = "burgers_rate" cannot follow: another speed, a second change, a spin.
-        BadEntry{"velocity = [1.0e-6, 0.0, 0.0]", "velocity = [2.0e-6, 0.0, 0.0]", "schedule[0].velocity",
-                 "[2e-06, 0, 0]"},
-        BadEntry{"velocity = [1.0e-6, 0.0, 0.0]", "velocity = [1.0e-6, 1.0e-7, 0.0]", "schedule[0].velocity",
-                 "[1e-06, 1e-07, 0]"},
-        BadEntry{reversal, reversal + "\n\n[[schedule]]\nat = 3.0\nboundary = 0\nvelocity = [-1.0e-6, 0.0, 0.0]",
-                 "schedule[1]", ""},
-        BadEntry{reversal, reversal + "\nspin = [0.0, 0.0, 1.0e-3]", "schedule[0]", ""},
-        // reference = "burgers_creep" follows a constant pull: no change of the bond's balls.
-        BadEntry{"reference = \"burgers_rate\"", "reference = \"burgers_creep\"", "schedule[0]", ""}));
+                 "[ 0.0, 0.0, 1.0 ]"}));
 
 TEST(InputScheduleBadEntry, TheValidSceneIsValid) { EXPECT_TRUE(problems_of(valid_scene).empty()); }
 

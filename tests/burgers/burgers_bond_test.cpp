@@ -34,7 +34,7 @@ constexpr double r_a = 1.0e-3, r_b = 2.0e-3, lambda = 0.5, n_b = 2.5;   // [m], 
 const BurgersFibre fibre{2.0e9 / (r_a + r_b), 4.0e9 / (r_a + r_b), 1.0e9 / (r_a + r_b), 0.5e9 / (r_a + r_b)};
 const BurgersConstants per_area{fibre.k_maxwell, fibre.c_maxwell, fibre.k_kelvin, fibre.c_kelvin};
 
-// The disk of seed Eq. 8, computed here (physics.md §2.1).
+// The disk of seed Eqs. 5, 8, computed here (physics.md §2.1).
 const double r_bar = lambda * std::min(r_a, r_b);
 const double area = pi * r_bar * r_bar, inertia = pi * std::pow(r_bar, 4) / 4.0, polar = pi * std::pow(r_bar, 4) / 2.0;
 

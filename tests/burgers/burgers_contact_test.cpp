@@ -220,7 +220,7 @@ TEST(BurgersContactEngine, BallPressedByAConstantForceCreepsAsF0J)
     w.ball_wall_law = false;
     const double f0 = 1.0e-2;   // [N]
     w.balls[0].applied_force = Vec3(f0, 0.0, 0.0);
-    w.settings.dt = 0.05 * t_n;
+    w.settings.dt_fixed = 0.05 * t_n;
     w.settings.local_damping = 0.7;
     prepare(w);
     const BurgersClosedForm cf(c);

@@ -4,7 +4,7 @@
 // Two balls of radius R, ball 0 fixed, ball 1 free, bonded by a modified Burger's bond
 // (burgers_bond_params, physics.md §6.1); the linear contact is off (ball_ball_law =
 // none), so the bond alone acts. The reference constants of each channel are typed here
-// from the fibre constants and the disk of seed Eq. 8 (physics.md §2.1: R_bar = lambda R,
+// from the fibre constants and the disk of seed Eqs. 5, 8 (physics.md §2.1: R_bar = lambda R,
 // A = pi R_bar^2, I = pi R_bar^4 / 4), not read back from the bond.
 //
 // C7.4, axial motion. z = (x, v, P, u_k): stretch x^n of the bond, velocity v^{n-1/2} of
@@ -51,7 +51,7 @@ constexpr double lambda = 0.5;         // radius multiplier [-]
 constexpr double shear_ratio = 2.5;    // n_b [-]
 constexpr double k_mn = 5e11;          // Maxwell fibre stiffness, E1/(2R) with E1 = 1 GPa [Pa/m]
 
-// Disk of seed Eq. 8 (physics.md §2.1), typed independently of bond_disk().
+// Disk of seed Eqs. 5, 8 (physics.md §2.1), typed independently of bond_disk().
 constexpr double r_bar = lambda * radius;
 constexpr double disk_area = pi * r_bar * r_bar;
 constexpr double disk_inertia = pi * r_bar * r_bar * r_bar * r_bar / 4.0;
@@ -174,7 +174,7 @@ void run_axial(double beta, double tau_m_dt, double tau_k_dt, double kelvin_rati
     // The engine: dt above the per-body estimate sqrt(m / (K_m,n + K_m,s)) (physics.md
     // §7.3; the shear spring counts too) needs allow_unstable_dt: beta >= 0.85 here.
     World& w = b.w;
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     w.settings.allow_unstable_dt = dt > estimate_critical_time_step(w).dt;
     out.unstable_flag += w.settings.allow_unstable_dt;
     const double v0 = 1e-3;                                   // [m/s], |x| << R throughout
@@ -231,7 +231,7 @@ TEST(BurgersEngineStability, ElasticChannelDivergesAboveTheSpringLimit)
         BondedPair probe = bonded_pair(inf, inf, 1.0);
         const double dt = beta * std::sqrt(probe.mass / probe.normal.k_m);
         World& w = probe.w;
-        w.settings.dt = dt;
+        w.settings.dt_fixed = dt;
         w.settings.allow_unstable_dt = true;    // far above the estimate on purpose
         w.settings.energy_check_every = 0;      // it blows up: that is the point
         const double v0 = 1e-3;
@@ -307,7 +307,7 @@ CreepRun bending_creep(double periods, double alpha)
     int n_per = 8;
     while (2.0 * std::sin(pi / n_per) / omega(0) > 0.9 * dt_est) ++n_per;
     const double dt = 2.0 * std::sin(pi / n_per) / omega(0);
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     w.settings.local_damping = alpha;
     const double m0 = 1e-4 * b.bending.k_m;                   // theta ~ 1e-4 rad: geometry linear
     w.balls[1].applied_moment = Vec3(0, 0, m0);

@@ -113,7 +113,7 @@ TopRun symmetric_top(int steps)
     const Vec3 l_dir = (std::cos(50.0 * pi / 180.0) * axis0 + std::sin(50.0 * pi / 180.0) * Vec3::UnitZ()).normalized();
     c.angular_momentum = rate * i_t * l_dir;
     const double t_end = 0.8;
-    w.settings.dt = t_end / steps;
+    w.settings.dt_fixed = t_end / steps;
     prepare(w);
     const Vec3 l0 = c.angular_momentum;
     const double e0 = energies(w).kinetic;
@@ -215,7 +215,7 @@ EulerRun euler_run(int steps, const RigidState& ref, double t_end, const Vec3& f
     World w = asymmetric_clump();
     set_clump_motion(w.clumps[0], w.balls, Vec3(0.01, 0, 0), spin0);
     w.balls[2].applied_force = force;
-    w.settings.dt = t_end / steps;
+    w.settings.dt_fixed = t_end / steps;
     prepare(w);
     const Vec3 x0 = w.clumps[0].position;
     const double e0 = energies(w).kinetic;
@@ -273,7 +273,7 @@ double pebble_velocity_error(int steps_per_second)
 {
     World w = asymmetric_clump();
     set_clump_motion(w.clumps[0], w.balls, Vec3(0.01, 0.0, -0.02), Vec3(3.0, -7.0, 5.0));
-    w.settings.dt = 1.0 / steps_per_second;
+    w.settings.dt_fixed = 1.0 / steps_per_second;
     prepare(w);
     for (int n = 0; n < steps_per_second / 2; ++n) advance(w);   // to t = 0.5 s
     const Vec3 before = w.balls[2].position;
@@ -304,7 +304,7 @@ TEST(ClumpOutput, PrescribedClumpFollowsItsPath)
     set_clump_motion(c, w.balls, v, omega);
     const Vec3 x0 = c.position;
     const Quat q0 = c.orientation;
-    w.settings.dt = 1e-3;
+    w.settings.dt_fixed = 1e-3;
     prepare(w);
     const int steps = 500;
     for (int n = 0; n < steps; ++n) advance(w);
@@ -328,7 +328,7 @@ TEST(ClumpContacts, PebblesOfOneClumpNeverTouchNorBond)
     // Two overlapping pebbles, and a free ball overlapping the second one.
     World w = clump_world({Vec3::Zero(), Vec3(1.2 * r, 0, 0)}, {r, r});
     w.balls.push_back(make_ball(Vec3(3.1 * r, 0, 0), r, 2650.0, 0));
-    w.settings.dt = 1e-300;
+    w.settings.dt_fixed = 1e-300;
     prepare(w);
     ASSERT_EQ(w.contacts.size(), 1u);   // only pebble 1 - ball 2
     EXPECT_EQ(w.contacts[0].a, 1);
@@ -361,7 +361,7 @@ TEST(ClumpImpact, FlatDropOnAPlaneReboundsWithTheLinearContactRestitution)
     set_clump_motion(w.clumps[0], w.balls, Vec3(0, 0, -v), Vec3::Zero());
     const double k_n = w.springs_of(0).k_n;
     const double omega = std::sqrt(2.0 * k_n / w.clumps[0].mass);
-    w.settings.dt = 0.02 / omega;
+    w.settings.dt_fixed = 0.02 / omega;
     prepare(w);
     int in_contact = 0;
     for (int n = 0; n < 20000; ++n) {
@@ -451,7 +451,7 @@ Squeezed squeezed_clump(double yaw, double aspect, double stiffness_ratio)
     const double r = s.w.balls[0].radius, preload = 1e-3 * r;
     s.w.walls.push_back(test::plane(Vec3(0, 0, -(r - preload)), Vec3::UnitZ()));
     s.w.walls.push_back(test::plane(Vec3(0, 0, r - preload), -Vec3::UnitZ()));
-    s.w.settings.dt = 1e-300;
+    s.w.settings.dt_fixed = 1e-300;
     prepare(s.w);
     const Clump& c = s.w.clumps[0];
     Eigen::Matrix<double, 6, 6> k = Eigen::Matrix<double, 6, 6>::Zero(), m = Eigen::Matrix<double, 6, 6>::Zero();
@@ -487,7 +487,7 @@ double growth(double yaw, double aspect, double stiffness_ratio, double factor)
     const double r = w.balls[0].radius, amp = 1e-9 * r;   // 1e-6 of the preload overlap
     c.position += amp * Vec3(0.3, -0.2, 0.9);
     c.orientation = (rotation_from_vector(amp / r * Vec3(0.7, 0.5, -0.4)) * c.orientation).normalized();
-    w.settings.dt = factor * 2.0 / s.omega_max;
+    w.settings.dt_fixed = factor * 2.0 / s.omega_max;
     w.settings.allow_unstable_dt = true;
     w.settings.energy_check_every = 0;
     prepare(w);
@@ -541,7 +541,7 @@ TEST(DampingClump, FreeFallAcceleratesAtOneMinusAlphaG)
     w.ball_ball_law = BallBallLaw::none;
     w.settings.gravity = Vec3(0, 0, -g);
     w.settings.local_damping = alpha;
-    w.settings.dt = 1e-4;
+    w.settings.dt_fixed = 1e-4;
     prepare(w);
     const int steps = 500;
     for (int n = 0; n < steps; ++n) advance(w);
@@ -570,7 +570,7 @@ TEST(DampingClump, ActsOnTheClumpTotalsNotOnEachPebble)
     w.balls[0].applied_force = Vec3(0, f, 0);
     w.balls[1].applied_force = Vec3(0, -f, 0);
     w.settings.local_damping = alpha;
-    w.settings.dt = 1e-4;
+    w.settings.dt_fixed = 1e-4;
     prepare(w);
     Vec3 l_expected = Vec3::Zero();
     for (int n = 0; n < 300; ++n) {

@@ -42,7 +42,7 @@ Oscillator oscillator(double alpha, double omega_dt)
     o.omega = std::sqrt(k / o.w.balls[1].mass);
     o.w.balls[1].velocity = Vec3(1e-3, 0, 0);
     o.w.settings.local_damping = alpha;
-    o.w.settings.dt = omega_dt / o.omega;
+    o.w.settings.dt_fixed = omega_dt / o.omega;
     prepare(o.w);
     return o;
 }
@@ -120,7 +120,7 @@ TEST(DampingLocal, FreeFallAcceleratesAtOneMinusAlphaG)
         w.ball_ball_law = BallBallLaw::none;
         w.settings.gravity = Vec3(0, 0, -9.81);
         w.settings.local_damping = alpha;
-        w.settings.dt = 1e-6;
+        w.settings.dt_fixed = 1e-6;
         prepare(w);
         advance(w);   // the first kick starts from rest: sign(0) = 0, undamped
         EXPECT_LT(w.balls[0].velocity.z(), 0.0);

@@ -66,7 +66,7 @@ Impact head_on(double steps, double entry)
     w.balls[1].position.x() += v * t_in;
     w.balls[0].velocity = Vec3(0.5 * v, 0, 0);
     w.balls[1].velocity = Vec3(-0.5 * v, 0, 0);
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     prepare(w);
     const double ke0 = energies(w).kinetic;
     const Vec3 p0 = mass * (w.balls[0].velocity + w.balls[1].velocity);
@@ -101,7 +101,7 @@ Impact on_plane(double steps, double entry, double v_n, double v_t, double mu,
     const double t_in = (5.0 + entry) * dt;
     w.balls[0].position.z() += v_n * t_in;
     w.balls[0].velocity = Vec3(v_t, 0, -v_n);
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     prepare(w);
     const double ke0 = energies(w).kinetic;
     const Vec3 v0 = w.balls[0].velocity, w0 = w.balls[0].spin;

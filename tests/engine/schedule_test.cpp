@@ -24,7 +24,7 @@ World two_far_fixed_balls(double dt)
     World w = test::world_from_positions({Vec3(0.1, 0.2, 0.3), Vec3(1.0, 0.0, 0.0)}, 1.0e-3,
                                          test::material(2650.0, 1.0e9, 2.0, 0.5));
     for (Ball& b : w.balls) b.fixed = true;
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     return w;
 }
 
@@ -136,7 +136,7 @@ TEST(ScheduleLoad, AppliedForceChangeIsTheLoadAtItsStep)
     const double dt = 1.0e-3;
     const int k = 12, n = 30;
     World w = test::world_from_positions({Vec3(0.0, 0.0, 0.0)}, 1.0e-3, test::material(2650.0, 1.0e9, 2.0, 0.5));
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     w.settings.allow_unstable_dt = true;   // a lone ball: no spring acts, the estimate's k_n never does
     Ball& ball = w.balls[0];
     const Vec3 v0(1.0e-3, 0.0, -2.0e-3), f0(1.0e-6, 0.0, 0.0), f1(-2.0e-6, 3.0e-6, 0.0);
@@ -171,7 +171,7 @@ double load_unload_error(double dt)
     World w = test::world_from_positions({Vec3(0.0, 0.0, 0.0), Vec3(2.0e-3, 0.0, 0.0)}, 1.0e-3,
                                          test::material(2650.0, 1.0e9, 2.0, 0.5));
     for (Ball& b : w.balls) b.fixed = true;
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     BondSpec spec = test::bond_spec(0.0, 2.0, 0.5, 1.0e9, 1.0e9);
     spec.law = BondSpec::Law::burgers_bond;
     spec.burgers = {1.0e8, 1.0e8, 5.0e7, 2.5e7};   // tau_m = 1 s, tau_k = 0.5 s

@@ -43,7 +43,7 @@ TEST(TimeStepEstimateLong, BelowTrueLimitForManyRandomClusters)
         bond_close_pairs(w, test::bond_spec(1e9, std::pow(100.0, u(rng)), 0.1 + 0.9 * u(rng), 1e30, 1e30),
                          0.021 * radius);
         if (u(rng) < 0.5) w.balls[0].fixed = true;
-        w.settings.dt = 1e-300;
+        w.settings.dt_fixed = 1e-300;
         prepare(w);
         const double est = estimate_critical_time_step(w).dt;
         const double limit = 2.0 / test::omega_max(test::linear_model(w));

@@ -47,7 +47,7 @@ Spring bonded_spring(double omega_dt, double lambda = 0.5, double n_bar = 2.5)
     s.mass = s.w.balls[1].mass;
     s.omega = std::sqrt(s.k / s.mass);
     s.w.balls[1].velocity = Vec3(s.v0, 0, 0);
-    s.w.settings.dt = omega_dt / s.omega;
+    s.w.settings.dt_fixed = omega_dt / s.omega;
     s.w.settings.allow_unstable_dt = true;   // the sweep goes past the estimate on purpose
     return s;
 }
@@ -169,7 +169,7 @@ TEST(TimeStepEstimate, BelowTrueLimitForOneBondOrContact)
                         w.ball_ball_law = BallBallLaw::none;
                         bond_pairs(w, test::bond_spec(modulus, n_bar, lambda, 1e30, 1e30), {{0, 1}});
                     }
-                    w.settings.dt = 1e-300;
+                    w.settings.dt_fixed = 1e-300;
                     const double est = estimate(w), limit = true_limit(w);
                     // physics.md §7.3: Rayleigh bound, dt_est <= 2 / omega_max (ratio >= 1)
                     EXPECT_LE(est, limit) << ratio << " " << lambda << " " << n_bar << " " << bonded;
@@ -191,7 +191,7 @@ TEST(TimeStepEstimate, PerBodyFormulaForOneBondAndContact)
                                                  test::material(density, 1e8, 2.5, 0.5));
             w.balls[0].fixed = true;
             bond_pairs(w, test::bond_spec(modulus, n_bar, 0.5, 1e30, 1e30), {{0, 1}});
-            w.settings.dt = 1e-300;
+            w.settings.dt_fixed = 1e-300;
             const TimeStepEstimate est = [&] { prepare(w); return estimate_critical_time_step(w); }();
             const PairStiffness b = ParallelBond::stiffness(w.bonds[0].params);
             const LinearContact::Params c = linear_contact_params(w.springs_of(0), w.springs_of(1));
@@ -247,7 +247,7 @@ TEST(TimeStepEstimate, BelowTrueLimitForRandomBondedClusters)
         const double n_bar = std::pow(100.0, u(rng));   // 1 .. 100, log-uniform
         const double n_c = std::pow(100.0, u(rng));
         World w = random_cluster(rng, 3 + trial % 8, ratio, lambda, n_bar, n_c, trial % 2 == 0);
-        w.settings.dt = 1e-300;
+        w.settings.dt_fixed = 1e-300;
         const double est = estimate(w), limit = true_limit(w);
         EXPECT_LE(est, limit) << "trial " << trial;   // physics.md §7.3 bound
         lo = std::min(lo, limit / est);
@@ -271,7 +271,7 @@ TEST(TimeStepCluster, BoundedBelowAndDivergentAboveTheTrueLimit)
             }
         for (double factor : {0.98, 1.02}) {
             World w = base;
-            w.settings.dt = factor * limit;
+            w.settings.dt_fixed = factor * limit;
             w.settings.allow_unstable_dt = true;
             prepare(w);
             const double e0 = energies(w).kinetic;
@@ -306,11 +306,11 @@ TEST(TimeStepChecks, PrepareRefusesDtAboveTheEstimate)
     Spring s = bonded_spring(0.1);
     s.w.settings.allow_unstable_dt = false;
     World probe = s.w;
-    probe.settings.dt = 1e-300;
+    probe.settings.dt_fixed = 1e-300;
     const double est = estimate(probe);
     {
         World w = s.w;
-        w.settings.dt = est * (1.0 + 1e-9);
+        w.settings.dt_fixed = est * (1.0 + 1e-9);
         try {
             prepare(w);
             ADD_FAILURE() << "prepare accepted dt above the estimate";
@@ -323,12 +323,12 @@ TEST(TimeStepChecks, PrepareRefusesDtAboveTheEstimate)
     }
     {
         World w = s.w;
-        w.settings.dt = est * (1.0 - 1e-9);
+        w.settings.dt_fixed = est * (1.0 - 1e-9);
         EXPECT_NO_THROW(prepare(w));
     }
     {
         World w = s.w;
-        w.settings.dt = 3.0 * est;
+        w.settings.dt_fixed = 3.0 * est;
         w.settings.allow_unstable_dt = true;
         EXPECT_NO_THROW(prepare(w));
     }

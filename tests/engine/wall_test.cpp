@@ -33,7 +33,7 @@ TEST(WallPlane, ReactionEqualsSumOfBallForces)
         World w = test::world_from_positions(x, radius, test::material(2650.0, e_c, 2.5, 0.4));
         w.walls.push_back(test::plane(Vec3::Zero(), normal, 0.4, k_w, k_w));
         for (std::size_t i = 0; i < x.size(); ++i) w.balls[i].velocity = 1e-3 * (t1 * i - t2);
-        w.settings.dt = 1e-9;
+        w.settings.dt_fixed = 1e-9;
         prepare(w);
         advance(w);
         Vec3 sum = Vec3::Zero();
@@ -66,7 +66,7 @@ TEST(WallCylinder, InnerContactPushesRadiallyInward)
             const Vec3 c = origin + 0.7 * radius * axis + (r_c - radius + delta) * radial;
             World w = test::world_from_positions({c}, radius, test::material(2650.0, e_c, 2.5, 0.5));
             w.walls.push_back(test::cylinder(origin, axis, r_c, 0.5, k_w, k_w));
-            w.settings.dt = 1e-9;
+            w.settings.dt_fixed = 1e-9;
             prepare(w);
             advance(w);
             const double k_n = series(4.0 * radius * e_c, k_w);
@@ -98,7 +98,7 @@ TEST(WallPlaten, MovingPlatenCompressesBallAtSeriesStiffness)
         w.balls[0].velocity = Vec3(0, 0, -0.5 * v);
         const double k_n = series(4.0 * radius * e_c, k_w);
         const double k_series = series(k_n, k_n);
-        w.settings.dt = 0.05 * std::sqrt(w.balls[0].mass / (2.0 * k_n));
+        w.settings.dt_fixed = 0.05 * std::sqrt(w.balls[0].mass / (2.0 * k_n));
         prepare(w);
         double worst = 0.0;
         for (int n = 0; n < 400; ++n) {
@@ -123,7 +123,7 @@ TEST(WallPlaten, BallFromRestOscillatesAboutTheSeriesPath)
     w.walls[1].velocity = Vec3(0, 0, -v);
     const double k_n = 4.0 * radius * e_c;
     const double omega = std::sqrt(2.0 * k_n / w.balls[0].mass);
-    w.settings.dt = 0.01 / omega;
+    w.settings.dt_fixed = 0.01 / omega;
     prepare(w);
     double worst = 0.0;
     for (int n = 0; n < 2000; ++n) {

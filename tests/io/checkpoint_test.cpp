@@ -269,7 +269,9 @@ Differ diff_worlds(const World& x, const World& y)
     f.d("settings.skin", s.skin, t.skin);
     f.d("settings.energy_check_every", s.energy_check_every, t.energy_check_every);
     f.d("settings.blowup_factor", s.blowup_factor, t.blowup_factor);
-    f.d("settings.auto_dt_safety", s.auto_dt_safety, t.auto_dt_safety);
+    f.d("settings.dt_fixed", s.dt_fixed, t.dt_fixed);
+    f.d("settings.dt_safety", s.dt_safety, t.dt_safety);
+    f.d("settings.dt_follows_estimate", s.dt_follows_estimate, t.dt_follows_estimate);
     f.d("settings.threads", s.threads, t.threads);
     f.d("ball_ball_law", x.ball_ball_law, y.ball_ball_law);
     diff_channel(f, "burgers_contact.normal", x.burgers_contact.normal, y.burgers_contact.normal);
@@ -420,7 +422,9 @@ TEST_P(CheckpointCase, RoundTripEveryMemberExact)
     w.settings.skin = 1.0 / 7.0;
     w.settings.energy_check_every = 37;
     w.settings.blowup_factor = 3.0e5;
-    w.settings.auto_dt_safety = 0.7;
+    w.settings.dt_fixed = 1.0 / 11.0;
+    w.settings.dt_safety = 0.7;
+    w.settings.dt_follows_estimate = true;
     w.settings.threads = 2;
     w.balls[3].fixed = true;
     w.balls[5].applied_moment = Vec3(-0.0, 1e-300, -1e300);
@@ -498,7 +502,7 @@ TEST_P(CheckpointCase, RestartIsBitwiseTheUninterruptedRun)
 TEST_P(CheckpointCase, UnpreparedSpecimenReusedByTwoRuns)
 {
     World w = bonded_block(GetParam());
-    w.settings.dt = 2.0e-8;   // [s], well below the estimate (~1e-6 s)
+    w.settings.dt_fixed = 2.0e-8;   // [s], well below the estimate (~1e-6 s)
     const fs::path p = scratch("specimen.h5");
     save_checkpoint(w, p);
     World direct = w;
@@ -655,15 +659,16 @@ TEST(CheckpointAtomic, FailedSaveLeavesNoFile)
 
 // A member added to World or to a struct it holds must be saved (checkpoint.cpp field
 // lists) and compared (diff_worlds above); these sizes (this ABI: libstdc++, x86-64)
-// change first. Update them only after both places list the new member.
+// change first. Update them only after both places list the new member. (World::pair_loads
+// is the engine's per-step scratch, meaningless between steps: it is not saved.)
 TEST(CheckpointCoverage, WorldLayoutIsTheOneTheCheckpointSaves)
 {
     constexpr bool clumps = requires(World w) { w.clumps; };   // rigid clumps (bodies/clump.hpp)
-    EXPECT_EQ(sizeof(World), clumps ? 696u : 576u) << "World changed: save the new member in io/checkpoint.cpp";
+    EXPECT_EQ(sizeof(World), clumps ? 736u : 616u) << "World changed: save the new member in io/checkpoint.cpp";
     EXPECT_EQ(sizeof(Ball), clumps ? 208u : 192u) << "Ball changed: update Fields<Ball> in io/checkpoint.cpp";
     EXPECT_EQ(sizeof(Wall), 168u) << "Wall changed: update Fields<Wall>";
     EXPECT_EQ(sizeof(Material), 64u) << "Material changed: update Fields<Material>";
-    EXPECT_EQ(sizeof(Settings), 88u) << "Settings changed: update Fields<Settings>";
+    EXPECT_EQ(sizeof(Settings), 104u) << "Settings changed: update Fields<Settings>";
     EXPECT_EQ(sizeof(Breakage), 72u) << "Breakage changed: update Fields<Breakage>";
     EXPECT_EQ(sizeof(BurgersContactSpec), 40u) << "BurgersContactSpec changed: update its Fields";
 }

@@ -3,7 +3,7 @@
 // .partial discipline. Storage is exact: an IEEE binary64 written as
 // H5T_IEEE_F64LE, or printed with 17 significant digits, reads back to the same
 // bits, so every comparison here is bitwise (tolerance 0) unless noted.
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 #include "engine/step.hpp"
 #include "io/results.hpp"
 
@@ -79,9 +79,8 @@ World small_bonded_world()
     spec.tensile.value = 1.0e9;   // far above any stress here: nothing breaks
     spec.shear.value = 1.0e9;
     bond_pairs(w, spec, {{0, 1}, {1, 2}, {1, 3}});
-    w.settings.dt = 1.0e-9;   // provisional, replaced by a fraction of the estimate
+    w.settings.dt_safety = 0.2;   // dt = 0.2 x the estimate
     prepare(w);
-    w.settings.dt = 0.2 * estimate_critical_time_step(w).dt;
     return w;
 }
 

@@ -2,7 +2,7 @@
 // bad input reported with file, line, column, value and what is allowed, the alignment of
 // a simulated curve with a measured one (numbers derived by hand), and the Burger's
 // complex-modulus fit recovering the constants of closed-form data (physics.md §5).
-#include "io/lab_curves.hpp"
+#include "io/lab_tables.hpp"
 #include "lab/lab_curves.hpp"
 #include "core/check.hpp"
 #include "oracles/burgers_closed_form.hpp"

@@ -9,7 +9,7 @@
 #include "lab/affine.hpp"
 #include "lab/gauges.hpp"
 #include "lab/lab_tests.hpp"
-#include "lab/specimen.hpp"
+#include "specimen/preparation.hpp"
 #include "support/cli.hpp"
 
 #include <gtest/gtest.h>
@@ -81,10 +81,7 @@ World with_stiffness_ratio(const World& base, double n)
         b.params.k_s = b.params.k_n / n;
     }
     for (Material& m : w.materials) m.stiffness_ratio = n;   // contacts made later
-    World probe = w;                                           // the shear springs set the time step
-    probe.settings.dt = 0.0;
-    prepare(probe);
-    w.settings.dt = 0.8 * estimate_critical_time_step(probe).dt;
+    // prepare() takes the time step from the specimen's rule, with these shear springs.
     return w;
 }
 

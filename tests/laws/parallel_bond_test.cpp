@@ -59,7 +59,7 @@ struct Closed {
 Closed closed(const Config& c)
 {
     const double k_nb = e_bar / (c.r_a + c.r_b);                 // seed Eq. 2
-    const double r_bar = c.lambda * std::min(c.r_a, c.r_b);      // seed Eq. 8
+    const double r_bar = c.lambda * std::min(c.r_a, c.r_b);      // seed Eq. 5
     return {k_nb, k_nb / c.n_bar, r_bar, pi * r_bar * r_bar, pi * std::pow(r_bar, 4) / 4.0,
             pi * std::pow(r_bar, 4) / 2.0};
 }

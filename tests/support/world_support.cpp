@@ -86,11 +86,11 @@ World bonded_chain(int n, double r, const Material& mat, const BondSpec& spec)
 
 double prepare_at_fraction(World& w, double fraction)
 {
-    w.settings.dt = 1e-300;
+    w.settings.dt_fixed = 1e-300;   // passes any check; the fraction may exceed the estimate
     prepare(w);
-    const double est = estimate_critical_time_step(w).dt;
-    w.settings.dt = fraction * est;
-    return est;
+    w.settings.dt_fixed = 0.0;
+    w.settings.dt_safety = fraction;
+    return follow_estimate(w).dt;   // dt = fraction x the estimate
 }
 
 namespace {

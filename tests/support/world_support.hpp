@@ -2,7 +2,7 @@
 // a material, bonds, walls, and the linearised stiffness of a bonded cluster
 // (an oracle built from physics.md §2.1, §0.3 and §7.3, independent of step.cpp).
 #pragma once
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 #include "engine/step.hpp"
 
 #include <Eigen/Dense>

@@ -4,7 +4,7 @@
 // §9.3), and each quick case passes.
 #include "cases/continuum.hpp"
 
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 #include "specimen/lattice.hpp"
 
 #include <gtest/gtest.h>

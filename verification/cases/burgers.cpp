@@ -19,9 +19,12 @@
 // the 1e-9 of the verification matrix (physics.md §10).
 #include "cases/burgers.hpp"
 
+#include "cases/burgers/scene_reference.hpp"
+#include "cases/shipped_scene.hpp"
+
 #include "engine/step.hpp"
 #include "io/plots.hpp"
-#include "io/run.hpp"
+#include "drivers/run.hpp"
 #include "io/scene.hpp"
 #include "laws/burgers_bond.hpp"
 #include "laws/burgers_channel.hpp"
@@ -895,7 +898,7 @@ CreepRun bending_creep(double periods, double alpha, bool record)
     int n_per = 8;
     while (2.0 * std::sin(pi / n_per) / omega > 0.9 * dt_est) ++n_per;
     const double dt = 2.0 * std::sin(pi / n_per) / omega;
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     w.settings.local_damping = alpha;
     const Constants cb = scaled({f.k_maxwell, f.c_maxwell, f.k_kelvin, f.c_kelvin}, inertia_disk);
     const double m0 = 1e-4 * cb.k_maxwell;   // theta ~ 1e-4 rad
@@ -1001,7 +1004,7 @@ BreakRun rate_break(const BurgersFibre& f, double sigma_c, double rate, bool ben
     } else {
         w.balls[0].velocity = Vec3(-rate, 0, 0);
     }
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     prepare(w);
     const Constants fa{f.k_maxwell, f.c_maxwell, f.k_kelvin, f.c_kelvin};
     BreakRun out;
@@ -1122,7 +1125,7 @@ StabilityRun mass_on_channel(double beta, double tm_dt, double tk_dt, double kk_
     bond.a = 0, bond.b = 1;
     bond.params = burgers_bond_params(f, 2.5, 0.5, radius, radius, inf, inf);
     w.burgers_bonds.push_back(bond);
-    w.settings.dt = dt;
+    w.settings.dt_fixed = dt;
     w.settings.allow_unstable_dt = dt > estimate_critical_time_step(w).dt;   // the shear spring counts in the estimate
     const double v0 = 1e-3;
     w.balls[1].velocity = Vec3(v0, 0, 0);
@@ -1234,7 +1237,7 @@ CaseResult point_contact(const CaseContext& ctx)
         w.burgers_contact = {params_of(c), n_b};
         w.balls[0].fixed = w.balls[1].fixed = true;
         w.balls[0].velocity = Vec3(v, 0, 0);
-        w.settings.dt = h;
+        w.settings.dt_fixed = h;
         prepare(w);
         double e = 0.0, peak = 0.0;
         for (int k = 1; k <= n + 1; ++k) {
@@ -1268,49 +1271,9 @@ CaseResult point_contact(const CaseContext& ctx)
 
 // ================================================================ the two shipped scenes
 //
-// verification/scenes/two_ball_burgers_{creep,rate}.toml through read_scene and run_scene,
-// as `asphalt-dem run` would; the history CSV read back by column name.
-
-std::map<std::string, std::vector<double>> read_history(const std::filesystem::path& csv)
-{
-    std::ifstream in(csv);
-    if (!in) throw std::runtime_error("cannot read " + csv.string());
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::stringstream header(line);
-    for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
-    std::map<std::string, std::vector<double>> cols;
-    while (std::getline(in, line)) {
-        std::stringstream row(line);
-        std::size_t j = 0;
-        for (std::string cell; std::getline(row, cell, ',') && j < names.size(); ++j) cols[names[j]].push_back(std::stod(cell));
-    }
-    return cols;
-}
-
-std::map<std::string, std::vector<double>> run_shipped(const CaseContext& ctx, const std::string& name)
-{
-    Scene s = read_scene((ctx.source_dir / "verification" / "scenes" / (name + ".toml")).string());
-    RunOptions o;
-    o.output_directory = ctx.output_dir;
-    const RunSummary sum = run_scene(s, o);
-    return read_history(sum.csv);
-}
-
-const std::vector<double>& column(const std::map<std::string, std::vector<double>>& h, const std::string& name)
-{
-    const auto it = h.find(name);
-    if (it == h.end()) throw std::runtime_error("history has no column " + name);
-    return it->second;
-}
-
-// Scene constants: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2 (physics.md §6.2 rule 4).
-Constants scene_channel(double e1, double eta1, double e2, double eta2)
-{
-    const double a_over_l = pi * 0.25e-6 / 2.0e-3;
-    return {e1 * a_over_l, eta1 * a_over_l, e2 * a_over_l, eta2 * a_over_l};
-}
+// verification/scenes/two_ball_burgers_{creep,rate}.toml run as `asphalt-dem run` runs them
+// (cases/shipped_scene.hpp), the rows of their NAME.csv; the closed form of the tracked bond
+// from the scene's own constants (cases/burgers/scene_reference.hpp).
 
 // Constant stretch rate, reversed at the same speed at t1 = 2 s on a step boundary:
 // F_n = v Phi(t), then v [Phi(t) - 2 Phi(t - t1)]. Error bound (dt/tau_m)^2 of max |F|
@@ -1318,25 +1281,23 @@ Constants scene_channel(double e1, double eta1, double e2, double eta2)
 CaseResult scene_rate(const CaseContext& ctx)
 {
     CaseResult res;
-    const auto h = run_shipped(ctx, "two_ball_burgers_rate");
-    const auto& t = column(h, "time");
-    const auto& f = column(h, "bond.0-1.force_n");
-    const auto& ref = column(h, "reference.force_n");
-    const Constants c = scene_channel(1e8, 1e8, 5e7, 2.5e7);   // the scene's [bonds]
-    const double v = -1e-6, t1 = 2.0, dt = 2.5e-3;             // approach rate, [[schedule]] at, run.dt
-    double peak = 0.0, col = 0.0, worst = -1.0, w_t = 0.0, w_ref = 0.0, w_got = 0.0;
+    const SceneRun h = run_shipped(ctx, "two_ball_burgers_rate", /*every_step=*/false);
+    const double dt = h.scene.world.settings.dt;
+    const BondReference ref = bond_reference(h.read, BondReference::Load::rate, dt);
+    const auto t = h["time"];
+    const auto f = h["bond." + std::to_string(ref.a) + "-" + std::to_string(ref.b) + ".force_n"];
+    const Constants& c = ref.normal;
+    const double t1 = ref.reversal.value_or(t.back());
+    double peak = 0.0, worst = -1.0, w_t = 0.0, w_ref = 0.0, w_got = 0.0;
     Points dem, cf;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        const double exact = t[i] <= t1 + 0.5 * dt ? oracle::ramp_force(c, v, t[i]) : oracle::ramp_unload_force(c, v, t1, t[i]);
+        const double exact = ref.force_n(t[i]);
         peak = std::max(peak, std::abs(exact));
-        col = std::max(col, std::abs(ref[i] - exact));
         if (std::abs(f[i] - exact) > worst) worst = std::abs(f[i] - exact), w_t = t[i], w_ref = exact, w_got = f[i];
         dem.emplace_back(t[i], -f[i]);
         if (i % 20 == 0) cf.emplace_back(t[i], -exact);
     }
     res.checks.push_back(relative_check("simulated time = 2 t1 [s]", 2.0 * t1, t.back(), 1e-12));
-    res.checks.push_back(within("reference.force_n column vs the closed form here (round-off)", 0.0, col, col / peak,
-                                "max abs difference / max |F|", 1e-12));
     const double tol = std::pow(dt / tau_m(c), 2);
     res.checks.push_back(within("bond F_n vs closed form at t = " + fmt(w_t) + " s [N]", w_ref, w_got, worst / peak,
                                 "max abs error / max |F|, bound (dt/tau_m)^2", tol));
@@ -1370,17 +1331,16 @@ CaseResult scene_rate(const CaseContext& ctx)
 CaseResult scene_creep(const CaseContext& ctx)
 {
     CaseResult res;
-    const auto h = run_shipped(ctx, "two_ball_burgers_creep");
-    const auto& t = column(h, "time");
-    const auto& x = column(h, "ball.0.position_x");
-    const auto& s = column(h, "reference.stretch");
-    const auto& f = column(h, "bond.0-1.force_n");
-    const Constants c = scene_channel(1e8, 1.2e7, 5e7, 3e6);
-    const double f0 = 1e-2, amplitude = f0 / c.k_maxwell;
-    double col = 0.0;
-    for (std::size_t i = 0; i < t.size(); ++i) col = std::max(col, std::abs(s[i] - f0 * oracle::creep_compliance(c, t[i])));
-    res.checks.push_back(within("reference.stretch column vs F0 J(t) here (round-off)", 0.0, col, col / s.back(),
-                                "max abs difference / final stretch", 1e-12));
+    const SceneRun h = run_shipped(ctx, "two_ball_burgers_creep", /*every_step=*/false);
+    const BondReference ref = bond_reference(h.read, BondReference::Load::creep, h.scene.world.settings.dt);
+    const std::string bond = "bond." + std::to_string(ref.a) + "-" + std::to_string(ref.b);
+    const auto t = h["time"];
+    const auto x = h["ball." + std::to_string(ref.a) + ".position_x"];
+    const auto f = h[bond + ".force_n"];
+    std::vector<double> s(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) s[i] = ref.stretch(t[i]);
+    const Constants& c = ref.normal;
+    const double f0 = ref.pull, amplitude = f0 / c.k_maxwell;
     res.checks.push_back(at_least_check("final stretch / (F0/K_m): creep well above the elastic part", 3.0, s.back() / amplitude));
     double worst_s = 0.0, worst_f = 0.0;
     Points dem, mean, cf;

@@ -4,13 +4,13 @@
 
 #include "oracles/cvode_reference.hpp"
 
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 #include "engine/step.hpp"
 #include "io/plots.hpp"
 #include "io/scene.hpp"
 #include "lab/gauges.hpp"
 #include "lab/lab_tests.hpp"
-#include "lab/specimen.hpp"
+#include "specimen/preparation.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_fit.h>
@@ -259,11 +259,7 @@ World with_stiffness_ratio(const World& base, double n)
     for (auto& c : w.contacts) c.params.k_s = c.params.k_n / n;
     for (auto& c : w.wall_contacts) c.params.k_s = c.params.k_n / n;
     for (auto& b : w.bonds) b.params.k_s = b.params.k_n / n;
-    for (Material& m : w.materials) m.stiffness_ratio = n;
-    World probe = w;
-    probe.settings.dt = 0.0;
-    prepare(probe);
-    w.settings.dt = 0.8 * estimate_critical_time_step(probe).dt;
+    for (Material& m : w.materials) m.stiffness_ratio = n;   // prepare() takes dt from the specimen's rule
     return w;
 }
 
@@ -426,16 +422,16 @@ NetworkRun run_network(double steps_per_tau_k, double elastic_fraction, int cell
     }
     // Density so that dt = 0.8 x estimate = tau_k / steps_per_tau_k (dt ~ sqrt(m)).
     World probe = w;
-    probe.settings.dt = 0.0;
+    probe.settings.dt_safety = 0.8;
     prepare(probe);
-    const double dt0 = 0.8 * estimate_critical_time_step(probe).dt;
+    const double dt0 = probe.settings.dt;
     const double target = net_tau_k / steps_per_tau_k;
     const double mass_factor = (target / dt0) * (target / dt0);
     for (Ball& b : w.balls) {
         b.mass *= mass_factor;
         b.inertia *= mass_factor;
     }
-    w.settings.dt = target * 0.999999;   // just inside the estimate
+    w.settings.dt_fixed = target * 0.999999;   // just inside the estimate
     w.settings.local_damping = 0.0;
     // Load: total force F0 ramped smoothly (C1) over t_r, then held. Strain ~1e-6 (linear).
     const double area = (nx * h + 2 * radius) * (nx * h + 2 * radius), height = nz * h;

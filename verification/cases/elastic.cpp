@@ -5,11 +5,13 @@
 // a closed form evaluated here from the inputs, never from the engine's own constants.
 #include "cases/elastic.hpp"
 
-#include "engine/bonding.hpp"
+#include "cases/shipped_scene.hpp"
+
+#include "specimen/bonding.hpp"
 #include "engine/schedule.hpp"
 #include "engine/step.hpp"
 #include "io/plots.hpp"
-#include "io/run.hpp"
+#include "drivers/run.hpp"
 #include "io/scene.hpp"
 #include "laws/linear_contact.hpp"
 #include "laws/parallel_bond.hpp"
@@ -44,47 +46,13 @@ void figure(const CaseContext& ctx, CaseResult& r, const std::string& file, cons
     }
 }
 
-// A shipped scene run as `asphalt-dem run` runs it (apply_due, advance), a history row
-// after every step, nothing written.
-struct SceneRun {
-    Scene scene;
-    std::map<std::string, std::vector<double>> columns;
-    const std::vector<double>& operator[](const std::string& name) const
-    {
-        const auto it = columns.find(name);
-        if (it == columns.end()) throw std::runtime_error("scene " + scene.name + ": no history column " + name);
-        return it->second;
-    }
-};
-
-SceneRun run_shipped(const CaseContext& ctx, const std::string& name)
-{
-    SceneRun r;
-    r.scene = read_scene((ctx.source_dir / "verification" / "scenes" / (name + ".toml")).string());
-    Scene& s = r.scene;
-    World& w = s.world;
-    prepare(w);
-    const std::vector<HistoryColumn> cols = history_columns(s);
-    auto record = [&] {
-        const std::vector<double> row = history_row(s, w);
-        for (std::size_t k = 0; k < cols.size(); ++k) r.columns[cols[k].name].push_back(row[k]);
-    };
-    record();
-    for (std::int64_t k = 1; k <= s.steps; ++k) {
-        apply_due(s.schedule, w);
-        advance(w);
-        record();
-    }
-    return r;
-}
-
 // The shipped two-ball scenes: R = 1 mm, E_bar = 1e9 Pa, n_bar = 2.5, lambda = 0.5, rates 1e-3
 // (m/s or rad/s), contact E_c = 1e9 Pa (their headers; physics.md §2.1).
 struct TwoBallConstants {
     double radius = 1.0e-3, modulus = 1.0e9, n_bar = 2.5, lambda = 0.5, rate = 1.0e-3, e_c = 1.0e9;
     double k_nb() const { return modulus / (2.0 * radius); }   // seed Eq. 2
     double k_sb() const { return k_nb() / n_bar; }             // seed Eq. 4
-    double r_bar() const { return lambda * radius; }           // seed Eq. 8
+    double r_bar() const { return lambda * radius; }           // seed Eq. 5
     double area() const { return pi * r_bar() * r_bar(); }
     double inertia() const { return pi * std::pow(r_bar(), 4) / 4.0; }
     double polar() const { return pi * std::pow(r_bar(), 4) / 2.0; }
@@ -165,7 +133,7 @@ CaseResult contact_stiffness(const CaseContext&)
             soft.k_n = 3.0e6;
             soft.k_s = 1.0e6;
             w.walls = {rigid, soft};
-            w.settings.dt = 1e-12;
+            w.settings.dt_fixed = 1e-12;
             w.settings.allow_unstable_dt = true;
             prepare(w);
             if (w.contacts.size() != 1 || w.wall_contacts.size() < 2)
@@ -302,7 +270,7 @@ CaseResult corotation_slip(const CaseContext& ctx)
 
 // ---------------------------------------------------------------------------------------
 // C2.1 bond disk: A, I, J by exact quadrature (Gauss-Legendre in r, uniform in angle),
-// and the per-area springs of seed Eqs. 2, 4, 8.
+// and the per-area springs of seed Eqs. 2, 4, 5.
 
 struct DiskQuadrature {
     std::vector<double> r, w_r;   // radial nodes and weights (r dr included)
@@ -329,7 +297,7 @@ CaseResult bond_disk_case(const CaseContext&)
         for (const double ratio : {1.0, 10.0}) {
             const double r_a = 1.0e-3, r_b = ratio * 1.0e-3, e_bar = 1.0e9, n_bar = 2.5;
             const ParallelBond::Params p = parallel_bond_params(e_bar, n_bar, lambda, r_b, r_a, 1e6, 1e6);
-            const double rb = lambda * std::min(r_a, r_b);   // seed Eq. 8
+            const double rb = lambda * std::min(r_a, r_b);   // seed Eq. 5
             const DiskQuadrature q = disk_quadrature(rb);
             double a = 0, iy = 0, j = 0;
             for (std::size_t i = 0; i < q.r.size(); ++i)
@@ -437,7 +405,7 @@ CaseResult two_ball_stretch(const CaseContext& ctx)
 {
     CaseResult r;
     const TwoBallConstants c;
-    const SceneRun run = run_shipped(ctx, "two_ball_stretch");
+    const SceneRun run = run_shipped(ctx, "two_ball_stretch", /*every_step=*/true);
     const auto f = compare_history(ctx, r, run, "bond.0-1.force_n", [&](double t) { return -c.k_nb() * c.area() * c.rate * t; },
                                    "force_history.png", "Two-ball stretch: bond normal force", "F_n on A [N]", 1e3, "time [ms]");
     history_checks(r, f, "F_n = -K_nb A delta [N]", two_ball_tolerance);
@@ -455,7 +423,7 @@ CaseResult two_ball_shear(const CaseContext& ctx)
     CaseResult r;
     const TwoBallConstants c;
     const double d = 2.0 * c.radius;
-    const SceneRun run = run_shipped(ctx, "two_ball_shear");
+    const SceneRun run = run_shipped(ctx, "two_ball_shear", /*every_step=*/true);
     // F_s = -K_sb A d phi (t x n), t = y, n = x: along +z
     const auto f = compare_history(ctx, r, run, "bond.0-1.force_s_z",
                                    [&](double t) { return c.k_sb() * c.area() * d * c.rate * t; }, "force_history.png",
@@ -475,7 +443,7 @@ CaseResult two_ball_bending(const CaseContext& ctx)
 {
     CaseResult r;
     const TwoBallConstants c;
-    const SceneRun run = run_shipped(ctx, "two_ball_bending");
+    const SceneRun run = run_shipped(ctx, "two_ball_bending", /*every_step=*/true);
     // theta = phi_a (1 + rho_a/rho_b) = 2 phi_a; M_s = -K_nb I theta t (t = y)
     const auto m = compare_history(ctx, r, run, "bond.0-1.moment_s_y",
                                    [&](double t) { return -c.k_nb() * c.inertia() * 2.0 * c.rate * t; },
@@ -496,7 +464,7 @@ CaseResult two_ball_twist(const CaseContext& ctx)
 {
     CaseResult r;
     const TwoBallConstants c;
-    const SceneRun run = run_shipped(ctx, "two_ball_twist");
+    const SceneRun run = run_shipped(ctx, "two_ball_twist", /*every_step=*/true);
     const auto m = compare_history(ctx, r, run, "bond.0-1.moment_n",
                                    [&](double t) { return -c.k_sb() * c.polar() * c.rate * t; }, "moment_history.png",
                                    "Two-ball twist: twisting moment", "M_n on A [N m]", 1e3, "time [ms]");
@@ -514,7 +482,7 @@ CaseResult two_ball_compression(const CaseContext& ctx)
     CaseResult r;
     const TwoBallConstants c;
     const double k_n = 2.0 * c.radius * c.e_c;   // equal balls: K_n = 2 R E_c (physics.md §1.1)
-    const SceneRun run = run_shipped(ctx, "two_ball_compression");
+    const SceneRun run = run_shipped(ctx, "two_ball_compression", /*every_step=*/true);
     const auto f = compare_history(ctx, r, run, "ball.0.force_x",
                                    [&](double t) { return -(k_n + c.k_nb() * c.area()) * c.rate * t; },
                                    "force_history.png", "Two-ball compression: contact + bond in parallel",
@@ -533,7 +501,7 @@ CaseResult two_ball_break(const CaseContext& ctx)
     CaseResult r;
     const TwoBallConstants c;
     const double sigma_c = 1.0e6, dt = 1.0e-6;
-    const SceneRun run = run_shipped(ctx, "two_ball_break");
+    const SceneRun run = run_shipped(ctx, "two_ball_break", /*every_step=*/true);
     const double delta_star = sigma_c / c.k_nb();               // physics.md §3 (a)
     const double step_star = delta_star / c.rate / dt;          // 2000
     const auto& steps = run["step"];
@@ -567,7 +535,7 @@ CaseResult two_ball_break(const CaseContext& ctx)
 CaseResult cantilever(const CaseContext& ctx)
 {
     CaseResult r;
-    const SceneRun run = run_shipped(ctx, "cantilever");
+    const SceneRun run = run_shipped(ctx, "cantilever", /*every_step=*/true);
     const World& w = run.scene.world;
     const int n_balls = static_cast<int>(w.balls.size());
     const int m = n_balls - 1;
@@ -653,7 +621,7 @@ CaseResult normal_impact(const CaseContext& ctx)
 {
     CaseResult r;
     const ImpactConstants c;
-    const SceneRun run = run_shipped(ctx, "normal_impact");
+    const SceneRun run = run_shipped(ctx, "normal_impact", /*every_step=*/true);
     const double dt = run.scene.world.settings.dt;
     const double k_n = c.k_ball() / 2.0, m_star = c.mass() / 2.0;   // equal balls in series; reduced mass
     const double omega = std::sqrt(k_n / m_star), tol = 2.0 * std::pow(omega * dt, 2);
@@ -697,7 +665,7 @@ CaseResult wall_impact(const CaseContext& ctx)
 {
     CaseResult r;
     const ImpactConstants c;
-    const SceneRun run = run_shipped(ctx, "wall_impact");
+    const SceneRun run = run_shipped(ctx, "wall_impact", /*every_step=*/true);
     const double dt = run.scene.world.settings.dt;
     const double omega = std::sqrt(c.k_ball() / c.mass()), tol = 2.0 * std::pow(omega * dt, 2);   // rigid wall
     const auto& ke = run["kinetic_energy"];
@@ -728,7 +696,7 @@ CaseResult oblique_impact(const CaseContext& ctx)
 {
     CaseResult r;
     const ImpactConstants c;
-    const SceneRun run = run_shipped(ctx, "oblique_impact");
+    const SceneRun run = run_shipped(ctx, "oblique_impact", /*every_step=*/true);
     const double dt = run.scene.world.settings.dt;
     const double omega = std::sqrt(c.k_ball() / c.mass()), tol = 2.0 * std::pow(omega * dt, 2);
     const double mu = 0.1, v_n = 1.0, v_t = 1.0;
@@ -800,7 +768,7 @@ Oscillator oscillator(double omega_dt, double alpha, const Vec3& v0, const Vec3&
     o.w.balls[1].velocity = v0;
     o.w.balls[1].spin = spin0;
     o.w.settings.local_damping = alpha;
-    o.w.settings.dt = omega_dt / o.omega;
+    o.w.settings.dt_fixed = omega_dt / o.omega;
     o.w.settings.allow_unstable_dt = true;
     o.w.settings.blowup_factor = 1e300;
     prepare(o.w);
@@ -1005,7 +973,7 @@ CaseResult local_damping(const CaseContext& ctx)
         w.balls.push_back(make_ball(Vec3::Zero(), 1e-3, mat.density, 0));
         w.settings.gravity = Vec3(0, 0, -9.81);
         w.settings.local_damping = 0.7;
-        w.settings.dt = 1e-5;
+        w.settings.dt_fixed = 1e-5;
         w.settings.allow_unstable_dt = true;   // no spring: the estimate's limit does not apply
         prepare(w);
         const int n = 1000;

@@ -1,13 +1,13 @@
 // # Laboratory curves: import, alignment, and a Burger's fit of a real binder
 //
 // These three cases check the path by which laboratory measurements enter the project
-// (io/lab_curves.hpp reads them, lab/lab_curves.hpp aligns and fits them). The first two
+// (io/lab_tables.hpp reads them, lab/lab_curves.hpp aligns and fits them). The first two
 // use curves generated from closed forms, so the right answer is known exactly; the
 // third fits the Burger's model to a real dynamic shear rheometer (DSR) sweep and reports
 // how well four constants can describe a real binder.
 #include "cases/laboratory.hpp"
 
-#include "io/lab_curves.hpp"
+#include "io/lab_tables.hpp"
 #include "io/plots.hpp"
 #include "lab/lab_curves.hpp"
 #include "oracles/burgers_closed_form.hpp"

@@ -1,12 +1,13 @@
-#include "io/run.hpp"
+#include "drivers/run.hpp"
 
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
-#include "oracles/burgers_closed_form.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <optional>
 #include <type_traits>
 #include <unistd.h>
@@ -40,55 +41,6 @@ bool find_bond(const World& w, BallId a, BallId b, BondLoads& loads, double& sig
 
 std::string bond_name(BallId a, BallId b) { return "bond." + std::to_string(a) + "-" + std::to_string(b); }
 
-// [output] reference: the closed form of the first tracked bond's normal channel
-// (physics.md §5.2, adem::oracle), F_n (compression +) and the stretch d - d0 [m].
-//  burgers_creep: constant pull T from the applied force on the free ball of the pair:
-//                 F_n = -T, stretch = T J(t) (C5.1, quasi-static: inertia ignored).
-//  burgers_rate:  both balls prescribed, approach rate v = (v_a - v_b) . n:
-//                 F_n = v Phi(t), stretch = -v t (C5.3); after the one [[schedule]] reversal
-//                 (checked by the scene reader) applied at the step boundary t1:
-//                 F_n = v [Phi(t) - 2 Phi(t - t1)], stretch = -v (2 t1 - t) (physics.md §5.2).
-// The scheduled change of the bond's balls, if any (at most one under burgers_rate).
-std::optional<std::size_t> bond_change(const Schedule& schedule, BallId a, BallId b)
-{
-    for (std::size_t k = 0; k < schedule.changes.size(); ++k) {
-        const auto& balls = schedule.changes[k].balls;
-        if (std::find(balls.begin(), balls.end(), a) != balls.end() || std::find(balls.begin(), balls.end(), b) != balls.end())
-            return k;
-    }
-    return std::nullopt;
-}
-
-void put_reference(const Scene& s, const World& w, std::vector<double>& row)
-{
-    const auto [a, b] = s.output.track_bonds.front();
-    const auto it = std::find_if(w.burgers_bonds.begin(), w.burgers_bonds.end(),
-                                 [&](const auto& x) { return x.a == a && x.b == b; });
-    if (it == w.burgers_bonds.end()) {   // broken: zeros, as the bond's own columns
-        row.insert(row.end(), 2, 0.0);
-        return;
-    }
-    const auto& p = it->params.normal;
-    const oracle::BurgersConstants c{p.k_maxwell, p.c_maxwell, p.k_kelvin, p.c_kelvin};
-    const Vec3 n = (w.balls[b].position - w.balls[a].position).normalized();
-    if (s.output.reference == "burgers_creep") {
-        const double pull = !w.balls[a].fixed ? -w.balls[a].applied_force.dot(n) : w.balls[b].applied_force.dot(n);
-        row.push_back(-pull);
-        row.push_back(pull * oracle::creep_compliance(c, w.time));
-    } else {
-        const double rate = (w.balls[a].velocity - w.balls[b].velocity).dot(n);
-        const auto k = bond_change(s.schedule, a, b);
-        if (k && s.schedule.next > *k) {   // reversed: the rate now is -v
-            const double t1 = application_time(s.schedule.changes[*k].time, w.settings.dt);
-            row.push_back(oracle::ramp_unload_force(c, -rate, t1, w.time));
-            row.push_back(rate * (2.0 * t1 - w.time));
-        } else {
-            row.push_back(oracle::ramp_force(c, rate, w.time));
-            row.push_back(-rate * w.time);
-        }
-    }
-}
-
 }  // namespace
 
 std::vector<HistoryColumn> history_columns(const Scene& s)
@@ -119,7 +71,6 @@ std::vector<HistoryColumn> history_columns(const Scene& s)
         c.push_back({n + ".tau_max", "Pa"});
         c.push_back({n + ".intact", "-"});
     }
-    if (!s.output.reference.empty()) c.insert(c.end(), {{"reference.force_n", "N"}, {"reference.stretch", "m"}});
     return c;
 }
 
@@ -168,7 +119,6 @@ std::vector<double> history_row(const Scene& s, const World& w)
         row.push_back(tau_max);
         row.push_back(1.0);
     }
-    if (!s.output.reference.empty()) put_reference(s, w, row);
     return row;
 }
 
@@ -195,6 +145,7 @@ CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& f
     std::vector<std::string> names;
     for (const auto& c : history_columns(s)) names.push_back(c.name);
     if (p.history_columns != names) refuse("other history columns", "the columns of this scene's history");
+    s.steps = steps_of(s, w.settings.dt);
     if (p.step >= s.steps || p.schedule_next > s.schedule.changes.size())
         refuse("step " + std::to_string(p.step), "a step before the scene's last, " + std::to_string(s.steps));
     s.world = std::move(w);
@@ -204,13 +155,43 @@ CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& f
 
 }  // namespace
 
+std::int64_t steps_of(const Scene& s, double dt)
+{
+    return s.duration ? static_cast<std::int64_t>(std::ceil(*s.duration / dt - 1e-9)) : s.steps;
+}
+
+bool records_history(const Scene& s, std::int64_t k) { return k % s.output.history_every == 0 || k == s.steps; }
+
+void step_scene(Scene& s, std::int64_t first, const std::function<void(std::int64_t)>& after_step)
+{
+    for (std::int64_t k = first; k <= s.steps; ++k) {
+        apply_due(s.schedule, s.world);   // changes due at t^{k-1}: motion over the coming step
+        advance(s.world);
+        after_step(k);
+    }
+}
+
+void prepare_scene(Scene& s)
+{
+    try {
+        prepare(s.world);
+    } catch (const NoTimeStepEstimate&) {
+        throw InputError(s.path, {{"run.dt_safety", format_number(s.world.settings.dt_safety),
+                                   "no ball moves or has a spring, so there is no estimate: give run.dt [s]"}});
+    }
+    s.steps = steps_of(s, s.world.settings.dt);
+}
+
 RunSummary run_scene(Scene& s, const RunOptions& options)
 {
     using clock = std::chrono::steady_clock;
     std::optional<CheckpointInfo::RunProgress> resumed;
     if (!options.restart.empty()) resumed = restore_run(s, options.restart);   // saved prepared
     World& w = s.world;
-    if (!resumed) prepare(w);
+    if (!resumed) prepare_scene(s);
+    if (options.verbose)
+        std::cout << "scene " << s.name << ": " << w.balls.size() << " balls, " << w.bonds.size() << " bonds, "
+                  << w.walls.size() << " walls, " << s.steps << " steps of dt = " << w.settings.dt << " s\n";
     RunSummary summary;
     summary.dt = w.settings.dt;
     summary.dt_estimate = estimate_critical_time_step(w).dt;
@@ -235,10 +216,8 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
 
     const auto start = clock::now();
     auto last_print = start;
-    for (std::int64_t k = first; k <= s.steps; ++k) {
-        apply_due(s.schedule, w);   // changes due at t^{k-1}: motion over the coming step
-        advance(w);
-        if (k % s.output.history_every == 0 || k == s.steps) history.rows.push_back(history_row(s, w));
+    step_scene(s, first, [&](std::int64_t k) {
+        if (records_history(s, k)) history.rows.push_back(history_row(s, w));
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
             writer.add_snapshot(snapshot_of(w));
         if (options.checkpoint_every > 0 && k % options.checkpoint_every == 0 && k < s.steps) {
@@ -255,7 +234,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
                          static_cast<long long>(k), static_cast<long long>(s.steps), w.time, rate,
                          (s.steps - k) / rate);
         }
-    }
+    });
     if (options.progress) std::fprintf(stderr, "\r%*s\r", 70, "");
     writer.finish(history, w.breakages);
     summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();

@@ -1,4 +1,4 @@
-// io/run.hpp -- run a scene: prepare, step, record history and snapshots, write results.
+// drivers/run.hpp -- run a scene: prepare, step, record history and snapshots, write results.
 #pragma once
 #include "io/results.hpp"
 #include "io/scene.hpp"
@@ -11,7 +11,7 @@ namespace adem {
 struct RunOptions {
     std::filesystem::path output_directory;   // overrides scene.output.directory when not empty
     bool progress = false;                    // progress line on stderr (terminal only)
-    bool verbose = false;                     // [specimen] scenes: what is made and measured, on stdout
+    bool verbose = false;                     // what is built, made and measured, on stdout
     // Scene runs only (not [specimen] scenes, whose tests start from the saved specimen):
     std::int64_t checkpoint_every = 0;        // > 0: save DIR/STEM_checkpoint.h5 every this many steps
     std::filesystem::path restart;            // continue the run saved in this checkpoint
@@ -25,6 +25,20 @@ struct RunSummary {
     double dt = 0.0;               // [s]
     double dt_estimate = 0.0;      // at the start [s]
 };
+
+// Prepares the scene's World (engine/step.hpp: the time step from the scene's rule) and
+// sets s.steps from run.duration when the scene gives one. InputError when run.dt_safety
+// has no estimate to take a fraction of.
+void prepare_scene(Scene& s);
+// The steps of a run at time step dt: run.steps, or ceil(run.duration / dt).
+std::int64_t steps_of(const Scene& s, double dt);
+
+// Steps a prepared scene from step `first` to its last as `asphalt-dem run` does: the
+// [[schedule]] changes due at t^{k-1} (engine/schedule.hpp), then step k; after_step(k)
+// after each.
+void step_scene(Scene& s, std::int64_t first, const std::function<void(std::int64_t)>& after_step);
+// Whether step k gives a history row: every output.history_every steps, and the last.
+bool records_history(const Scene& s, std::int64_t k);
 
 // The history columns of a scene, and one row of them for the world now.
 std::vector<HistoryColumn> history_columns(const Scene& s);

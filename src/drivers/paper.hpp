@@ -1,7 +1,7 @@
-// io/paper.hpp -- the paper-comparison figures (`asphalt-dem paper [--quick] [-o DIR]`).
+// drivers/paper.hpp -- the paper-comparison figures (`asphalt-dem paper [--quick] [-o DIR]`).
 //
 // run_paper runs every study of options.studies_dir (*.toml, sorted by name) with its
-// output under DIR/studies (io/study.hpp), then writes into DIR:
+// output under DIR/studies (drivers/study.hpp), then writes into DIR:
 //   study_NAME.png            the study's uniaxial Young's modulus against its parameter
 //   study_NAME_QUANTITY.png   a second figure where it is the study's point (paper_study_figures)
 //   stress_strain_speeds.png  loading_speed: stress-strain curves (first seed), one per strain rate
@@ -10,6 +10,7 @@
 //   figures.md                each figure, what it shows and its source run
 // Every file is written .partial and renamed when complete.
 #pragma once
+#include "io/history.hpp"
 #include "io/plots.hpp"
 
 #include <filesystem>
@@ -17,16 +18,6 @@
 #include <vector>
 
 namespace adem {
-
-// A lab history CSV (io/lab_run.hpp STEM_TEST.csv): column names without their " [unit]".
-struct HistoryTable {
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> rows;
-    const std::vector<double>& row(std::size_t i) const { return rows[i]; }
-    std::size_t column(const std::string& name) const;   // throws std::runtime_error when absent
-};
-
-HistoryTable read_history_csv(const std::filesystem::path& csv);
 
 // One curve of an overlay: the series title and the history it is read from.
 struct CurveSource {

@@ -1,6 +1,6 @@
 // Bond strength sampling (physics.md §2.4, C2.3): truncated normal and Weibull
 // moments against closed forms, positivity, reproducible per (seed, pair, stream).
-#include "laws/strength.hpp"
+#include "specimen/strength.hpp"
 
 #include <gtest/gtest.h>
 

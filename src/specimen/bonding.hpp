@@ -1,7 +1,7 @@
-// engine/bonding.hpp -- creating parallel bonds between ball pairs (physics.md §2).
+// specimen/bonding.hpp -- creating parallel bonds between ball pairs (physics.md §2).
 #pragma once
-#include "engine/world.hpp"
-#include "laws/strength.hpp"
+#include "world/world.hpp"
+#include "specimen/strength.hpp"
 
 #include <cstdint>
 #include <utility>
@@ -18,7 +18,7 @@ struct MasticBurgers {
     double kelvin_viscosity = 0.0;    // eta2 [Pa s]
 };
 
-// What a scene says about its bonds (seed Eqs. 2, 4, 8 and physics.md §2.4, §6).
+// What a scene says about its bonds (seed Eqs. 2, 4, 5 and physics.md §2.4, §6).
 struct BondSpec {
     enum class Law { parallel_bond, burgers_bond };
     Law law = Law::parallel_bond;

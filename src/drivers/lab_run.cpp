@@ -1,12 +1,13 @@
-// io/lab_run.cpp -- see lab_run.hpp.
-#include "io/lab_run.hpp"
+// drivers/lab_run.cpp -- see lab_run.hpp.
+#include "drivers/lab_run.hpp"
 
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
+#include "io/csv.hpp"
 #include "io/plots.hpp"
 
+#include <charconv>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -31,16 +32,13 @@ namespace {
 
 void write_summary(const fs::path& path, const std::vector<LabSummaryRow>& rows)
 {
-    const fs::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial);
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-        out << "test,quantity,value,unit\n";
-        out.precision(10);
-        for (const LabSummaryRow& r : rows) out << r.test << ',' << r.quantity << ',' << r.value << ',' << r.unit << '\n';
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
+    std::vector<std::vector<std::string>> cells;
+    for (const LabSummaryRow& r : rows) {
+        char value[32];   // %.10g, independent of the locale
+        const auto end = std::to_chars(value, value + sizeof value, r.value, std::chars_format::general, 10).ptr;
+        cells.push_back({r.test, r.quantity, std::string(value, end), r.unit});
     }
-    fs::rename(partial, path);
+    write_csv(path, {"test", "quantity", "value", "unit"}, cells);
 }
 
 World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary& summary, std::vector<LabSummaryRow>& rows,

@@ -1,17 +1,14 @@
-// io/lab_curves.cpp -- see lab_curves.hpp.
-#include "io/lab_curves.hpp"
+// io/lab_tables.cpp -- see lab_tables.hpp.
+#include "io/lab_tables.hpp"
 
 #include "core/check.hpp"
-#include "io/csv_out.hpp"
+#include "io/csv.hpp"
 #include "io/plots.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace adem {
@@ -32,26 +29,6 @@ std::string lower(std::string s)
 {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
-}
-
-std::vector<std::string> split(const std::string& line)
-{
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream in(line);
-    while (std::getline(in, cell, ',')) cells.push_back(trim(cell));
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    return cells;
-}
-
-bool parse_double(const std::string& s, double& out)
-{
-    if (s.empty()) return false;
-    const char* b = s.data();
-    const char* e = s.data() + s.size();
-    if (*b == '+') ++b;
-    const auto r = std::from_chars(b, e, out);
-    return r.ec == std::errc() && r.ptr == e && std::isfinite(out);
 }
 
 std::string where(int line, std::size_t column, const std::string& header)
@@ -129,43 +106,35 @@ void check_increasing(const LabTable& t, const LabColumn& c, std::size_t begin, 
 
 LabTable read_lab_table(const std::filesystem::path& path, const ReadLabOptions& options)
 {
-    std::ifstream in(path);
-    if (!in) throw InputError(path.string(), {{"file", "", "cannot be opened for reading"}});
+    const CsvTable csv = read_csv(path);
     LabTable t;
     t.path = path.string();
     std::vector<Problem> problems;
-    bool have_header = false;
-    std::string raw;
-    for (int line = 1; std::getline(in, raw); ++line) {
-        const std::string s = trim(raw);
-        if (s.empty()) continue;
-        if (s[0] == '#') {
-            const std::string text = trim(s.substr(1));
-            t.comments.push_back(text);
-            if (lower(text).rfind("source:", 0) == 0 && t.source.empty()) {
-                t.source = trim(text.substr(7));
-                if (t.source.empty())
-                    add(problems, {"line " + std::to_string(line) + " (# source:)", "",
-                                   "must say where the data come from (a report, a repository and file)"});
-            }
-            continue;
+    for (std::size_t k = 0; k < csv.comments.size(); ++k) {
+        const std::string& text = csv.comments[k];
+        t.comments.push_back(text);
+        if (lower(text).rfind("source:", 0) == 0 && t.source.empty()) {
+            t.source = trim(text.substr(7));
+            if (t.source.empty())
+                add(problems, {"line " + std::to_string(csv.comment_lines[k]) + " (# source:)", "",
+                               "must say where the data come from (a report, a repository and file)"});
         }
-        const std::vector<std::string> cells = split(s);
-        if (!have_header) {
-            have_header = true;
-            for (std::size_t c = 0; c < cells.size(); ++c) {
-                LabColumn col;
-                col.header = cells[c];
-                if (!split_header(cells[c], col.name, col.unit))
-                    add(problems, {where(line, c, ""), "\"" + cells[c] + "\"",
-                                   "a header cell \"name [unit]\" with a unit: " + known_units()});
-                else if (!find_unit(col.unit, col.unit_info))
-                    add(problems, {where(line, c, cells[c]), "\"" + col.unit + "\"",
-                                   "unknown unit; known: " + known_units()});
-                t.columns.push_back(std::move(col));
-            }
-            continue;
-        }
+    }
+    const bool have_header = !csv.header.empty();
+    for (std::size_t c = 0; c < csv.header.size(); ++c) {
+        LabColumn col;
+        col.header = csv.header[c];
+        if (!split_header(csv.header[c], col.name, col.unit))
+            add(problems, {where(csv.header_line, c, ""), "\"" + csv.header[c] + "\"",
+                           "a header cell \"name [unit]\" with a unit: " + known_units()});
+        else if (!find_unit(col.unit, col.unit_info))
+            add(problems, {where(csv.header_line, c, csv.header[c]), "\"" + col.unit + "\"",
+                           "unknown unit; known: " + known_units()});
+        t.columns.push_back(std::move(col));
+    }
+    for (std::size_t r = 0; r < csv.rows.size(); ++r) {
+        const std::vector<std::string>& cells = csv.rows[r];
+        const int line = csv.lines[r];
         if (cells.size() != t.columns.size()) {
             add(problems, {"line " + std::to_string(line), std::to_string(cells.size()) + " fields",
                            "every row has the header's " + std::to_string(t.columns.size()) + " fields"});
@@ -175,7 +144,7 @@ LabTable read_lab_table(const std::filesystem::path& path, const ReadLabOptions&
         for (std::size_t c = 0; c < cells.size(); ++c) {
             LabColumn& col = t.columns[c];
             double v = 0.0;
-            if (!parse_double(cells[c], v)) {
+            if (!parse_csv_number(cells[c], csv.decimal_comma, v)) {
                 add(problems, {where(line, c, col.header), "\"" + cells[c] + "\"",
                                "a finite number (decimal point, optional exponent)"});
                 v = std::nan("");
@@ -294,21 +263,10 @@ void write_lab_csv(const std::filesystem::path& path, const std::string& source,
 {
     if (headers.size() != columns.size() || columns.empty())
         throw std::invalid_argument("write_lab_csv: one header per column, at least one column");
-    const std::filesystem::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot open " + partial.string() + " for writing");
-        out << "# source: " << source << '\n';
-        for (std::size_t j = 0; j < headers.size(); ++j) out << (j ? "," : "") << headers[j];
-        out << '\n';
-        for (std::size_t i = 0; i < columns[0].size(); ++i) {
-            for (std::size_t j = 0; j < columns.size(); ++j) out << (j ? "," : "") << full_precision(columns[j].at(i));
-            out << '\n';
-        }
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    std::filesystem::rename(partial, path);
+    std::vector<std::vector<std::string>> rows(columns[0].size());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (const auto& column : columns) rows[i].push_back(full_precision(column.at(i)));
+    write_csv(path, headers, rows, {"source: " + source});
 }
 
 void plot_alignment(const std::filesystem::path& png, const LabCurve& measured, const LabCurve& simulated,

@@ -1,4 +1,4 @@
-// engine/world.hpp -- everything one simulation holds, as plain data.
+// world/world.hpp -- everything one simulation holds, as plain data.
 //
 // One homogeneous set per law, chosen when the scene is read: a scene without
 // bonds has an empty bond set and pays nothing for it; a ball-ball law "none"
@@ -44,7 +44,12 @@ struct Breakage {
 };
 
 struct Settings {
-    double dt = 0.0;                  // time step [s]
+    // The time step. The engine alone writes `dt` (engine/step.hpp: prepare(), follow_estimate()),
+    // from the rule the caller sets: exactly one of dt_fixed and dt_safety is > 0.
+    double dt = 0.0;                  // time step in use [s]
+    double dt_fixed = 0.0;            // > 0: this time step [s], refused above the estimate at every rebuild
+    double dt_safety = 0.0;           // > 0: dt = dt_safety x the estimate (physics.md §7.3) at prepare()
+    bool dt_follows_estimate = false; // with dt_safety: again at every neighbour-list rebuild (PFC style)
     double local_damping = 0.0;       // alpha_d, physics.md §7.4 [-]
     Vec3 gravity = Vec3::Zero();      // [m/s^2]
     bool allow_unstable_dt = false;   // run above the estimated limit (stability studies)
@@ -52,8 +57,6 @@ struct Settings {
     int energy_check_every = 100;     // steps between energy blow-up checks
     double blowup_factor = 1.0e4;     // stop when E_kin + E_stored > factor x energy budget
     int threads = 1;                  // force-loop threads; results do not depend on it
-    double auto_dt_safety = 0.0;      // 0: fixed dt, refused above the estimate; > 0: dt = this x the
-                                      // estimate, recomputed at every neighbour-list rebuild (PFC style)
 };
 
 // Energy ledger (physics.md §7): what came in, what is stored, what is moving.
@@ -62,6 +65,21 @@ struct EnergyLedger {
     double work_in = 0.0;        // net work of walls, prescribed balls, loads, gravity [J]
     double work_in_abs = 0.0;    // the same with every increment counted positive [J]
     double damping = 0.0;        // work removed by local damping (>= 0) [J]
+};
+
+// What one pair of a set contributes in one step (stage 4 terms): a gets F and
+// branch_a x F + M, b gets -F and branch_b x (-F) - M. A bond that breaks carries nothing
+// and records how it broke, for the breakage log.
+struct PairLoad {
+    Vec3 force = Vec3::Zero();      // on a [N]
+    Vec3 moment_a = Vec3::Zero();   // [N m]
+    Vec3 moment_b = Vec3::Zero();   // [N m]
+    bool active = false;            // carries load this step
+    bool broken = false;            // a bond that breaks this step (physics.md §2.3)
+    BreakMode mode = BreakMode::none;
+    double sigma_max = 0.0;         // at breakage [Pa]
+    double tau_max = 0.0;           // at breakage [Pa]
+    Vec3 point = Vec3::Zero();      // contact point at breakage [m]
 };
 
 // The law of ball-ball contacts (scene [contacts] ball_ball). Bonds act in parallel with it.
@@ -107,7 +125,11 @@ struct World {
     std::vector<Vec3> clump_net_force;    // [N]
     std::vector<Vec3> clump_net_moment;   // [N m]
 
-    // Neighbour-list bookkeeping (detect/).
+    // Per-step scratch of the engine (engine/step.cpp): one load slot per pair of the set
+    // being updated, reused every step so the hot loop never allocates. Meaningless between steps.
+    std::vector<PairLoad> pair_loads;
+
+    // Neighbour-list bookkeeping, written by the engine alone (detect/, engine/).
     bool needs_detection = true;
     std::vector<Vec3> positions_at_detection;
     std::vector<Vec3> wall_points_at_detection;

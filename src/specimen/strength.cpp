@@ -1,4 +1,4 @@
-#include "laws/strength.hpp"
+#include "specimen/strength.hpp"
 
 #include <cmath>
 #include <gsl/gsl_cdf.h>

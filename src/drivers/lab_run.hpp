@@ -1,4 +1,4 @@
-// io/lab_run.hpp -- run a [specimen] scene: make (or reuse) the specimen, then each
+// drivers/lab_run.hpp -- run a [specimen] scene: make (or reuse) the specimen, then each
 // [[test]] on its own copy of it, and write the results.
 //
 // Files in the output directory (STEM = output.stem, default scene.name):
@@ -11,7 +11,7 @@
 //   STEM_summary.csv       one tidy table: test, quantity, value, unit (written last)
 // Every file is written as .partial and renamed when complete.
 #pragma once
-#include "io/run.hpp"
+#include "drivers/run.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,11 +1,11 @@
-// io/paper.cpp -- see paper.hpp.
-#include "io/paper.hpp"
+// drivers/paper.cpp -- see paper.hpp.
+#include "drivers/paper.hpp"
 
-#include "io/study.hpp"
+#include "drivers/study.hpp"
+#include "io/text_file.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -15,44 +15,11 @@ namespace adem {
 
 namespace fs = std::filesystem;
 
-std::size_t HistoryTable::column(const std::string& name) const
-{
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end()) throw std::runtime_error("history has no column " + name);
-    return static_cast<std::size_t>(it - columns.begin());
-}
-
-HistoryTable read_history_csv(const fs::path& csv)
-{
-    std::ifstream in(csv);
-    if (!in) throw std::runtime_error("cannot read " + csv.string());
-    HistoryTable t;
-    std::string line;
-    if (!std::getline(in, line)) throw std::runtime_error(csv.string() + " is empty");
-    std::stringstream header(line);
-    std::string cell;
-    while (std::getline(header, cell, ',')) {
-        const auto unit = cell.find(" [");
-        t.columns.push_back(cell.substr(0, unit));
-    }
-    while (std::getline(in, line)) {
-        if (line.empty()) continue;
-        std::vector<double> row;
-        std::stringstream s(line);
-        while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
-        if (row.size() != t.columns.size())
-            throw std::runtime_error(csv.string() + ": a row has " + std::to_string(row.size()) + " cells, the header " +
-                                     std::to_string(t.columns.size()));
-        t.rows.push_back(std::move(row));
-    }
-    return t;
-}
-
 PlotSpec history_overlay(const std::vector<CurveSource>& sources, const std::string& x_column, const std::string& y_column)
 {
     PlotSpec p;
     for (const CurveSource& src : sources) {
-        const HistoryTable t = read_history_csv(src.csv);
+        const History t = read_history_csv(src.csv);
         const std::size_t ix = t.column(x_column), iy = t.column(y_column);
         PlotSeries s;
         s.title = src.title;
@@ -119,18 +86,6 @@ std::vector<std::string> paper_study_figures(const std::string& study_name)
 
 namespace {
 
-void write_text(const fs::path& path, const std::string& text)
-{
-    const fs::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial);
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-        out << text;
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    fs::rename(partial, path);
-}
-
 void copy_figure(const fs::path& from, const fs::path& to)
 {
     const fs::path partial = to.string() + ".partial";
@@ -183,7 +138,7 @@ void write_figures_md(const fs::path& path, const std::vector<PaperFigure>& figu
       << "Written by `asphalt-dem paper" << (quick ? " --quick" : "") << "`; the study runs are in studies/.\n\n"
       << "| figure | what it shows | source |\n|---|---|---|\n";
     for (const PaperFigure& f : figures) s << "| " << f.file << " | " << f.shows << " | " << f.source << " |\n";
-    write_text(path, s.str());
+    write_file_atomically(path, s.str());
 }
 
 PaperResult run_paper(const PaperOptions& options)

@@ -1,5 +1,5 @@
-// io/study.hpp -- a parametric study: one [specimen] scene run once per (value, seed),
-// collected into one tidy table (`asphalt-dem study STUDY_FILE`).
+// io/study_file.hpp -- a study file: a parametric study of one [specimen] scene, read and
+// validated into one Scene per (value, seed) before anything is run (drivers/study.hpp runs it).
 //
 // Study file (TOML; unknown keys are errors):
 //   [study]  name (default: the file's stem; no '/'), description,
@@ -26,26 +26,7 @@
 // toml++ and validated by parse_scene like any scene, before anything is run or written.
 // Clumps vs spheres: parameter "specimen.clumps.fraction" (the base scene names the key).
 //
-// Output, DIR = output.directory, STEM = name (name_quick with --quick):
-//   DIR/STEM/value_<i>_seed_<s>/  the lab run of each variant (io/lab_run.hpp files)
-//   DIR/STEM/specimens/specimen_<hash>.h5 (+ .csv: its packing rows)  shared by every
-//                       variant whose specimen fingerprint is the same (hash = FNV-1a of it),
-//                       so parameters that do not make the specimen (test rates, tests'
-//                       keys) pack once per seed; bonds are part of the specimen
-//   DIR/STEM.csv        the tidy table: study, parameter, parameter_value (text),
-//                       parameter_number (empty when not a number), seed, test, quantity,
-//                       value, unit; one row per (value, seed, test, quantity), variants in
-//                       order (values outer, seeds inner). Wall-clock rows (seconds,
-//                       packing_seconds, prepare_seconds) are left out: the table of a
-//                       study is the same on every run
-//   DIR/STEM.h5         the same table, one 1-D dataset per column in group /table
-//                       (strings; parameter_number and value doubles, NaN = not a number;
-//                       seed int64), the study file's text as attribute study_text
-//   DIR/STEM_TEST_QUANTITY.png  youngs_modulus, poisson_ratio, peak_stress, strain_at_end, broken_tension
-//                       against the parameter value: each seed's points and their mean
-// Tables are written .partial and renamed when complete.
 #pragma once
-#include "io/run.hpp"
 #include "io/scene.hpp"
 
 #include <cstdint>
@@ -73,26 +54,7 @@ struct Study {
     std::vector<StudyVariant> variants;
 };
 
-struct StudyRow {
-    std::string parameter_value;
-    std::optional<double> parameter_number;
-    std::uint64_t seed = 0;
-    std::string test, quantity;
-    double value = 0.0;
-    std::string unit;
-};
-
-struct StudyResult {
-    std::filesystem::path csv, h5;
-    std::vector<std::filesystem::path> figures;
-    std::vector<StudyRow> rows;
-    double wall_seconds = 0.0;
-};
-
 // Reads and validates the study and every variant's scene; throws InputError, writes nothing.
 Study read_study(const std::string& path, bool quick);
-
-// Runs every variant (options.output_directory overrides the study's) and writes the table.
-StudyResult run_study(const Study& study, const RunOptions& options);
 
 }  // namespace adem

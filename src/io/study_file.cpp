@@ -1,19 +1,9 @@
-// io/study.cpp -- see study.hpp.
-#include "io/study.hpp"
+// io/study_file.cpp -- see study_file.hpp.
+#include "io/study_file.hpp"
 
-#include "core/check.hpp"
-#include "io/hdf5_file.hpp"
-#include "io/lab_run.hpp"
-#include "io/plots.hpp"
+#include "io/toml_reader.hpp"
 
-#include <toml++/toml.h>
-
-#include <chrono>
 #include <cmath>
-#include <fstream>
-#include <iostream>
-#include <limits>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -22,29 +12,6 @@ namespace adem {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string value_text(const toml::node& n, bool quote_strings)
-{
-    std::ostringstream out;
-    if (auto s = n.as_string()) out << (quote_strings ? "\"" + s->get() + "\"" : s->get());
-    else if (auto d = n.as_floating_point()) out << format_number(d->get());
-    else if (auto i = n.as_integer()) out << i->get();
-    else if (auto b = n.as_boolean()) out << (b->get() ? "true" : "false");
-    else if (auto a = n.as_array()) {
-        out << "[";
-        for (std::size_t k = 0; k < a->size(); ++k) out << (k ? ", " : "") << value_text(*a->get(k), true);
-        out << "]";
-    } else if (auto t = n.as_table()) {
-        out << "{ ";
-        bool first = true;
-        for (auto&& [key, v] : *t) {
-            out << (first ? "" : ", ") << key.str() << " = " << value_text(v, true);
-            first = false;
-        }
-        out << " }";
-    }
-    return out.str();
-}
 
 // One step of a key path: a key, then an optional array index.
 struct PathStep {
@@ -128,15 +95,6 @@ std::string set_at(toml::table& root, const std::string& path, const toml::node&
     return "";
 }
 
-std::string read_text(const fs::path& p, bool& ok)
-{
-    std::ifstream in(p, std::ios::binary);
-    ok = static_cast<bool>(in);
-    std::ostringstream s;
-    if (ok) s << in.rdbuf();
-    return s.str();
-}
-
 std::string dquote(const std::string& s) { return "\"" + s + "\""; }
 
 // The seeds of `node` (an array of distinct integers >= 0), problems into `problems`.
@@ -190,188 +148,6 @@ std::string join(const std::vector<std::string>& keys, const char* sep)
     return out;
 }
 
-std::string csv_field(const std::string& s)
-{
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string out = "\"";
-    for (char c : s) out += (c == '"' ? std::string("\"\"") : std::string(1, c));
-    return out + "\"";
-}
-
-std::string number_text(const std::optional<double>& x) { return x ? format_number(*x) : ""; }
-
-std::uint64_t fnv1a(const std::string& s)
-{
-    std::uint64_t h = 14695981039346656037ull;
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
-bool wall_clock(const std::string& quantity)
-{
-    return quantity == "seconds" || quantity == "packing_seconds" || quantity == "prepare_seconds";
-}
-
-void write_rows_csv(const fs::path& path, const std::string& header, const std::vector<std::string>& lines)
-{
-    const fs::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial);
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-        out << header << '\n';
-        for (const std::string& l : lines) out << l << '\n';
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    fs::rename(partial, path);
-}
-
-// The specimen's rows (packing, bonds) beside a shared specimen file, replayed on reuse.
-void save_specimen_rows(const fs::path& path, const std::vector<LabSummaryRow>& rows)
-{
-    std::vector<std::string> lines;
-    for (const LabSummaryRow& r : rows)
-        if (r.test == "specimen") lines.push_back(r.quantity + "," + format_number(r.value) + "," + r.unit);
-    write_rows_csv(path, "quantity,value,unit", lines);
-}
-
-std::vector<LabSummaryRow> load_specimen_rows(const fs::path& path)
-{
-    std::vector<LabSummaryRow> rows;
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);   // header
-    while (std::getline(in, line)) {
-        std::stringstream s(line);
-        LabSummaryRow r{"specimen", "", 0.0, ""};
-        std::string v;
-        std::getline(s, r.quantity, ',');
-        std::getline(s, v, ',');
-        std::getline(s, r.unit, ',');
-        r.value = std::stod(v);
-        rows.push_back(r);
-    }
-    return rows;
-}
-
-void write_table_h5(const fs::path& path, const Study& study, const std::vector<StudyRow>& rows)
-{
-    const fs::path partial = path.string() + ".partial";
-    std::vector<std::string> col_study, col_parameter, col_text, col_test, col_quantity, col_unit;
-    std::vector<double> col_number, col_value;
-    std::vector<std::int64_t> col_seed;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (const StudyRow& r : rows) {
-        col_study.push_back(study.name);
-        col_parameter.push_back(study.parameter);
-        col_text.push_back(r.parameter_value);
-        col_number.push_back(r.parameter_number.value_or(nan));
-        col_seed.push_back(static_cast<std::int64_t>(r.seed));
-        col_test.push_back(r.test);
-        col_quantity.push_back(r.quantity);
-        col_value.push_back(r.value);
-        col_unit.push_back(r.unit);
-    }
-    const std::vector<hsize_t> dims{rows.size()};
-    h5::Id file = h5::create_file(partial);
-    h5::write_attribute(file.get(), "program", std::string("asphalt-dem"));
-    h5::write_attribute(file.get(), "version", std::string(ADEM_VERSION));
-    h5::write_attribute(file.get(), "study_path", study.path);
-    h5::write_attribute(file.get(), "study_text", study.text);
-    {
-        h5::Id g = h5::create_group(file.get(), "table", true);
-        h5::write_strings(g.get(), "study", col_study);
-        h5::write_strings(g.get(), "parameter", col_parameter);
-        h5::write_strings(g.get(), "parameter_value", col_text);
-        h5::write_dataset<double>(g.get(), "parameter_number", col_number, dims);
-        h5::write_dataset<std::int64_t>(g.get(), "seed", col_seed, dims);
-        h5::write_strings(g.get(), "test", col_test);
-        h5::write_strings(g.get(), "quantity", col_quantity);
-        h5::write_dataset<double>(g.get(), "value", col_value, dims);
-        h5::write_strings(g.get(), "unit", col_unit);
-        g.close("H5Gclose", "/table");
-    }
-    h5::close_file(file, partial);
-    fs::rename(partial, path);
-}
-
-// One figure per quantity of interest present in the table.
-std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, const Study& study,
-                                 const std::vector<StudyRow>& rows)
-{
-    std::vector<fs::path> out;
-    const bool numeric = std::all_of(study.variants.begin(), study.variants.end(),
-                                     [](const StudyVariant& v) { return v.value_number.has_value(); });
-    std::string x_label;   // the keys set to each value: "specimen.diameter = specimen.height"
-    for (char c : study.parameter) x_label += c == '+' ? std::string(" = ") : std::string(1, c);
-    double x_scale = 1.0;
-    bool log_x = false;
-    if (numeric && !study.variants.empty()) {   // the unit the scene reader read the key in
-        std::set<std::string> units;
-        std::stringstream keys(study.parameter);
-        for (std::string key; std::getline(keys, key, '+');) {
-            const auto& known = study.variants.front().scene.key_units;
-            const auto u = known.find(key);
-            units.insert(u == known.end() ? "-" : u->second);
-        }
-        std::string unit = units.size() == 1 ? *units.begin() : "-";
-        if (unit == "Pa") { unit = "MPa"; x_scale = 1e-6; }
-        else if (unit == "m") { unit = "mm"; x_scale = 1e3; }
-        x_label += " [" + unit + "]";
-        // Values spanning a decade or more (a geometric series of moduli, viscosities) on a log axis.
-        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-        for (const StudyVariant& v : study.variants) lo = std::min(lo, *v.value_number), hi = std::max(hi, *v.value_number);
-        log_x = lo > 0.0 && hi >= 10.0 * lo;
-    }
-    if (!numeric) {
-        x_label += " (";
-        std::set<std::size_t> done;
-        for (const StudyVariant& v : study.variants)
-            if (done.insert(v.value_index).second)
-                x_label += (done.size() > 1 ? ", " : "") + std::to_string(v.value_index) + " = " + v.value_label;
-        x_label += ")";
-    }
-    std::vector<std::pair<std::string, std::string>> keys;   // (test, quantity), in table order
-    for (const StudyRow& r : rows)
-        if ((r.quantity == "youngs_modulus" || r.quantity == "poisson_ratio" || r.quantity == "peak_stress" ||
-             r.quantity == "strain_at_end" || r.quantity == "broken_tension") &&
-            std::find(keys.begin(), keys.end(), std::pair{r.test, r.quantity}) == keys.end())
-            keys.emplace_back(r.test, r.quantity);
-    for (const auto& [test, quantity] : keys) {
-        std::map<std::uint64_t, PlotSeries> per_seed;
-        std::map<double, std::pair<double, int>> sum;   // x -> (sum, count)
-        std::string unit;
-        for (const StudyRow& r : rows) {
-            if (r.test != test || r.quantity != quantity) continue;
-            unit = r.unit;
-            std::size_t index = 0;
-            for (const StudyVariant& v : study.variants)
-                if (v.value_text == r.parameter_value) index = v.value_index;
-            const double x = numeric ? *r.parameter_number : static_cast<double>(index);
-            PlotSeries& s = per_seed[r.seed];
-            s.title = "seed " + std::to_string(r.seed);
-            s.style = "points pointsize 1.5";
-            s.points.emplace_back(x, r.value);
-            sum[x].first += r.value;
-            sum[x].second += 1;
-        }
-        PlotSpec p;
-        p.title = study.name + ": " + test + " " + quantity;
-        p.x_label = x_label;
-        p.x_scale = x_scale;
-        p.log_x = log_x;
-        p.y_scale = unit == "Pa" ? 1e-6 : 1.0;
-        p.y_label = quantity + " [" + (unit == "Pa" ? std::string("MPa") : unit) + "]";
-        PlotSeries mean{"mean over seeds", {}, "linespoints pointtype 7"};
-        for (const auto& [x, sc] : sum) mean.points.emplace_back(x, sc.first / sc.second);
-        p.series.push_back(mean);
-        for (auto& [seed, s] : per_seed) p.series.push_back(s);
-        const fs::path png = dir / (stem + "_" + test + "_" + quantity + ".png");
-        plot_lines(png, p);
-        out.push_back(png);
-    }
-    return out;
-}
-
 }  // namespace
 
 Study read_study(const std::string& path, bool quick)
@@ -379,17 +155,8 @@ Study read_study(const std::string& path, bool quick)
     Study st;
     st.path = path;
     st.quick = quick;
-    bool readable = false;
-    st.text = read_text(path, readable);
-    if (!readable) throw InputError(path, {{"(file)", "", "cannot be read"}});
-    toml::table root;
-    try {
-        root = toml::parse(st.text, path);
-    } catch (const toml::parse_error& e) {
-        std::ostringstream where;
-        where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-        throw InputError(path, {{"(syntax)", where.str(), std::string(e.description())}});
-    }
+    if (!read_file_text(path, st.text)) throw InputError(path, {{"(file)", "", "cannot be read"}});
+    const toml::table root = parse_toml(st.text, path);
     std::vector<Problem> problems;
     auto known = [&](const toml::table& t, const std::string& table, std::set<std::string> keys) {
         for (auto&& [k, v] : t)
@@ -466,9 +233,7 @@ Study read_study(const std::string& path, bool quick)
     if (const toml::node* n = t->get("scene")) {
         if (auto s = n->value_exact<std::string>(); s && !s->empty()) {
             scene_path = fs::path(path).parent_path() / *s;
-            bool ok = false;
-            scene_text = read_text(scene_path, ok);
-            if (!ok) problems.push_back({"study.scene", dquote(*s), "cannot be read (" + scene_path.string() +
+            if (!read_file_text(scene_path, scene_text)) problems.push_back({"study.scene", dquote(*s), "cannot be read (" + scene_path.string() +
                                                                         "; the path is relative to the study file)"});
         } else {
             problems.push_back({"study.scene", value_text(*n, true), "must be a path to a [specimen] scene file"});
@@ -482,7 +247,7 @@ Study read_study(const std::string& path, bool quick)
     if (!base.specimen)
         throw InputError(path, {{"study.scene", dquote(scene_path.string()), "must be a [specimen] scene (a study runs lab tests)"}});
     if (seeds.empty()) seeds.push_back(base.seed);
-    const toml::table base_root = toml::parse(scene_text, scene_path.string());
+    const toml::table base_root = parse_toml(scene_text, scene_path.string());
     const bool seed_only = keys.size() == 1 && keys[0] == "run.seed";
     if (seed_only) seeds = {0};   // the values are the seeds
 
@@ -526,58 +291,6 @@ Study read_study(const std::string& path, bool quick)
         }
     }
     return st;
-}
-
-StudyResult run_study(const Study& study, const RunOptions& options)
-{
-    const auto start = std::chrono::steady_clock::now();
-    const fs::path dir = options.output_directory.empty() ? study.output_directory : options.output_directory;
-    const std::string stem = study.name + (study.quick ? "_quick" : "");
-    const fs::path root = dir / stem;
-    fs::create_directories(root / "specimens");
-    StudyResult result;
-    for (std::size_t k = 0; k < study.variants.size(); ++k) {
-        const StudyVariant& v = study.variants[k];
-        Scene scene = v.scene;
-        char hash[17];
-        std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(scene.specimen_fingerprint)));
-        const fs::path specimen = root / "specimens" / ("specimen_" + std::string(hash) + ".h5");
-        const fs::path specimen_rows = root / "specimens" / ("specimen_" + std::string(hash) + ".csv");
-        scene.specimen_file = specimen.string();
-        RunOptions o = options;
-        o.output_directory = root / ("value_" + std::to_string(v.value_index) + "_seed_" + std::to_string(v.seed));
-        o.verbose = false;
-        if (options.verbose)
-            std::cout << "variant " << k + 1 << "/" << study.variants.size() << ": " << study.parameter << " = "
-                      << v.value_text << ", seed " << v.seed << std::flush;
-        const LabRunSummary r = run_lab_scene(scene, o);
-        std::vector<LabSummaryRow> rows;   // the specimen's rows, made now or saved when it was made
-        if (r.specimen_reused) {
-            if (fs::exists(specimen_rows)) rows = load_specimen_rows(specimen_rows);
-        } else {
-            save_specimen_rows(specimen_rows, r.rows);
-        }
-        for (const LabSummaryRow& x : r.rows)
-            if (!r.specimen_reused || x.test != "specimen") rows.push_back(x);
-        for (const LabSummaryRow& x : rows)
-            if (!wall_clock(x.quantity))
-                result.rows.push_back({v.value_text, v.value_number, v.seed, x.test, x.quantity, x.value, x.unit});
-        if (options.verbose)
-            std::cout << ": " << (r.specimen_reused ? "specimen reused, " : "specimen made, ") << r.wall_seconds
-                      << " s\n";
-    }
-    std::vector<std::string> lines;
-    for (const StudyRow& r : result.rows)
-        lines.push_back(csv_field(study.name) + "," + csv_field(study.parameter) + "," + csv_field(r.parameter_value) +
-                        "," + number_text(r.parameter_number) + "," + std::to_string(r.seed) + "," + csv_field(r.test) +
-                        "," + csv_field(r.quantity) + "," + format_number(r.value) + "," + csv_field(r.unit));
-    result.csv = dir / (stem + ".csv");
-    result.h5 = dir / (stem + ".h5");
-    write_rows_csv(result.csv, "study,parameter,parameter_value,parameter_number,seed,test,quantity,value,unit", lines);
-    write_table_h5(result.h5, study, result.rows);
-    result.figures = plot_study(dir, stem, study, result.rows);
-    result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
 }
 
 }  // namespace adem

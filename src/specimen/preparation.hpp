@@ -1,4 +1,4 @@
-// lab/specimen.hpp -- a prepared specimen: packed (specimen/packing.hpp), bonded, the
+// specimen/preparation.hpp -- a prepared specimen: packed (specimen/packing.hpp), bonded, the
 // mould removed for unconfined tests, and settled again.
 //
 // 1. pack_specimen(): graded spheres in the mould between two platens, in equilibrium.
@@ -11,7 +11,7 @@
 //    settled there (|sigma_top - sigma_s| <= 5 %, ratio < settle_ratio), so the bonds are
 //    made in a specimen that carries only the seating stress.
 // 2. The scene's ball-ball law replaces the packing's linear one (a Burger's contact
-//    starts from the current overlaps). Bonds (parallel or Burger's, engine/bonding.hpp) between every ball pair whose gap
+//    starts from the current overlaps). Bonds (parallel or Burger's, specimen/bonding.hpp) between every ball pair whose gap
 //    is at most gap_tolerance; they start unloaded, so the packing stays in equilibrium.
 // 3. The mould (wall "mould") is removed when remove_mould; the specimen relaxes the
 //    radial contact forces the mould held: it is cycled with local damping until
@@ -21,7 +21,7 @@
 //    Settings::auto_dt_safety = dt_safety: the tests follow the estimate at every
 //    neighbour-list rebuild, as new contacts form under load.
 #pragma once
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 #include "specimen/packing.hpp"
 
 #include <iosfwd>

@@ -1,4 +1,4 @@
-#include "engine/bonding.hpp"
+#include "specimen/bonding.hpp"
 
 #include "detect/neighbour_list.hpp"
 

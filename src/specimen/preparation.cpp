@@ -1,6 +1,7 @@
-// lab/specimen.cpp -- pack, bond, remove the mould, settle (see specimen.hpp).
-#include "lab/specimen.hpp"
+// specimen/preparation.cpp -- pack, bond, remove the mould, settle (see preparation.hpp).
+#include "specimen/preparation.hpp"
 
+#include "engine/changes.hpp"
 #include "engine/step.hpp"
 #include "lab/gauges.hpp"
 
@@ -83,11 +84,7 @@ std::size_t replace_with_clumps(World& w, double fraction, double aspect_ratio, 
         add_two_ball_clump(w.balls, w.clumps, b.position, b.radius, aspect_ratio, q.normalized(), density, b.material);
         ++made;
     }
-    w.contacts.clear();
-    w.burgers_contacts.clear();
-    w.wall_contacts.clear();
-    w.needs_detection = true;
-    w.prepared = false;
+    forget_pairs(w);
     return made;
 }
 
@@ -98,15 +95,12 @@ World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::os
         *progress << "packed " << report.packing.particles << " particles to solid fraction "
                   << report.packing.solid_fraction << " in " << report.packing.seconds << " s (unbalanced ratio "
                   << report.packing.unbalanced_ratio << ")\n";
-    // From here on dt follows the estimate at every rebuild (contacts form under load).
-    w.settings.auto_dt_safety = spec.dt_safety;
+    // From here on dt follows the estimate at every rebuild (contacts form under load; the
+    // clumps' smaller pebbles and inertia, then the bonds, change it: physics.md §7.3).
+    w.settings.dt_safety = spec.dt_safety;
+    w.settings.dt_follows_estimate = true;
     if (spec.clump_fraction > 0.0) {
         report.clumps = replace_with_clumps(w, spec.clump_fraction, spec.clump_aspect_ratio, spec.packing.seed);
-        World probe = w;   // smaller pebbles and clump inertia: a new time step (physics.md §7.3)
-        probe.settings.dt = 0.0;
-        probe.settings.allow_unstable_dt = true;
-        prepare(probe);
-        w.settings.dt = spec.dt_safety * estimate_critical_time_step(probe).dt;
         if (progress) *progress << "replaced " << report.clumps << " spheres by two-ball clumps (aspect ratio "
                                 << spec.clump_aspect_ratio << ")\n";
     }
@@ -131,16 +125,10 @@ World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::os
         const int mould = wall_named(w, "mould");
         if (mould >= 0) remove_wall(w, mould);
     }
-    // Fresh start with the bonds in: the time step from the estimate that now includes them.
+    // Fresh start with the bonds in: prepare() takes the time step from the estimate that
+    // now includes them.
     w.settings.allow_unstable_dt = false;
-    w.prepared = false;
-    w.needs_detection = true;
-    w.settings.dt = 0.0;
-    {
-        World probe = w;
-        prepare(probe);
-        w.settings.dt = spec.dt_safety * estimate_critical_time_step(probe).dt;
-    }
+    request_preparation(w);
     const auto start = std::chrono::steady_clock::now();
     report.settle_steps = settle(w, spec.settle_ratio, spec.settle_damping, spec.max_settle_steps);
     report.settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -149,17 +137,7 @@ World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::os
     if (progress)
         *progress << "bonded " << report.bonds << " pairs (coordination " << report.coordination
                   << "), settled in " << report.settle_steps << " steps to ratio " << report.settle_ratio << '\n';
-    for (Ball& b : w.balls) {
-        b.velocity = Vec3::Zero();
-        b.spin = Vec3::Zero();
-    }
-    for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
-    w.time = 0.0;
-    w.step = 0;
-    w.energy = {};
-    w.breakages.clear();
-    w.prepared = false;
-    w.needs_detection = true;
+    restart_at_rest(w);
     return w;
 }
 

@@ -1,4 +1,4 @@
-// io/lab_curves.hpp -- measured laboratory curves from CSV files, and their figures.
+// io/lab_tables.hpp -- measured laboratory curves from CSV files, and their figures.
 //
 // File format (comma-separated, one header line, then one line per point):
 //   # source: FHWA TFHRC, DSR sweep of ... (required: where the numbers come from)

@@ -1,0 +1,87 @@
+// io/toml_reader.hpp -- reading TOML input files (scenes, studies) the house way: every
+// problem collected, one line each naming the file, the key path, the value and what is
+// allowed (core/check.hpp InputError); unknown keys are errors, with the nearest known key
+// as a hint; every number is read with its unit, which is remembered by key path.
+#pragma once
+#include "core/check.hpp"
+#include "core/types.hpp"
+#include "io/text_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace adem {
+
+// Parses TOML text; a syntax error is an InputError naming the line and column.
+toml::table parse_toml(const std::string& text, const std::string& path_for_messages);
+
+// A node as it appears in a message: strings quoted, numbers shortest round-trip, arrays
+// inline, tables as {...}.
+std::string node_text(const toml::node& n);
+
+// A value as a label: strings unquoted unless `quote_strings`, arrays and inline tables
+// written out ({ k = v, ... }).
+std::string value_text(const toml::node& n, bool quote_strings);
+
+// Collects every problem; reads typed values with their constraints. finish() throws the
+// InputError listing them all.
+class TomlReader {
+public:
+    explicit TomlReader(std::string file) : file_(std::move(file)) {}
+
+    void problem(const std::string& field, const std::string& value, const std::string& allowed);
+    void finish() const;
+    bool ok() const { return problems_.empty(); }
+    // The unit of every number read so far, by key path ("bonds.kelvin_modulus" -> "Pa").
+    const std::map<std::string, std::string>& units() const { return units_; }
+
+    // Unknown keys are errors, with the nearest known key as a hint.
+    void known_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys);
+
+    static std::string join(const std::string& path, const std::string& key);
+
+    // A number; `rule` returns the empty string when the value is allowed.
+    std::optional<double> number(const toml::table& t, const std::string& path, const char* key,
+                                 bool required, const std::string& unit,
+                                 const std::function<std::string(double)>& rule = {});
+
+    std::optional<std::int64_t> integer(const toml::table& t, const std::string& path, const char* key,
+                                        bool required, std::int64_t min_value);
+
+    std::optional<bool> boolean(const toml::table& t, const std::string& path, const char* key);
+
+    std::optional<std::string> text(const toml::table& t, const std::string& path, const char* key,
+                                    bool required);
+
+    // One of a fixed set of names.
+    std::optional<std::string> choice(const toml::table& t, const std::string& path, const char* key,
+                                      bool required, const std::vector<std::string>& known);
+
+    std::optional<Vec3> vector3(const toml::table& t, const std::string& path, const char* key,
+                                bool required, const std::string& unit);
+
+    // A list of finite numbers [x0, x1, ...] (at least one).
+    std::optional<std::vector<double>> numbers(const toml::table& t, const std::string& path, const char* key,
+                                               bool required, const std::string& unit);
+
+    const toml::table* table(const toml::table& t, const std::string& path, const char* key, bool required);
+
+    // An array of tables ([[key]]); empty when absent.
+    std::vector<const toml::table*> tables(const toml::table& t, const std::string& path, const char* key);
+
+private:
+    std::string file_;
+    std::vector<Problem> problems_;
+    std::map<std::string, std::string> units_;
+};
+
+
+
+}  // namespace adem

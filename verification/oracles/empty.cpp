@@ -1,1 +1,0 @@
-// Keeps the oracle library non-empty before any oracle exists.
