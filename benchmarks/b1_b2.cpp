@@ -117,7 +117,7 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y)
     return f;
 }
 
-// Affine (Voigt) stiffness of the block between its fixed layers, physics.md §8.2: the
+// Affine (Voigt) stiffness of the block between its fixed layers, theory.md §8.2: the
 // uniform strain u/H along z costs sum_c l^2 (K_n n_z^4 + K_s n_z^2 (1 - n_z^2)) u^2 / (2 H^2)
 // (bond and contact springs in parallel; contacts count where the strain closes them),
 // and the relaxed block is never stiffer than that.
@@ -229,7 +229,7 @@ World make_b2(int cells, int threads)
 //
 // Work dissipated by Coulomb slip in the step just taken: for each sliding contact,
 // |F_s| times the slip (|F_trial| - |F_s|) / K_s, F_trial being the law's update with
-// no friction limit (physics.md §1.2). The engine's own geometry and law are re-run on
+// no friction limit (theory.md §1.2). The engine's own geometry and law are re-run on
 // the states from before the step (`old`, sorted by pair like the sets).
 template <class Pair, class Key>
 double slip_work_of(const std::vector<Pair>& now, const std::vector<Pair>& old, Key key,
@@ -284,7 +284,7 @@ struct SlipMeter {
 
 // The leapfrog's energy at t^n: springs at x^n plus 1/2 m v^{n-1/2}.v^{n+1/2}, the
 // product of the half-step velocities around it, which the central difference conserves
-// exactly for linear springs (physics.md §7.3 oscillator); 1/2 m |v^n|^2 with the
+// exactly for linear springs (theory.md §7.3 oscillator); 1/2 m |v^n|^2 with the
 // synchronous velocity is off by dt^2/8 m |a|^2.
 double kinetic_across(const World& w, const std::vector<Ball>& before)
 {

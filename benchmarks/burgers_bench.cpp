@@ -1,4 +1,4 @@
-// benchmarks/burgers_bench.cpp -- the modified Burger's bond (physics.md §6) against
+// benchmarks/burgers_bench.cpp -- the modified Burger's bond (theory.md §6) against
 // the closed form, and its cost against the parallel bond.
 //
 //   burgers_bench [--updates N]
@@ -6,9 +6,9 @@
 // (a) Two balls, both with prescribed motion, pulled apart at constant rate v for
 //     t1 = 2 tau_m, then pushed back at the same rate to 2 t1; the normal force of
 //     BurgersBond::update (driven through ball_ball_geometry) against
-//     v Phi(t) and v [Phi(t) - 2 Phi(t - t1)] (physics.md §5.2, C5.3; adem::oracle).
+//     v Phi(t) and v [Phi(t) - 2 Phi(t - t1)] (theory.md §5.2, C5.3; adem::oracle).
 //     dt = tau_m/25 .. tau_m/800, halving; error = max |F - F_exact| / max |F_exact|;
-//     order = log2 of successive error ratios (trapezoidal rule: 2, physics.md §5.4).
+//     order = log2 of successive error ratios (trapezoidal rule: 2, theory.md §5.4).
 // (b) N updates of each law on the same random pair geometries, ns per update, ratio.
 #include "geometry/contact_geometry.hpp"
 #include "laws/burgers_bond.hpp"
@@ -34,7 +34,7 @@ constexpr double e_maxwell = 1.0e8, eta_maxwell = 1.0e8, e_kelvin = 5.0e7, eta_k
 
 BurgersBond::Params bond_params()
 {
-    const double l = 2.0 * radius;                    // k = E/(R_a + R_b), physics.md §6.2 rule 4
+    const double l = 2.0 * radius;                    // k = E/(R_a + R_b), theory.md §6.2 rule 4
     const BurgersFibre f{e_maxwell / l, eta_maxwell / l, e_kelvin / l, eta_kelvin / l};
     return burgers_bond_params(f, 2.0, 1.0, radius, radius, 1.0e30, 1.0e30);
 }
@@ -55,7 +55,7 @@ ErrorRow ramp_error(const BurgersBond::Params& p, double dt, double t1, double s
     double worst = 0.0, peak = 0.0;
     for (long i = 1; i <= n; ++i) {
         // Ball b moves along +x (stretch) in the first half, back in the second; the
-        // velocity is that of the step midpoint, the centre is x^n (leapfrog, physics.md §7).
+        // velocity is that of the step midpoint, the centre is x^n (leapfrog, theory.md §7).
         const double v = i <= n1 ? speed : -speed;
         a.velocity = Vec3(-0.5 * v, 0, 0);
         b.velocity = Vec3(0.5 * v, 0, 0);
@@ -130,7 +130,7 @@ int main(int argc, char** argv)
         if (previous > 0.0) {
             const double order = std::log2(previous / row.error);
             std::printf("    %-12d %-12.4e %-12.4e %.3f\n", m, row.dt, row.error, order);
-            ok = ok && order > 1.8 && order < 2.2;    // physics.md §5.4: second order
+            ok = ok && order > 1.8 && order < 2.2;    // theory.md §5.4: second order
         } else {
             std::printf("    %-12d %-12.4e %-12.4e %s\n", m, row.dt, row.error, "-");
         }

@@ -112,7 +112,7 @@ int paper_command(adem::PaperOptions options, const std::string& studies, const 
 
 // Exit 0 when every selected case passed (skipped ones do not fail), 4 when one failed.
 int verify_command(bool full, const std::string& only, const std::string& output_dir, bool quiet,
-                   const std::string& data_dir, const std::string& source_dir)
+                   const std::string& data_dir, const std::string& source_dir, bool update_pages)
 {
     namespace verify = adem::verify;
     verify::SuiteOptions options;
@@ -122,6 +122,7 @@ int verify_command(bool full, const std::string& only, const std::string& output
     options.full = full;
     options.only = only;
     options.progress = !quiet;
+    options.update_pages = update_pages;
     const verify::SuiteResult r = verify::run_suite(verify::all_cases(), options);
     std::cout << (r.failed == 0 ? "PASSED" : "FAILED") << ": " << r.cases.size() << " case(s), " << r.passed
               << " passed, " << r.failed << " failed, " << r.skipped << " skipped in " << r.seconds << " s\n"
@@ -184,6 +185,9 @@ int main(int argc, char** argv)
     verify->add_option("--source", verify_source, "the source tree whose scenes and pages the cases use "
                                                   "(default: the tree this program was built from)");
     verify->add_flag("-q,--quiet", quiet, "no line per case, only the totals and the file paths");
+    bool verify_pages = false;
+    verify->add_flag("--update-pages", verify_pages, "rewrite the results region of each run case's teaching page "
+                                                     "(SOURCE/verification/pages/NAME.md) from this run");
 
     adem::PaperOptions paper_options;
     paper_options.studies_dir = adem::verify::default_source_dir() / "paper" / "studies";
@@ -203,7 +207,7 @@ int main(int argc, char** argv)
         if (*run) return run_command(scene_path, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path);
         if (*study) return study_command(study_path, study_dir, quick, quiet);
-        if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source);
+        if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {
             std::cout << adem::scene_reference();

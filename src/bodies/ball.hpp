@@ -6,7 +6,7 @@
 
 namespace adem {
 
-// Ball material: contact springs of seed Eqs. 1, 3 and friction (physics.md §1).
+// Ball material: contact springs of seed Eqs. 1, 3 and friction (theory.md §1).
 struct Material {
     std::string name;
     double density = 0.0;           // [kg/m^3]
@@ -16,7 +16,7 @@ struct Material {
 };
 
 // State at step n: position x^n, velocity and spin at the half step n - 1/2
-// (physics.md §7.1). A `fixed` ball has its whole motion prescribed: velocity
+// (theory.md §7.1). A `fixed` ball has its whole motion prescribed: velocity
 // and spin stay as given, and its contact load is measured, not integrated.
 struct Ball {
     Vec3 position = Vec3::Zero();         // [m]
@@ -33,7 +33,7 @@ struct Ball {
     Vec3 applied_moment = Vec3::Zero();   // constant external moment  [N m]
 };
 
-// A ball of uniform density (physics.md §7.1: I = 2/5 m R^2).
+// A ball of uniform density (theory.md §7.1: I = 2/5 m R^2).
 inline Ball make_ball(const Vec3& position, double radius, double density, int material)
 {
     Ball b;

@@ -21,7 +21,7 @@ Clump make_clump(std::vector<Ball>& balls, const std::vector<BallId>& pebbles, i
         c.position += balls[p].mass * balls[p].position;
     }
     c.position /= c.mass;
-    Mat3 inertia = Mat3::Zero();   // about X, space frame; parallel-axis theorem (physics.md §7.2)
+    Mat3 inertia = Mat3::Zero();   // about X, space frame; parallel-axis theorem (theory.md §7.2)
     for (BallId p : pebbles) {
         const Ball& b = balls[p];
         const Vec3 r = b.position - c.position;
@@ -49,7 +49,7 @@ void place_pebbles(const Clump& c, std::vector<Ball>& balls)
     for (std::size_t k = 0; k < c.pebbles.size(); ++k) {
         Ball& b = balls[c.pebbles[k]];
         const Vec3 arm = r * c.body_offsets[k];
-        b.position = c.position + arm;                 // physics.md §7.2 step 4
+        b.position = c.position + arm;                 // theory.md §7.2 step 4
         b.velocity = c.velocity + c.spin.cross(arm);
         b.spin = c.spin;
         b.orientation = c.orientation;

@@ -1,10 +1,10 @@
-// bodies/clump.hpp -- a rigid clump of overlapping balls (pebbles), physics.md §7.2.
+// bodies/clump.hpp -- a rigid clump of overlapping balls (pebbles), theory.md §7.2.
 //
 // Choices:
 //  - Pebbles are ordinary `Ball`s in World::balls with `Ball::clump` = the clump's
 //    index (-1 for a free ball), so detection, contact laws, walls and output see
 //    balls. Pairs inside one clump are never contacts or bonds (detect/, bonding.cpp).
-//  - Mass properties (physics.md §7.2 choice): pebble masses and inertias summed
+//  - Mass properties (theory.md §7.2 choice): pebble masses and inertias summed
 //    with the parallel-axis theorem; an overlap is counted in each pebble that holds
 //    it. The true solid mass of the union is obtained by scaling the pebble density
 //    (two_ball_shape(): density_factor).
@@ -12,7 +12,7 @@
 //    space, `body_inertia` holds the principal moments in ascending order, and
 //    `body_offsets` are the pebble centres rho_p in that frame.
 //  - State at step n: X^n, q^n; V^{n-1/2}, L^{n-1/2} (space frame) and the spin
-//    omega^{n-1/2} = omega(q*) of the last step (physics.md §7.2), used by local
+//    omega^{n-1/2} = omega(q*) of the last step (theory.md §7.2), used by local
 //    damping and for pebble velocities. At the start `spin` = omega(q^0, L^0).
 //  - A `fixed` clump has its motion prescribed: V and spin stay as given.
 //  - Loads applied to a pebble (Ball::applied_force/moment) act on the clump with
@@ -37,7 +37,7 @@ struct Clump {
     bool fixed = false;                         // motion prescribed
 };
 
-// omega(q) = R(q) I_b^{-1} R(q)^T L (physics.md §7.2) [rad/s].
+// omega(q) = R(q) I_b^{-1} R(q)^T L (theory.md §7.2) [rad/s].
 inline Vec3 clump_spin_of(const Quat& q, const Vec3& body_inertia, const Vec3& angular_momentum)
 {
     const Mat3 r = q.toRotationMatrix();
@@ -52,11 +52,11 @@ inline Vec3 clump_angular_momentum_of(const Quat& q, const Vec3& body_inertia, c
 }
 
 // A clump of the listed balls, at rest, from their present centres, masses and
-// inertias (physics.md §7.2); marks them Ball::clump = index. Needs >= 1 pebble and
+// inertias (theory.md §7.2); marks them Ball::clump = index. Needs >= 1 pebble and
 // a non-degenerate inertia (all principal moments > 0).
 Clump make_clump(std::vector<Ball>& balls, const std::vector<BallId>& pebbles, int index);
 
-// Pebbles from the clump's state (physics.md §7.2 step 4): x_p = X + R(q) rho_p,
+// Pebbles from the clump's state (theory.md §7.2 step 4): x_p = X + R(q) rho_p,
 // v_p = V + omega x (x_p - X), spin omega, orientation q.
 void place_pebbles(const Clump& c, std::vector<Ball>& balls);
 
@@ -67,7 +67,7 @@ void set_clump_motion(Clump& c, std::vector<Ball>& balls, const Vec3& velocity, 
 // a = length/width = (d + 2r)/(2r) >= 1 (d = centre distance). Choice: "same
 // volume" is the union volume (two balls minus their lens) = 4/3 pi R^3; the true
 // solid mass rho 4/3 pi R^3 is kept by giving the pebbles the density
-// rho x density_factor (physics.md §7.2 counts the lens in each pebble).
+// rho x density_factor (theory.md §7.2 counts the lens in each pebble).
 struct TwoBallShape {
     double radius = 0.0;           // pebble radius r [m]
     double distance = 0.0;         // centre distance d = 2 r (a - 1) [m]

@@ -1,7 +1,7 @@
 // bodies/wall.hpp -- rigid boundaries: a plane (platen) and the inside of a
 // cylinder (mould). Walls translate at a prescribed velocity and measure the
 // force the balls exert on them (the reaction). They carry their own contact
-// springs k_n^w, k_s^w (infinite = rigid) and friction f_w (physics.md §1.1).
+// springs k_n^w, k_s^w (infinite = rigid) and friction f_w (theory.md §1.1).
 #pragma once
 #include "core/types.hpp"
 

@@ -14,7 +14,7 @@ using Quat = Eigen::Quaterniond;
 using BallId = std::int32_t;   // index into World::balls; pairs are keyed smaller id first
 using WallId = std::int32_t;   // index into World::walls
 
-// Rotation by the rotation vector theta (axis * angle) [rad]: exp map of physics.md §7.2.
+// Rotation by the rotation vector theta (axis * angle) [rad]: exp map of theory.md §7.2.
 inline Quat rotation_from_vector(const Vec3& theta)
 {
     const double angle = theta.norm();

@@ -98,7 +98,7 @@ std::vector<double> history_row(const Scene& s, const World& w)
         const Ball& b = w.balls[i];
         const Eigen::AngleAxisd aa(b.orientation);
         put(row, b.position);
-        put(row, synchronous_velocity(w, i));   // v^n (physics.md §7.1)
+        put(row, synchronous_velocity(w, i));   // v^n (theory.md §7.1)
         put(row, synchronous_spin(w, i));
         put(row, Vec3(aa.angle() * aa.axis()));
         put(row, w.force[i]);

@@ -3,7 +3,7 @@
 // A change applies between steps, at the first step boundary t^n >= its time: the
 // velocity it sets on a prescribed ball or a wall is the motion over [t^n, t^{n+1}],
 // so a reversal at t1 = k dt is a kink exactly on a step boundary (the trapezoidal
-// Burger's update stays second order, physics.md §5.4). An applied load it sets is
+// Burger's update stays second order, theory.md §5.4). An applied load it sets is
 // the load at t^n, used for the kick at t^n. The caller runs apply_due() before each
 // advance(); the schedule is not part of the World.
 #pragma once

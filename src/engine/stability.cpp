@@ -1,4 +1,4 @@
-// engine/stability.cpp -- time-step estimate, energies, blow-up detection (physics.md §7.3).
+// engine/stability.cpp -- time-step estimate, energies, blow-up detection (theory.md §7.3).
 #include "engine/step.hpp"
 
 #include <cmath>
@@ -20,7 +20,7 @@ std::string TimeStepEstimate::describe() const
 TimeStepEstimate estimate_critical_time_step(const World& w)
 {
     const std::size_t n = w.balls.size();
-    std::vector<double> k_t(n, 0.0), k_r(n, 0.0);   // physics.md §7.3 sums per ball
+    std::vector<double> k_t(n, 0.0), k_r(n, 0.0);   // theory.md §7.3 sums per ball
     const std::size_t n_clumps = w.clumps.size();
     std::vector<double> clump_k_t(n_clumps, 0.0), clump_k_r(n_clumps, 0.0);   // and per clump
     // arm: ball centre -> contact point, along `normal`. A pebble's spring counts for its
@@ -107,7 +107,7 @@ TimeStepEstimate estimate_critical_time_step(const World& w)
             if (dt < est.dt) est = {dt, static_cast<BallId>(i), true};
         }
     }
-    for (std::size_t k = 0; k < n_clumps; ++k) {   // physics.md §7.3, clump paragraph
+    for (std::size_t k = 0; k < n_clumps; ++k) {   // theory.md §7.3, clump paragraph
         const Clump& c = w.clumps[k];
         if (c.fixed) continue;
         double kt = clump_k_t[k], kr = clump_k_r[k];

@@ -1,4 +1,5 @@
-// engine/step.cpp -- one time step, top to bottom (physics.md §7.1, style.md §2).
+// engine/step.cpp -- one time step, top to bottom (theory.md §7.1): detect, geometry, law,
+// accumulate, integrate.
 #include "engine/step.hpp"
 
 #include "detect/neighbour_list.hpp"
@@ -88,7 +89,7 @@ void bond_stage(World& w, std::vector<BallPair<Law>>& bonds, double dt)
     std::size_t kept = 0;
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         const auto& bond = bonds[k];
-        if (const PairLoad& l = loads[k]; l.broken) {                   // physics.md §2.3, §6.3
+        if (const PairLoad& l = loads[k]; l.broken) {                   // theory.md §2.3, §6.3
             w.breakages.push_back({w.step, w.time, bond.a, bond.b, l.point, l.mode, l.sigma_max, l.tau_max});
             continue;
         }
@@ -141,7 +142,7 @@ void clump_external_load(const World& w, const Clump& c, Vec3& force, Vec3& mome
     throw InstabilityError(msg.str());
 }
 
-// Stage 5 for clumps (physics.md §7.2): V and L kicked by the net load, orientation by
+// Stage 5 for clumps (theory.md §7.2): V and L kicked by the net load, orientation by
 // the predictor q* = exp(dt/2 omega(q^n)) q^n and q^{n+1} = exp(dt omega(q*)) q^n;
 // then the pebbles are placed. Adds the work and damping increments like balls; the
 // work of a pebble's (constant) gravity and applied force is f . (x_p^{n+1} - x_p^n),
@@ -184,7 +185,7 @@ void integrate_clumps(World& w, double kick, double& work, double& work_abs, dou
     }
 }
 
-// Stage 4b: add gravity and applied loads, then local damping (physics.md §7.4, with
+// Stage 4b: add gravity and applied loads, then local damping (theory.md §7.4, with
 // the half-step velocity v^{n-1/2}); the result is what stage 5 integrates.
 void body_loads(World& w)
 {
@@ -206,7 +207,7 @@ void body_loads(World& w)
         w.net_force[i] = f;
         w.net_moment[i] = m;
     }
-    for (std::size_t k = 0; k < w.clumps.size(); ++k) {   // physics.md §7.2, §7.4
+    for (std::size_t k = 0; k < w.clumps.size(); ++k) {   // theory.md §7.2, §7.4
         const Clump& c = w.clumps[k];
         Vec3 f = Vec3::Zero(), m = Vec3::Zero();
         for (BallId p : c.pebbles) {
@@ -234,8 +235,8 @@ void body_loads(World& w)
     }
 }
 
-// Stage 5: central difference (physics.md §7.1). The first step kicks by dt/2, so the
-// given initial velocity is v^0 and v^{1/2} = v^0 + dt/2 a^0 (physics.md §7.3).
+// Stage 5: central difference (theory.md §7.1). The first step kicks by dt/2, so the
+// given initial velocity is v^0 and v^{1/2} = v^0 + dt/2 a^0 (theory.md §7.3).
 void integrate(World& w)
 {
     const double dt = w.settings.dt;
@@ -276,7 +277,7 @@ void integrate(World& w)
     w.energy.damping += damping;
 }
 
-// The one time-step rule (physics.md §7.3): dt = dt_safety x the estimated stable limit.
+// The one time-step rule (theory.md §7.3): dt = dt_safety x the estimated stable limit.
 void set_time_step(World& w, const TimeStepEstimate& est)
 {
     w.settings.dt = w.settings.dt_safety * est.dt;

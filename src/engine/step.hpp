@@ -1,4 +1,4 @@
-// engine/step.hpp -- one time step and the checks around it (physics.md §7).
+// engine/step.hpp -- one time step and the checks around it (theory.md §7).
 #pragma once
 #include "world/world.hpp"
 
@@ -20,7 +20,7 @@ public:
 // allow_unstable_dt, NoTimeStepEstimate as above.
 void prepare(World& w);
 
-// One central-difference step, t^n -> t^{n+1} (physics.md §7.1). Afterwards every
+// One central-difference step, t^n -> t^{n+1} (theory.md §7.1). Afterwards every
 // quantity refers to t^{n+1}: positions, contact and bond states, loads (w.force); the
 // stored velocities are v^{n+1/2}.
 void advance(World& w);
@@ -30,18 +30,18 @@ void advance(World& w);
 // between steps (engine/schedule.hpp), so the next kick and the energy ledger see it.
 void refresh_body_loads(World& w);
 
-// The velocity and spin at t^n, v^n = v^{n-1/2} + dt/2 a^n (physics.md §7.1); a clump's
-// pebble moves with its clump: v_p^n = V^n + omega^n x (x_p - X) (physics.md §7.2).
+// The velocity and spin at t^n, v^n = v^{n-1/2} + dt/2 a^n (theory.md §7.1); a clump's
+// pebble moves with its clump: v_p^n = V^n + omega^n x (x_p - X) (theory.md §7.2).
 Vec3 synchronous_velocity(const World& w, BallId i);
 Vec3 synchronous_spin(const World& w, BallId i);
 
 // A clump at t^n: V^n = V^{n-1/2} + dt/2 F^n/M, L^n = L^{n-1/2} + dt/2 M^n,
-// omega^n = omega(q^n, L^n) (physics.md §7.2).
+// omega^n = omega(q^n, L^n) (theory.md §7.2).
 Vec3 clump_synchronous_velocity(const World& w, int c);
 Vec3 clump_synchronous_angular_momentum(const World& w, int c);
 Vec3 clump_synchronous_spin(const World& w, int c);
 
-// physics.md §7.3: the per-body estimate and the body that sets it.
+// theory.md §7.3: the per-body estimate and the body that sets it.
 struct TimeStepEstimate {
     double dt = 0.0;          // [s]; infinite when nothing moves
     BallId ball = -1;         // the limiting ball (a clump: -1)
@@ -51,7 +51,7 @@ struct TimeStepEstimate {
 };
 TimeStepEstimate estimate_critical_time_step(const World& w);
 
-// dt = Settings::dt_safety x the estimate of the World as it is now (physics.md §7.3): the
+// dt = Settings::dt_safety x the estimate of the World as it is now (theory.md §7.3): the
 // rule prepare() and every rebuild of a World with dt_follows_estimate apply, for code that
 // changes the bodies between steps (packing grows the balls). Leaves dt unchanged when
 // there is no finite estimate; returns the estimate.

@@ -1,6 +1,6 @@
 // geometry/contact_geometry.hpp -- the pair geometry every contact law sees.
 //
-// Conventions, stated once for every contact (physics.md §0.2, §0.3):
+// Conventions, stated once for every contact (theory.md §0.2, §0.3):
 //  - pair (a, b): ball-ball, a has the smaller id; ball-wall, a is the ball, b the wall;
 //  - normal points from a to b (ball-wall: from the ball centre to the wall);
 //  - overlap = -gap > 0 when the bodies interpenetrate;
@@ -50,7 +50,7 @@ inline void cos_sin(double x, double& c, double& s)
 }
 
 // Carry a stored in-plane vector w from the plane normal to n_old into the plane
-// normal to n_new, then twist it about n_new by psi [rad] (physics.md §0.4).
+// normal to n_new, then twist it about n_new by psi [rad] (theory.md §0.4).
 // Exact rotations: |w| is kept to round-off.
 inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_new, double psi)
 {
@@ -73,7 +73,7 @@ inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_n
     return out;
 }
 
-// Ball a (radius r_a) against ball b (radius r_b); physics.md §0.2-0.3.
+// Ball a (radius r_a) against ball b (radius r_b); theory.md §0.2-0.3.
 inline ContactGeometry ball_ball_geometry(const BodyMotion& a, double r_a,
                                           const BodyMotion& b, double r_b)
 {
@@ -95,7 +95,7 @@ inline ContactGeometry ball_ball_geometry(const BodyMotion& a, double r_a,
 
 // Ball against a wall surface: `normal` from the ball centre towards the surface,
 // `distance` h from the centre to the surface, `wall_velocity` of the surface
-// (walls translate only). Shared by the plane and the cylinder (physics.md §0.2).
+// (walls translate only). Shared by the plane and the cylinder (theory.md §0.2).
 inline ContactGeometry ball_surface_geometry(const BodyMotion& a, double r_a, const Vec3& normal,
                                              double distance, const Vec3& wall_velocity)
 {

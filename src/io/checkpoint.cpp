@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 template <class T> struct Fields;
 
-// A Burger's channel (physics.md §5): translational (N/m, N s/m; N, m) or rotational.
+// A Burger's channel (theory.md §5): translational (N/m, N s/m; N, m) or rotational.
 template <class P, class F>
 void channel_params(P& p, F& f, const std::string& pre, bool rotational)
 {

@@ -1,4 +1,4 @@
-// io/results.cpp -- snapshots and the result files (layout in results.hpp, style.md §9).
+// io/results.cpp -- snapshots and the result files (layout in results.hpp and paper/output-format.md).
 #include "io/results.hpp"
 
 #include "engine/step.hpp"
@@ -26,7 +26,7 @@ Snapshot snapshot_of(const World& w)
     for (std::size_t i = 0; i < n; ++i) {
         const Ball& b = w.balls[i];
         s.position.push_back(b.position);
-        const auto id = static_cast<BallId>(i);   // v^n, at the time of the positions (physics.md §7.1)
+        const auto id = static_cast<BallId>(i);   // v^n, at the time of the positions (theory.md §7.1)
         s.velocity.push_back(loaded && w.net_force.size() == n ? synchronous_velocity(w, id) : b.velocity);
         s.spin.push_back(loaded && w.net_moment.size() == n ? synchronous_spin(w, id) : b.spin);
         s.orientation.push_back(b.orientation);

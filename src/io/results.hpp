@@ -1,7 +1,7 @@
 // io/results.hpp -- what a run writes: a time history, snapshots of particle and
 // bond state, the breakage log, the scene text and provenance.
 //
-// Files (style.md §9): NAME.h5 (everything), NAME.csv (the history), NAME.xdmf
+// Files (paper/output-format.md): NAME.h5 (everything), NAME.csv (the history), NAME.xdmf
 // (ParaView reads the snapshots through it). Each is written as NAME.ext.partial
 // and renamed when complete, so a crash never leaves a file that looks complete.
 // HDF5 layout:

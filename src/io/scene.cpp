@@ -308,7 +308,7 @@ void read_walls(TomlReader& r, const toml::table& root, World& w)
             wall.radius = r.number(t, path, "radius", true, "m", positive).value_or(0.0);
         }
         if (auto v = r.vector3(t, path, "velocity", false, "m/s")) wall.velocity = *v;
-        // A wall's springs: a number [N/m] or absent (rigid, physics.md §1.1).
+        // A wall's springs: a number [N/m] or absent (rigid, theory.md §1.1).
         if (auto k = r.number(t, path, "stiffness_n", false, "N/m", positive)) wall.k_n = *k;
         if (auto k = r.number(t, path, "stiffness_s", false, "N/m", positive)) wall.k_s = *k;
         wall.friction = r.number(t, path, "friction", true, "-", non_negative).value_or(0.0);
@@ -353,7 +353,7 @@ void read_laws(TomlReader& r, const toml::table& root, Scene& s)
             w.ball_ball_law = *v == "linear" ? BallBallLaw::linear : *v == "burgers" ? BallBallLaw::burgers : BallBallLaw::none;
         const bool burgers = w.ball_ball_law == BallBallLaw::burgers;
         if (const toml::table* b = r.table(*t, "contacts", "burgers", burgers)) {
-            // Per-contact constants of the point contact's normal channel (physics.md §5, §6.2).
+            // Per-contact constants of the point contact's normal channel (theory.md §5, §6.2).
             const std::string path = "contacts.burgers";
             r.known_keys(*b, path, {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"});
             if (!burgers && r.ok())
@@ -383,7 +383,7 @@ void read_laws(TomlReader& r, const toml::table& root, Scene& s)
         r.known_keys(*t, "bonds", {"law", "maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity",
                                    "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs", "tensile_strength",
                                    "shear_strength"});
-        spec.law = BondSpec::Law::burgers_bond;   // physics.md §6: mastic moduli -> per-area fibres
+        spec.law = BondSpec::Law::burgers_bond;   // theory.md §6: mastic moduli -> per-area fibres
         spec.burgers.maxwell_modulus = r.number(*t, "bonds", "maxwell_modulus", true, "Pa", positive).value_or(0.0);
         spec.burgers.maxwell_viscosity = r.number(*t, "bonds", "maxwell_viscosity", true, "Pa s", positive).value_or(0.0);
         spec.burgers.kelvin_modulus = r.number(*t, "bonds", "kelvin_modulus", true, "Pa", positive).value_or(0.0);
@@ -727,7 +727,7 @@ std::string scene_reference()
 
 [scene]            name (string, required: output file stem), description
 [run]              steps (int >= 1) | duration [s]     -- exactly one
-                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (physics.md §7.3)
+                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (theory.md §7.3)
                    seed (int, strength draws), local_damping alpha_d in [0, 1) (default 0),
                    gravity [m/s^2] (default [0, 0, 0]), allow_unstable_dt (default false: refuse dt above
                    the estimated limit), threads (default 1; results do not depend on it), skin [m]
@@ -754,13 +754,13 @@ std::string scene_reference()
                    sorted by at (equal times keep file order).
 [contacts]         ball_ball = "linear" | "burgers" | "none"; ball_wall = "linear" | "none" (default
                    linear when there are walls). "none" switches detection off: no cost.
-[contacts.burgers] Burger's point contact (physics.md §5; required with ball_ball = "burgers"):
+[contacts.burgers] Burger's point contact (theory.md §5; required with ball_ball = "burgers"):
                    per-contact normal channel k_maxwell K_m [N/m], c_maxwell C_m [N s/m], k_kelvin K_k
                    [N/m], c_kelvin C_k [N s/m]; shear_ratio n_b [-] (shear constants = normal / n_b);
                    friction = min of the two balls' f. Active while the balls overlap, no tension.
 [bonds]            law = "parallel_bond" | "burgers_bond" | "none"
                    parallel_bond: modulus E_bar [Pa] (seed Eq. 2), stiffness_ratio n_bar [-] (seed Eq. 4)
-                   burgers_bond (physics.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity
+                   burgers_bond (theory.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity
                    eta1 [Pa s], kelvin_modulus E2 [Pa], kelvin_viscosity eta2 [Pa s] (per-area fibres
                    k = E/(R_a+R_b), c = eta/(R_a+R_b)); stiffness_ratio n_b [-] for springs and dashpots
                    both: radius_multiplier lambda in (0, 1] (R_bar = lambda min(R_a, R_b), seed Eq. 5),

@@ -1,4 +1,4 @@
-// lab/affine.cpp -- physics.md §8.1 (see affine.hpp).
+// lab/affine.cpp -- theory.md §8.1 (see affine.hpp).
 #include "lab/affine.hpp"
 
 #include <array>

@@ -1,5 +1,5 @@
 // lab/affine.hpp -- the affine (Voigt) estimate of the elastic stiffness of an assembly
-// (physics.md §8.1): under a uniform strain eps every interaction c with branch vector
+// (theory.md §8.1): under a uniform strain eps every interaction c with branch vector
 // l_c = l_c n_c (centre to centre) has relative displacement eps l_c, and
 //   sigma_ij = V^-1 sum_c l_i f_j,  f = K_n (n.eps l) n + K_s (eps l - (n.eps l) n),
 // so C_ijkl = V^-1 sum_c l^2 [K_n n_i n_j n_k n_l + K_s (n_i delta_jk n_l - n_i n_j n_k n_l)],
@@ -8,7 +8,7 @@
 // For an isotropic fabric these are the formulas of §8.1; for any fabric the projection
 // is what §8.2 bounds: E_DEM <= E_V for a linear elastic assembly.
 // Interactions: touching linear contacts (k_n, k_s), intact parallel bonds (K_nb A, K_sb A)
-// and Burger's bonds and contacts with their instantaneous springs K_m (physics.md §7.3);
+// and Burger's bonds and contacts with their instantaneous springs K_m (theory.md §7.3);
 // bending and twisting springs do not enter (no relative rotation in a uniform strain).
 #pragma once
 #include "world/world.hpp"

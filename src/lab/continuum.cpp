@@ -1,4 +1,4 @@
-// lab/continuum.cpp -- physics.md §9.3 (see continuum.hpp).
+// lab/continuum.cpp -- theory.md §9.3 (see continuum.hpp).
 #include "lab/continuum.hpp"
 
 #include <gsl/gsl_blas.h>

@@ -1,4 +1,4 @@
-// lab/continuum.hpp -- pieces of the continuum check (physics.md §9.3):
+// lab/continuum.hpp -- pieces of the continuum check (theory.md §9.3):
 //
 // 1. A nonlinear least-squares fit of positive parameters (GSL gsl_multifit_nlinear,
 //    trust region with Levenberg-Marquardt steps, finite-difference Jacobian), done in
@@ -41,7 +41,7 @@ PositiveFit fit_positive(const std::function<double(const std::vector<double>& p
 // The units are those of the constant per metre (Pa, Pa s). Volume V [m^3].
 std::array<AffineEstimate, 4> affine_burgers_estimates(const World& w, double volume);
 
-// Axial modulus 1 / S_33 of an affine tensor (uniaxial stress along z; physics.md §8.2
+// Axial modulus 1 / S_33 of an affine tensor (uniaxial stress along z; theory.md §8.2
 // bounds it: the relaxed assembly is softer, S_33 larger).
 double axial_modulus(const AffineEstimate& e);
 

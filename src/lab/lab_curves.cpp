@@ -96,7 +96,7 @@ BurgersModuli from_log(const gsl_vector* q)
             std::exp(gsl_vector_get(q, 3))};
 }
 
-std::complex<double> compliance(const BurgersModuli& b, double omega)   // J*, physics.md §5
+std::complex<double> compliance(const BurgersModuli& b, double omega)   // J*, theory.md §5
 {
     const std::complex<double> i(0.0, 1.0);
     return 1.0 / b.modulus_maxwell + 1.0 / (i * omega * b.viscosity_maxwell)

@@ -1,5 +1,5 @@
 // lab/lab_curves.hpp -- measured laboratory curves: units, alignment of a simulated curve
-// with a measured one, and the Burger's fit of a dynamic-modulus sweep (physics.md §5).
+// with a measured one, and the Burger's fit of a dynamic-modulus sweep (theory.md §5).
 // Reading them from CSV is io/lab_tables.hpp; nothing here touches a file.
 //
 // Units. A column's unit is named in its header; values are converted to SI on reading
@@ -19,7 +19,7 @@
 //
 // Burger's dynamic modulus (fit_burgers_dynamic_modulus). G*(omega) = 1/J*, with
 // J* = 1/G_m + 1/(i omega eta_m) + 1/(G_k + i omega eta_k): the series compliance of
-// physics.md §5 with (K_m, C_m, K_k, C_k) -> (G_m, eta_m, G_k, eta_k) for a shear sweep
+// theory.md §5 with (K_m, C_m, K_k, C_k) -> (G_m, eta_m, G_k, eta_k) for a shear sweep
 // (|G*|, DSR) or (E_1, eta_1, E_2, eta_2) for a uniaxial one (|E*|). Unknowns are the
 // logarithms of the four constants (positive, over decades). Residuals per point:
 // ln(|G*|_fit/|G*|_meas) / ln(1.1) and (delta_fit - delta_meas) / 5 deg, so that a 10 %
@@ -134,7 +134,7 @@ bool burgers_fit_adequate(const BurgersSweepFit& f);
 // frequency, or a phase outside (0, pi/2).
 BurgersSweepFit fit_burgers_dynamic_modulus(const DynamicModulusSweep& sweep);
 
-// A shear Burger's material as the uniaxial one of physics.md §9 for a constant Poisson
+// A shear Burger's material as the uniaxial one of theory.md §9 for a constant Poisson
 // ratio nu (all four operators proportional): every constant times 2 (1 + nu), 3 when
 // incompressible.
 BurgersModuli uniaxial_from_shear(const BurgersModuli& shear, double nu);

@@ -166,7 +166,7 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
     double err2 = 0.0;
     std::size_t hold_steps = 0;
     for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * w.settings.dt; ++k) {
-        // Servo: the platen's contact stiffness now (physics.md §1.1 springs of the wall pairs).
+        // Servo: the platen's contact stiffness now (theory.md §1.1 springs of the wall pairs).
         const double k_platen = platen_stiffness(w, g.top);
         const double ramp = std::min(1.0, (w.time + w.settings.dt - (t0 - spec.ramp_time)) / spec.ramp_time);
         const double target = sigma_0 + (spec.stress - sigma_0) * ramp;

@@ -1,6 +1,6 @@
 // laws/bond_disk.hpp -- what every bond law shares: the disk a bond occupies (seed Eqs. 5, 8),
 // the extreme stresses on its rim (seed Eqs. 6-7) and the mode in which it breaks
-// (physics.md §2.1, §2.3), and the loads a bond carries, whatever its law.
+// (theory.md §2.1, §2.3), and the loads a bond carries, whatever its law.
 #pragma once
 #include "core/types.hpp"
 
@@ -21,7 +21,7 @@ struct BondLoads {
     Vec3 moment_s = Vec3::Zero();    // [N m]
 };
 
-// The disk a bond occupies, shared by every bond law (physics.md §2.1).
+// The disk a bond occupies, shared by every bond law (theory.md §2.1).
 struct BondDisk {
     double radius = 0.0;    // R_bar = lambda min(R_a, R_b)  [m]
     double area = 0.0;      // A = pi R_bar^2                [m^2]
@@ -35,12 +35,12 @@ inline BondDisk bond_disk(double radius_multiplier, double r_a, double r_b)
     const double r2 = d.radius * d.radius;
     d.area = std::numbers::pi * r2;                         // seed Eq. 5: A = pi R_bar^2
     d.inertia = std::numbers::pi * r2 * r2 / 4.0;           // seed Eq. 8
-    d.polar = std::numbers::pi * r2 * r2 / 2.0;             // J = 2 I, the disk's polar moment (physics.md §2.1)
+    d.polar = std::numbers::pi * r2 * r2 / 2.0;             // J = 2 I, the disk's polar moment (theory.md §2.1)
     return d;
 }
 
 // Extreme stresses on the rim of a bond disk (radius R_bar, area A, moments I and J),
-// shared by every bond law (seed Eqs. 6-7, moment factor 1; physics.md §2.3).
+// shared by every bond law (seed Eqs. 6-7, moment factor 1; theory.md §2.3).
 inline double rim_sigma_max(double area, double inertia, double radius, double force_n, const Vec3& moment_s)
 {
     return -force_n / area + moment_s.norm() * radius / inertia;   // seed Eq. 6, tension positive

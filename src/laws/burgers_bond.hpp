@@ -1,16 +1,16 @@
 // laws/burgers_bond.hpp -- the modified Burger's bond (seed §2.3 after Cai et al.;
-// physics.md §6): a bond disk like the parallel bond (seed Eqs. 5, 8; physics.md §2.1)
+// theory.md §6): a bond disk like the parallel bond (seed Eqs. 5, 8; theory.md §2.1)
 // whose per-area fibres follow a Burger's law, integrated over the disk into four
-// channels (BurgersChannel, physics.md §5):
+// channels (BurgersChannel, theory.md §5):
 //   normal   input  du_n          output F_n (compression +)   K, C scaled by A
 //   shear    input -du_s          output F_s (in plane)         /n_b, scaled by A
 //   twist    input -dtheta_n      output M_n                    /n_b, scaled by J
 //   bending  input -dtheta_s      output M_s (in plane)         scaled by I
 // Per-area parameters k_mn, c_mn, k_kn, c_kn [Pa/m, Pa s/m]; shear ones by one
-// normal-to-shear ratio n_b (physics.md §6.1-6.2). In-plane vectors (F_s, u_k of shear,
-// M_s, theta_k of bending) are carried into the new plane every step (physics.md §0.4).
+// normal-to-shear ratio n_b (theory.md §6.1-6.2). In-plane vectors (F_s, u_k of shear,
+// M_s, theta_k of bending) are carried into the new plane every step (theory.md §0.4).
 // Breakage by seed Eqs. 6-7 on the Burger's loads; after it the pair goes on under
-// the contact law, all channel states discarded (physics.md §6.3).
+// the contact law, all channel states discarded (theory.md §6.3).
 // Elastic limit (c_mn, c_kn -> inf) = parallel bond with K_nb = k_mn, K_sb = k_mn/n_b.
 #pragma once
 #include "laws/bond_disk.hpp"
@@ -48,7 +48,7 @@ struct BurgersBond {
 
     static Result update(const Params& p, const State& s, const ContactGeometry& g, double dt);
     static std::vector<Problem> check(const Params& p);
-    static PairStiffness stiffness(const Params& p)   // instantaneous springs K_m (physics.md §7.3)
+    static PairStiffness stiffness(const Params& p)   // instantaneous springs K_m (theory.md §7.3)
     {
         return {p.normal.k_maxwell, p.shear.k_maxwell, p.bending.k_maxwell, p.twist.k_maxwell};
     }
@@ -73,7 +73,7 @@ struct BurgersBond {
     }
 };
 
-// Per-area Burger's constants of the normal fibres [Pa/m, Pa s/m] (physics.md §6.2).
+// Per-area Burger's constants of the normal fibres [Pa/m, Pa s/m] (theory.md §6.2).
 struct BurgersFibre {
     double k_maxwell = 0.0;   // k_mn [Pa/m]
     double c_maxwell = 0.0;   // c_mn [Pa s/m]
@@ -81,7 +81,7 @@ struct BurgersFibre {
     double c_kelvin = 0.0;    // c_kn [Pa s/m]
 };
 
-// The bond of one pair: the disk of seed Eqs. 5, 8, channels of physics.md §6.1.
+// The bond of one pair: the disk of seed Eqs. 5, 8, channels of theory.md §6.1.
 inline BurgersBond::Params burgers_bond_params(const BurgersFibre& f, double shear_ratio, double radius_multiplier,
                                                double r_a, double r_b, double sigma_c, double tau_c)
 {
@@ -94,7 +94,7 @@ inline BurgersBond::Params burgers_bond_params(const BurgersFibre& f, double she
     auto scaled = [](const BurgersFibre& q, double factor) {
         return BurgersChannel::Params{q.k_maxwell * factor, q.c_maxwell * factor, q.k_kelvin * factor, q.c_kelvin * factor};
     };
-    p.normal = scaled(f, p.area);                             // physics.md §6.1 table
+    p.normal = scaled(f, p.area);                             // theory.md §6.1 table
     p.shear = scaled(f, p.area / shear_ratio);
     p.twist = scaled(f, p.polar / shear_ratio);
     p.bending = scaled(f, p.inertia);
@@ -109,7 +109,7 @@ BurgersBond::update(const Params& p, const State& s, const ContactGeometry& g, d
     Result r;
     const Vec3& n = g.normal;
     State next = s;
-    if (!s.normal_dir.isZero()) {                             // physics.md §0.4, both vectors of each channel
+    if (!s.normal_dir.isZero()) {                             // theory.md §0.4, both vectors of each channel
         const double psi = g.mean_spin_n * dt;
         next.shear.force = carried_into_plane(s.shear.force, s.normal_dir, n, psi);
         next.shear.u_kelvin = carried_into_plane(s.shear.u_kelvin, s.normal_dir, n, psi);
@@ -117,13 +117,13 @@ BurgersBond::update(const Params& p, const State& s, const ContactGeometry& g, d
         next.bending.u_kelvin = carried_into_plane(s.bending.u_kelvin, s.normal_dir, n, psi);
     }
     next.normal_dir = n;
-    const double du_n = g.normal_velocity() * dt;             // physics.md §0.3, approach > 0
+    const double du_n = g.normal_velocity() * dt;             // theory.md §0.3, approach > 0
     const Vec3 du_s = g.shear_velocity() * dt;
     const Vec3 dtheta = g.relative_spin * dt;
     const double dtheta_n = dtheta.dot(n);
     const Vec3 dtheta_s = dtheta - dtheta_n * n;
 
-    next.normal = BurgersChannel::update(p.normal, next.normal, du_n, dt);        // physics.md §6.1
+    next.normal = BurgersChannel::update(p.normal, next.normal, du_n, dt);        // theory.md §6.1
     next.shear = BurgersChannel::update<Vec3>(p.shear, next.shear, Vec3(-du_s), dt);
     next.twist = BurgersChannel::update(p.twist, next.twist, -dtheta_n, dt);
     next.bending = BurgersChannel::update<Vec3>(p.bending, next.bending, Vec3(-dtheta_s), dt);
@@ -131,7 +131,7 @@ BurgersBond::update(const Params& p, const State& s, const ContactGeometry& g, d
     r.sigma_max = rim_sigma_max(p.area, p.inertia, p.radius, next.normal.force, next.bending.force);   // seed Eq. 6
     r.tau_max = rim_tau_max(p.area, p.polar, p.radius, next.shear.force, next.twist.force);            // seed Eq. 7
     r.mode = break_mode(r.sigma_max, r.tau_max, p.sigma_c, p.tau_c);
-    if (r.mode != BreakMode::none) {                          // physics.md §6.3
+    if (r.mode != BreakMode::none) {                          // theory.md §6.3
         r.broken = true;
         r.state = {};
         return r;

@@ -1,8 +1,8 @@
 // laws/burgers_channel.hpp -- one Burger's channel: a Maxwell element (K_m, C_m) in
-// series with a Kelvin element (K_k parallel C_k) (physics.md §5).
+// series with a Kelvin element (K_k parallel C_k) (theory.md §5).
 //
 // Driven by the total displacement increment du of one step; state (F, u_k).
-// Trapezoidal (Crank-Nicolson) update of physics.md §5.4 (PFC style), written with
+// Trapezoidal (Crank-Nicolson) update of theory.md §5.4 (PFC style), written with
 // h = dt/2 and the Kelvin element's step compliance g = h/(C_k + K_k h), x = K_k g:
 //   h/(A C_k) = g,  1 - B/A = 2x,  B/A = 1 - 2x,
 //   1/C = k_s = 1/(1/K_m + h/C_m + g),  D/C = 1 - 2y,  y = 1/(1 + K_m (h/C_m + g)),
@@ -10,7 +10,7 @@
 // algebraically the A, B, C, D form; every coefficient lies in [0, 1] or is a
 // compliance/stiffness that saturates at 0 or the largest double instead of giving
 // inf/inf, so tiny or subnormal C_k, C_m, huge K_k stay finite (C_k -> 0: x = 1,
-// g = 1/K_k, a Maxwell of spring K_m K_k/(K_m + K_k), physics.md §5.3).
+// g = 1/K_k, a Maxwell of spring K_m K_k/(K_m + K_k), theory.md §5.3).
 // Second order, A-stable (not L-stable: rings with |rho| -> 1 when tau << dt).
 // Locked elements by infinities: C_m = inf (no Maxwell flow), C_k = inf (no Kelvin
 // creep), K_m = inf (no instantaneous spring); never K_k = inf (inf/inf), never
@@ -52,7 +52,7 @@ struct BurgersChannel {
         T u_kelvin = zero_value<T>();   // u_k, the Kelvin element's displacement (or rotation)
     };
 
-    // Per-step coefficients of the update (physics.md §5.4 rewritten, see the head).
+    // Per-step coefficients of the update (theory.md §5.4 rewritten, see the head).
     struct Coefficients {
         double x = 0.0;         // K_k g = K_k h/(C_k + K_k h) = (1 - B/A)/2, in [0, 1]  [-]
         double g = 0.0;         // h/(A C_k) = h/(C_k + K_k h)  [m/N or rad/(N m)]
@@ -76,7 +76,7 @@ struct BurgersChannel {
     template <class T>
     static State<T> update(const Params& p, const State<T>& s, const T& du, double dt)
     {
-        const Coefficients c = coefficients(p, dt);                  // physics.md §5.4
+        const Coefficients c = coefficients(p, dt);                  // theory.md §5.4
         State<T> next;
         next.force = c.k_s * (du + 2.0 * c.x * s.u_kelvin) - (1.0 - 2.0 * c.y) * s.force;
         next.u_kelvin = (1.0 - 2.0 * c.x) * s.u_kelvin + c.g * (next.force + s.force);
@@ -84,7 +84,7 @@ struct BurgersChannel {
     }
 
     // The displacement increment that produces force F' from state s (force-driven
-    // inverse, physics.md §5.4: du = C F' + D F - (1 - B/A) u_k), as the sum of the
+    // inverse, theory.md §5.4: du = C F' + D F - (1 - B/A) u_k), as the sum of the
     // Maxwell spring, the Maxwell dashpot and the Kelvin element's increments.
     template <class T>
     static T increment_for(const Params& p, const State<T>& s, const T& next_force, double dt)

@@ -1,5 +1,5 @@
 // laws/burgers_contact.hpp -- Burger's point contact: normal and shear Burger's channels
-// at a contact point (physics.md §5; the point-contact counterpart of the modified
+// at a contact point (theory.md §5; the point-contact counterpart of the modified
 // Burger's bond of §6, per-contact constants in N/m, N s/m, §6.2 last paragraph).
 //
 //   normal  input  dU_n (change of overlap)   output F_n (compression +)   K_m, C_m, K_k, C_k
@@ -11,11 +11,11 @@
 // - The normal channel is driven by the change of overlap, so the elastic limit
 //   (C_m = C_k = inf) is the linear contact with k_n = K_m, k_s = K_m / n_b exactly.
 // - No tension: a point contact cannot pull. When the update gives F_n < 0 (unloading
-//   faster than the Maxwell dashpot relaxes, physics.md §5.2), F_n is set to 0 (the
+//   faster than the Maxwell dashpot relaxes, theory.md §5.2), F_n is set to 0 (the
 //   dashpot takes up the difference) and the Kelvin state is kept.
-// - Coulomb slip |F_s| <= mu F_n, as the linear contact (physics.md §1.2); on slip F_s is scaled
+// - Coulomb slip |F_s| <= mu F_n, as the linear contact (theory.md §1.2); on slip F_s is scaled
 //   back and the shear Kelvin state is kept.
-// In-plane vectors (F_s and the shear u_k) are carried into the new plane (physics.md §0.4).
+// In-plane vectors (F_s and the shear u_k) are carried into the new plane (theory.md §0.4).
 #pragma once
 #include "laws/burgers_channel.hpp"
 #include "laws/law.hpp"
@@ -47,7 +47,7 @@ struct BurgersContact {
 
     static Result update(const Params& p, const State& s, const ContactGeometry& g, double dt);
     static std::vector<Problem> check(const Params& p);
-    static PairStiffness stiffness(const Params& p)   // instantaneous springs K_m (physics.md §7.3)
+    static PairStiffness stiffness(const Params& p)   // instantaneous springs K_m (theory.md §7.3)
     {
         return {p.normal.k_maxwell, p.shear.k_maxwell, 0.0, 0.0};
     }
@@ -58,7 +58,7 @@ struct BurgersContact {
     }
 };
 
-// Normal channel constants and the normal-to-shear ratio n_b (as physics.md §6.1) -> pair params.
+// Normal channel constants and the normal-to-shear ratio n_b (as theory.md §6.1) -> pair params.
 inline BurgersContact::Params burgers_contact_params(const BurgersChannel::Params& normal, double shear_ratio,
                                                      double mu)
 {
@@ -76,18 +76,18 @@ BurgersContact::update(const Params& p, const State& s, const ContactGeometry& g
     Result r;
     if (g.overlap <= 0.0) return r;                               // apart: no force, no memory
     State next = s;
-    if (!s.normal_dir.isZero()) {                                 // physics.md §0.4
+    if (!s.normal_dir.isZero()) {                                 // theory.md §0.4
         const double psi = g.mean_spin_n * dt;
         next.shear.force = carried_into_plane(s.shear.force, s.normal_dir, g.normal, psi);
         next.shear.u_kelvin = carried_into_plane(s.shear.u_kelvin, s.normal_dir, g.normal, psi);
     }
     next.normal_dir = g.normal;
     next.overlap = g.overlap;
-    next.normal = BurgersChannel::update(p.normal, next.normal, g.overlap - s.overlap, dt);   // physics.md §5.4
+    next.normal = BurgersChannel::update(p.normal, next.normal, g.overlap - s.overlap, dt);   // theory.md §5.4
     if (next.normal.force < 0.0) next.normal.force = 0.0;       // no tension at a point contact
     next.shear = BurgersChannel::update<Vec3>(p.shear, next.shear, Vec3(-dt * g.shear_velocity()), dt);
     const double f_n = next.normal.force;
-    const double f_s_max = p.mu * f_n;                            // Coulomb slip, physics.md §1.2
+    const double f_s_max = p.mu * f_n;                            // Coulomb slip, theory.md §1.2
     const double f_s_norm = next.shear.force.norm();
     if (f_s_norm > f_s_max) {
         r.sliding = true;

@@ -3,7 +3,7 @@
 // A law is a struct used as a namespace: constant Params, evolving State, a
 // Result of one update, a pure update(params, state, geometry, dt), and a check
 // of its parameters that returns the problems found (empty when valid).
-// Stiffness is what the time-step estimate of physics.md §7.3 needs. Contact laws
+// Stiffness is what the time-step estimate of theory.md §7.3 needs. Contact laws
 // (ContactLaw) and bond laws (BondLaw) add the Result fields the step reads.
 #pragma once
 #include "core/check.hpp"
@@ -15,7 +15,7 @@
 
 namespace adem {
 
-// Stiffnesses a law presents to the bodies it joins (physics.md §7.3).
+// Stiffnesses a law presents to the bodies it joins (theory.md §7.3).
 struct PairStiffness {
     double normal = 0.0;    // [N/m]
     double shear = 0.0;     // [N/m]
@@ -47,7 +47,7 @@ concept ContactLaw = Law<L> && requires(const typename L::Result& r) {
     { r.active } -> std::convertible_to<bool>;
 };
 
-// A bond law carries load until it breaks (seed Eqs. 6-7, physics.md §2.3):
+// A bond law carries load until it breaks (seed Eqs. 6-7, theory.md §2.3):
 //   broken       the bond broke in this update: it leaves its set and carries nothing
 //   mode, sigma_max, tau_max   how it broke and the rim stresses that broke it [Pa]
 // and it reports the loads and rim stresses of a stored state (output, measurement).
@@ -63,7 +63,7 @@ concept BondLaw = Law<L> && requires(const typename L::Params& p, const typename
     { L::tau_max(p, s) } -> std::same_as<double>;
 };
 
-// Series combination of two springs (PFC's rule, physics.md §1.1); a zero spring gives zero,
+// Series combination of two springs (PFC's rule, theory.md §1.1); a zero spring gives zero,
 // an infinite one (rigid wall) gives the other.
 inline double series(double k_a, double k_b)
 {

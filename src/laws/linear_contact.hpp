@@ -1,10 +1,10 @@
 // laws/linear_contact.hpp -- linear contact with Coulomb slip (seed Eqs. 1, 3;
-// physics.md §1).
+// theory.md §1).
 //
 //   normal (total form):  F_n = K_n U_n while U_n > 0 (compression positive)
 //   shear (incremental):  F_s <- carry(F_s) - K_s du_s, then |F_s| <= mu F_n
 //   K_n, K_s: the two bodies' springs k_n = 4 R E_c, k_s = k_n / n (seed Eqs. 1, 3) in
-//   series (PFC's rule, physics.md §1.1); a wall carries its own k_n^w, k_s^w (infinite = rigid).
+//   series (PFC's rule, theory.md §1.1); a wall carries its own k_n^w, k_s^w (infinite = rigid).
 // State: the shear force on a, in the plane of the stored normal. Separation
 // (U_n <= 0) drops all memory. Valid for small overlaps (U_n << R).
 #pragma once
@@ -50,7 +50,7 @@ inline BallSprings ball_springs(double radius, double contact_modulus, double st
     const double k_n = 4.0 * radius * contact_modulus;   // seed Eq. 1
     return {k_n, k_n / stiffness_ratio, friction};        // seed Eq. 3
 }
-// The pair's parameters: springs in series (PFC's rule, physics.md §1.1), smaller friction (physics.md §1.2).
+// The pair's parameters: springs in series (PFC's rule, theory.md §1.1), smaller friction (theory.md §1.2).
 inline LinearContact::Params linear_contact_params(const BallSprings& a, const BallSprings& b)
 {
     return {series(a.k_n, b.k_n), series(a.k_s, b.k_s), std::min(a.friction, b.friction)};
@@ -61,11 +61,11 @@ LinearContact::update(const Params& p, const State& s, const ContactGeometry& g,
 {
     Result r;
     if (g.overlap <= 0.0) return r;                               // apart: no force, no memory
-    const double f_n = p.k_n * g.overlap;                         // physics.md §1.2 (normal, total form)
+    const double f_n = p.k_n * g.overlap;                         // theory.md §1.2 (normal, total form)
     Vec3 f_s = s.normal.isZero() ? Vec3::Zero()
              : carried_into_plane(s.shear_force, s.normal, g.normal, g.mean_spin_n * dt);
-    f_s -= p.k_s * dt * g.shear_velocity();                       // physics.md §1.2 (shear increment)
-    const double f_s_max = p.mu * f_n;                            // Coulomb slip, physics.md §1.2
+    f_s -= p.k_s * dt * g.shear_velocity();                       // theory.md §1.2 (shear increment)
+    const double f_s_max = p.mu * f_n;                            // Coulomb slip, theory.md §1.2
     const double f_s_norm = f_s.norm();
     if (f_s_norm > f_s_max) {
         r.sliding = true;

@@ -1,12 +1,12 @@
 // laws/parallel_bond.hpp -- linear parallel bond (Potyondy & Cundall 2004;
-// seed Eqs. 2, 4-8; physics.md §2).
+// seed Eqs. 2, 4-8; theory.md §2).
 //
 // A disk of radius R_bar = lambda min(R_a, R_b) (seed Eq. 5) centred at the
 // contact point, made of per-area springs K_nb = E_bar / (R_a + R_b) (seed Eq. 2)
 // and K_sb = K_nb / n_bar (seed Eq. 4). Integrated over the disk (A, I, J):
 //   dF_n = +K_nb A du_n     (du_n > 0 is approach; F_n > 0 compression; K_nb A: seed Eq. 5)
 //   dF_s = -K_sb A du_s     dM_n = -K_sb J dtheta_n     dM_s = -K_nb I dtheta_s
-// Stored F_s, M_s are carried into the new contact plane first (physics.md §0.4).
+// Stored F_s, M_s are carried into the new contact plane first (theory.md §0.4).
 // Rim stresses (seed Eqs. 6-7, moment factor 1):
 //   sigma_max = -F_n/A + |M_s| R_bar / I   (tension positive)
 //   tau_max   = |F_s|/A + |M_n| R_bar / J
@@ -69,7 +69,7 @@ struct ParallelBond {
     static double tau_max(const Params& p, const State& s) { return tau_max(p, s.force_s, s.moment_n); }
 };
 
-// Derived bond constants of one pair (seed Eqs. 2, 4, 5, 8; physics.md §2.1).
+// Derived bond constants of one pair (seed Eqs. 2, 4, 5, 8; theory.md §2.1).
 inline ParallelBond::Params parallel_bond_params(double modulus, double stiffness_ratio,
                                                  double radius_multiplier, double r_a, double r_b,
                                                  double sigma_c, double tau_c)
@@ -93,27 +93,27 @@ ParallelBond::update(const Params& p, const State& s, const ContactGeometry& g, 
     Result r;
     const Vec3& n = g.normal;
     State next = s;
-    if (!s.normal.isZero()) {                               // physics.md §0.4: old plane -> new
+    if (!s.normal.isZero()) {                               // theory.md §0.4: old plane -> new
         const double psi = g.mean_spin_n * dt;
         next.force_s = carried_into_plane(s.force_s, s.normal, n, psi);
         next.moment_s = carried_into_plane(s.moment_s, s.normal, n, psi);
     }
     next.normal = n;
-    const double du_n = g.normal_velocity() * dt;           // physics.md §0.3, approach > 0
+    const double du_n = g.normal_velocity() * dt;           // theory.md §0.3, approach > 0
     const Vec3 du_s = g.shear_velocity() * dt;
     const Vec3 dtheta = g.relative_spin * dt;
     const double dtheta_n = dtheta.dot(n);
     const Vec3 dtheta_s = dtheta - dtheta_n * n;
 
     next.force_n += p.k_n * p.area * du_n;                  // seed Eq. 5: K = K_nb A
-    next.force_s -= p.k_s * p.area * du_s;                  // physics.md §2.2 (shear, K_sb A)
+    next.force_s -= p.k_s * p.area * du_s;                  // theory.md §2.2 (shear, K_sb A)
     next.moment_n -= p.k_s * p.polar * dtheta_n;            // twisting on J
     next.moment_s -= p.k_n * p.inertia * dtheta_s;          // bending on I
 
     r.sigma_max = sigma_max(p, next.force_n, next.moment_s);
     r.tau_max = tau_max(p, next.force_s, next.moment_n);
     r.mode = break_mode(r.sigma_max, r.tau_max, p.sigma_c, p.tau_c);
-    if (r.mode != BreakMode::none) {                        // physics.md §2.3: removed this step
+    if (r.mode != BreakMode::none) {                        // theory.md §2.3: removed this step
         r.broken = true;
         r.state = {};
         return r;

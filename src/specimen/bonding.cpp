@@ -35,7 +35,7 @@ void bond_pairs(World& w, const BondSpec& spec, const std::vector<std::pair<Ball
                                                sigma_c, tau_c);
             w.bonds.push_back(bond);
         } else {
-            const double length = r_a + r_b;                     // physics.md §6.2 rule 4 (as seed Eq. 2)
+            const double length = r_a + r_b;                     // theory.md §6.2 rule 4 (as seed Eq. 2)
             const BurgersFibre fibre{spec.burgers.maxwell_modulus / length, spec.burgers.maxwell_viscosity / length,
                                      spec.burgers.kelvin_modulus / length, spec.burgers.kelvin_viscosity / length};
             BallPair<BurgersBond> bond;

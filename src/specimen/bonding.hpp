@@ -1,4 +1,4 @@
-// specimen/bonding.hpp -- creating parallel bonds between ball pairs (physics.md §2).
+// specimen/bonding.hpp -- creating parallel bonds between ball pairs (theory.md §2).
 #pragma once
 #include "world/world.hpp"
 #include "specimen/strength.hpp"
@@ -10,7 +10,7 @@
 namespace adem {
 
 // Moduli of the mastic a Burger's bond stands for (uniaxial Burger's E1, eta1, E2, eta2).
-// Per-area fibre constants follow the rule of seed Eq. 2: k = E / (R_a + R_b) (physics.md §6.2).
+// Per-area fibre constants follow the rule of seed Eq. 2: k = E / (R_a + R_b) (theory.md §6.2).
 struct MasticBurgers {
     double maxwell_modulus = 0.0;     // E1 [Pa]
     double maxwell_viscosity = 0.0;   // eta1 [Pa s]
@@ -18,7 +18,7 @@ struct MasticBurgers {
     double kelvin_viscosity = 0.0;    // eta2 [Pa s]
 };
 
-// What a scene says about its bonds (seed Eqs. 2, 4, 5 and physics.md §2.4, §6).
+// What a scene says about its bonds (seed Eqs. 2, 4, 5 and theory.md §2.4, §6).
 struct BondSpec {
     enum class Law { parallel_bond, burgers_bond };
     Law law = Law::parallel_bond;

@@ -14,7 +14,7 @@ std::vector<Vec3> hcp_lattice(double r, const Vec3& lo, const Vec3& hi);
 // sites per cell, the first site at `origin` (shared/benchmarks.md B2).
 std::vector<Vec3> fcc_lattice(double a, const Eigen::Vector3i& n, const Vec3& origin);
 
-// N touching balls of radius r along +x from `origin` (physics.md §4.1).
+// N touching balls of radius r along +x from `origin` (theory.md §4.1).
 std::vector<Vec3> chain_positions(int n, double r, const Vec3& origin);
 
 }  // namespace adem

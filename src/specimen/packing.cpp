@@ -95,7 +95,7 @@ void set_radius(Ball& b, double r, double density)
     b.inertia = 0.4 * b.mass * r * r;
 }
 
-// The pair parameters the detector gives new pairs (seed Eq. 1, physics.md §1.1), for
+// The pair parameters the detector gives new pairs (seed Eq. 1, theory.md §1.1), for
 // every pair: surviving pairs otherwise keep those of the radii at their creation.
 void refresh_pair_params(World& w)
 {
@@ -120,7 +120,7 @@ ContactSums contact_sums(const World& w)
         const Ball& b = w.balls[c.b];
         const double u = a.radius + b.radius - (b.position - a.position).norm();
         if (u <= 0.0) continue;
-        const double f_n = c.params.k_n * u;   // physics.md §1.2
+        const double f_n = c.params.k_n * u;   // theory.md §1.2
         s.force += std::sqrt(f_n * f_n + c.state.shear_force.squaredNorm());
         s.overlap += u / std::min(a.radius, b.radius);
         ++s.touching;
@@ -160,7 +160,7 @@ double unbalanced_force_ratio(const World& w)
         net += w.force[i].norm();
         ++free;
     }
-    // A clump is one body: its pebbles' forces balance only in sum (physics.md §7.2).
+    // A clump is one body: its pebbles' forces balance only in sum (theory.md §7.2).
     for (std::size_t c = 0; c < w.clumps.size() && c < w.clump_force.size(); ++c) {
         if (w.clumps[c].fixed) continue;
         net += w.clump_force[c].norm();

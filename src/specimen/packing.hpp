@@ -55,8 +55,8 @@ struct PackingSpec {
     double friction_during_packing = 0.0; // f and f_w while packing [-]
     double equilibrium_ratio = 1e-3;      // stop when unbalanced_force_ratio() < this [-]
     double initial_radius_factor = 0.5;   // placement size / full size [-]
-    double local_damping = 0.7;           // alpha_d while packing (physics.md §7.4) [-]
-    double dt_safety = 0.8;               // dt / estimate (physics.md §7.3) [-]
+    double local_damping = 0.7;           // alpha_d while packing (theory.md §7.4) [-]
+    double dt_safety = 0.8;               // dt / estimate (theory.md §7.3) [-]
     double growth_steps = 2.0e4;          // steps from initial to full size when never held [-]
     double max_mean_overlap = 0.01;       // bound on mean_overlap_ratio() at the end [-]
     std::int64_t max_steps = 5'000'000;

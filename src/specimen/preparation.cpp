@@ -96,7 +96,7 @@ World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::os
                   << report.packing.solid_fraction << " in " << report.packing.seconds << " s (unbalanced ratio "
                   << report.packing.unbalanced_ratio << ")\n";
     // From here on dt follows the estimate at every rebuild (contacts form under load; the
-    // clumps' smaller pebbles and inertia, then the bonds, change it: physics.md §7.3).
+    // clumps' smaller pebbles and inertia, then the bonds, change it: theory.md §7.3).
     w.settings.dt_safety = spec.dt_safety;
     w.settings.dt_follows_estimate = true;
     if (spec.clump_fraction > 0.0) {

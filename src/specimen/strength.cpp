@@ -47,7 +47,7 @@ double StrengthDistribution::expected_mean() const
 {
     switch (kind) {
     case Kind::constant: return value;
-    case Kind::normal: {   // physics.md §2.4: mean + s Lambda
+    case Kind::normal: {   // theory.md §2.4: mean + s Lambda
         const double a = -mean / std;
         const double lambda = gsl_ran_ugaussian_pdf(a) / gsl_cdf_ugaussian_Q(a);
         return mean + std * lambda;
@@ -61,7 +61,7 @@ double StrengthDistribution::expected_variance() const
 {
     switch (kind) {
     case Kind::constant: return 0.0;
-    case Kind::normal: {   // physics.md §2.4: s^2 (1 + a Lambda - Lambda^2)
+    case Kind::normal: {   // theory.md §2.4: s^2 (1 + a Lambda - Lambda^2)
         const double a = -mean / std;
         const double lambda = gsl_ran_ugaussian_pdf(a) / gsl_cdf_ugaussian_Q(a);
         return std * std * (1.0 + a * lambda - lambda * lambda);

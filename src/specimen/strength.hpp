@@ -1,4 +1,4 @@
-// specimen/strength.hpp -- bond strengths drawn once per bond (physics.md §2.4).
+// specimen/strength.hpp -- bond strengths drawn once per bond (theory.md §2.4).
 //
 // constant; normal (mean, std) truncated to > 0 by redrawing; Weibull (shape k,
 // scale eta), P(x <= X) = 1 - exp(-(X/eta)^k). Each bond's draw is seeded from

@@ -32,7 +32,7 @@ struct WallPair {                    // keyed by (wall, ball)
     typename Law::State state;
 };
 
-// One bond breakage (physics.md §2.3), logged for output.
+// One bond breakage (theory.md §2.3), logged for output.
 struct Breakage {
     std::int64_t step = 0;
     double time = 0.0;          // [s]
@@ -48,9 +48,9 @@ struct Settings {
     // from the rule the caller sets: exactly one of dt_fixed and dt_safety is > 0.
     double dt = 0.0;                  // time step in use [s]
     double dt_fixed = 0.0;            // > 0: this time step [s], refused above the estimate at every rebuild
-    double dt_safety = 0.0;           // > 0: dt = dt_safety x the estimate (physics.md §7.3) at prepare()
+    double dt_safety = 0.0;           // > 0: dt = dt_safety x the estimate (theory.md §7.3) at prepare()
     bool dt_follows_estimate = false; // with dt_safety: again at every neighbour-list rebuild (PFC style)
-    double local_damping = 0.0;       // alpha_d, physics.md §7.4 [-]
+    double local_damping = 0.0;       // alpha_d, theory.md §7.4 [-]
     Vec3 gravity = Vec3::Zero();      // [m/s^2]
     bool allow_unstable_dt = false;   // run above the estimated limit (stability studies)
     double skin = 0.0;                // neighbour-list skin [m]; 0: 0.1 x smallest radius
@@ -59,7 +59,7 @@ struct Settings {
     int threads = 1;                  // force-loop threads; results do not depend on it
 };
 
-// Energy ledger (physics.md §7): what came in, what is stored, what is moving.
+// Energy ledger (theory.md §7): what came in, what is stored, what is moving.
 struct EnergyLedger {
     double initial = 0.0;        // E_kin + E_stored at the first step [J]
     double work_in = 0.0;        // net work of walls, prescribed balls, loads, gravity [J]
@@ -75,7 +75,7 @@ struct PairLoad {
     Vec3 moment_a = Vec3::Zero();   // [N m]
     Vec3 moment_b = Vec3::Zero();   // [N m]
     bool active = false;            // carries load this step
-    bool broken = false;            // a bond that breaks this step (physics.md §2.3)
+    bool broken = false;            // a bond that breaks this step (theory.md §2.3)
     BreakMode mode = BreakMode::none;
     double sigma_max = 0.0;         // at breakage [Pa]
     double tau_max = 0.0;           // at breakage [Pa]

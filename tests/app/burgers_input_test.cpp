@@ -1,4 +1,4 @@
-// Bad input for the Burger's bond keys (style.md §6, physics.md §6.2): a non-positive,
+// Bad input for the Burger's bond keys (theory.md §6.2): a non-positive,
 // non-finite or missing mastic modulus or viscosity, or n_b <= 0, is one clear problem
 // naming the field and its value.
 #include "io/scene.hpp"
@@ -89,7 +89,7 @@ TEST_P(InputBurgersBadField, NamesFieldAndValue)
 INSTANTIATE_TEST_SUITE_P(
     Burgers, InputBurgersBadField,
     ::testing::Values(
-        // Non-positive: every constant of physics.md §5 is a divisor or a spring (> 0).
+        // Non-positive: every constant of theory.md §5 is a divisor or a spring (> 0).
         BadField{"maxwell_modulus = 1.0e8", "maxwell_modulus = 0.0", "bonds.maxwell_modulus", "0"},
         BadField{"maxwell_modulus = 1.0e8", "maxwell_modulus = -1.0e8", "bonds.maxwell_modulus", "-1e+08"},
         BadField{"maxwell_viscosity = 1.0e8", "maxwell_viscosity = 0.0", "bonds.maxwell_viscosity", "0"},
@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"kelvin_modulus = 5.0e7", "kelvin_modulus = inf", "bonds.kelvin_modulus", "inf"},
         BadField{"maxwell_viscosity = 1.0e8", "maxwell_viscosity = nan", "bonds.maxwell_viscosity", "nan"},
         BadField{"maxwell_modulus = 1.0e8", "maxwell_modulus = \"1e8\"", "bonds.maxwell_modulus", "\"1e8\""},
-        // n_b <= 0: shear and twist channels are the normal ones divided by n_b (physics.md §6.1).
+        // n_b <= 0: shear and twist channels are the normal ones divided by n_b (theory.md §6.1).
         BadField{"stiffness_ratio = 2.0\nradius_multiplier", "stiffness_ratio = 0.0\nradius_multiplier",
                  "bonds.stiffness_ratio", "0"},
         BadField{"stiffness_ratio = 2.0\nradius_multiplier", "stiffness_ratio = -2.0\nradius_multiplier",

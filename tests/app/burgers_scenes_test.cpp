@@ -1,5 +1,5 @@
 // The shipped Burger's bond scenes through `asphalt-dem run`: the simulated history against
-// the closed forms (adem::oracle) evaluated here from the scene's constants, physics.md §5.2
+// the closed forms (adem::oracle) evaluated here from the scene's constants, theory.md §5.2
 // and §6.
 #include "oracles/burgers_closed_form.hpp"
 #include "support/cli.hpp"
@@ -21,7 +21,7 @@ Columns run_scene(const std::string& name) { return test::run_shipped_scene(name
 
 // Constant stretch rate, both balls prescribed, reversed at the same speed at t1 = 2 s by a
 // [[schedule]] change on a step boundary: F_n = v Phi(t), then v [Phi(t) - 2 Phi(t - t1)]
-// (C5.3, physics.md §5.2). The trapezoidal update is order 2 with error 0.59 (dt/tau_m)^2
+// (C5.3, theory.md §5.2). The trapezoidal update is order 2 with error 0.59 (dt/tau_m)^2
 // of max |F| over this very cycle (benchmarks/README.md, burgers_bench (a)); dt = tau_m/400,
 // tolerance (dt/tau_m)^2.
 TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
@@ -29,7 +29,7 @@ TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
     const Columns h = run_scene("two_ball_burgers_rate");
     const auto& t = h.at("time");
     const auto& f = h.at("bond.0-1.force_n");
-    // The scene's moduli: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2 (physics.md §6.2 rule 4).
+    // The scene's moduli: fibres E/(R_a + R_b) on A = pi (0.5 mm)^2 (theory.md §6.2 rule 4).
     const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
     const oracle::BurgersMaterial mastic{1.0e8, 1.0e8, 5.0e7, 2.5e7};   // scene [bonds]
     const oracle::BurgersConstants c{mastic.e1 * a_over_l, mastic.eta1 * a_over_l, mastic.e2 * a_over_l,
@@ -44,7 +44,7 @@ TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
     ASSERT_GT(peak, 1.0e-2);   // -2.0e-2 N at t1 (scene header)
     double worst = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) worst = std::max(worst, std::abs(f[i] - ref[i]));
-    const double tol = std::pow(dt / 1.0, 2);   // (dt/tau_m)^2, order 2 (physics.md §5.4)
+    const double tol = std::pow(dt / 1.0, 2);   // (dt/tau_m)^2, order 2 (theory.md §5.4)
     EXPECT_LT(worst / peak, tol) << "max relative error " << worst / peak;
     // The zero-force time: the simulated crossing (rows one step apart, linear in between)
     // within one step of the closed form's t0, and t0 in (t1, 2 t1) (C5.2b). The force error
@@ -57,7 +57,7 @@ TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
     EXPECT_NEAR(t0_sim, t0, dt) << "closed form t0 = " << t0;
     EXPECT_GT(t0_sim, t1);
     EXPECT_LT(t0_sim, 2.0 * t1);
-    EXPECT_GT(f.back(), 0.0);   // compression at zero stretch (Phi concave, physics.md §5.2)
+    EXPECT_GT(f.back(), 0.0);   // compression at zero stretch (Phi concave, theory.md §5.2)
     // The prescribed motion: the stretch -(x_0 - x_0(0)) is -v t, then -v (2 t1 - t), to the
     // round-off of the stretch at t1.
     const auto& x = h.at("ball.0.position_x");
@@ -82,7 +82,7 @@ TEST(BondBurgersScene, CreepFollowsComplianceClosedForm)
     const auto& f = h.at("bond.0-1.force_n");
     const double f0 = 1.0e-2, k_m = 1.0e8 / 2.0e-3 * std::numbers::pi * 0.25e-6;   // scene header: E1/(2R) A
     const double amplitude = f0 / k_m, per_period = 4;
-    // The scene's moduli (physics.md §6.2 rule 4): stretch F0 J(t), bond force -F0.
+    // The scene's moduli (theory.md §6.2 rule 4): stretch F0 J(t), bond force -F0.
     const double a_over_l = std::numbers::pi * 0.25e-6 / 2.0e-3;
     const oracle::BurgersConstants c{1.0e8 * a_over_l, 1.2e7 * a_over_l, 5.0e7 * a_over_l, 3.0e6 * a_over_l};
     std::vector<double> s(t.size()), ref_f(t.size(), -f0);

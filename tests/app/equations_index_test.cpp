@@ -1,4 +1,4 @@
-// paper/equations.md and the "// seed Eq. N" tags in src/ agree (style.md §4): every
+// paper/equations.md and the "// seed Eq. N" tags in src/ agree: every
 // tag's file is listed under its equation, and every listed file carries the tag.
 #include "support/cli.hpp"
 

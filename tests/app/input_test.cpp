@@ -1,4 +1,4 @@
-// Bad scene input (style.md §6): every invalid field gives one clear line naming the
+// Bad scene input (core/check.hpp, InputError): every invalid field gives one clear line naming the
 // file, the field, the value and what is allowed; the program exits non-zero and
 // writes no output file.
 #include "io/scene.hpp"
@@ -183,7 +183,7 @@ TEST(InputCli, MissingFileIsAnError)
 TEST(InputCli, TimeStepAboveTheLimitIsRefused)
 {
     // One ball on one bond to a held ball: the estimate is sqrt(m / (K_nb A + K_sb A)) or the
-    // rotational one, both below 1e-5 s (physics.md §7.3); 1e-4 s must be refused.
+    // rotational one, both below 1e-5 s (theory.md §7.3); 1e-4 s must be refused.
     const auto dir = test::scratch_dir("input_dt");
     std::string s = replaced("dt = 1.0e-7", "dt = 1.0e-4");
     s.replace(s.find("radius = 1.0e-3\nmaterial = \"stone\"\n\n[[walls]]"), 0, "fixed = true\n");

@@ -82,7 +82,7 @@ TEST(RestartIdentity, BondedBlockContinuesBitwise)
 // The Burger's bond loaded then unloaded by a [[schedule]] reversal at step 800 (t1 = 2 s).
 // A restart at step 700 must apply the reversal still to come and keep the four channels'
 // Kelvin states; a restart at step 1400 must know the reversal is done (the schedule's
-// position is saved, physics.md §5.2).
+// position is saved, theory.md §5.2).
 TEST(RestartIdentity, BurgersBondAcrossAScheduledReversal)
 {
     const std::string text = file_text(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));

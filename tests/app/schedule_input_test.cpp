@@ -1,4 +1,4 @@
-// Bad [[schedule]] input (style.md §6): each invalid entry is one problem naming the field
+// Bad [[schedule]] input (core/check.hpp, InputError): each invalid entry is one problem naming the field
 // and its value; through the program it exits 2 and writes nothing. (What a [[schedule]]
 // may do to a bond whose closed form a verification case follows is refused by that case:
 // tests/verify/scene_reference_test.cpp.)

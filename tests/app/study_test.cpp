@@ -138,7 +138,7 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
     // (4/3)^3 = 2.4 times as many (~160).
     EXPECT_LT(particles.at("0.3"), 110.0);
     EXPECT_GT(particles.at("0.3"), 30.0);
-    // physics.md §8.1: the bonds' share of E grows as lambda^2 (bond area pi (lambda R)^2,
+    // theory.md §8.1: the bonds' share of E grows as lambda^2 (bond area pi (lambda R)^2,
     // the contacts' share does not change), so E rises strictly with lambda; the packing
     // is the same for every lambda (same seed), so the rise is lambda's alone.
     EXPECT_LT(youngs.at("0.3"), youngs.at("0.6"));
@@ -216,7 +216,7 @@ namespace adem {
 namespace {
 
 // The shipped stiffness-ratio study, --quick (3 variants, ~5 s): E falls and Poisson's
-// ratio rises with n = n_bar (physics.md §8.1, affine: alpha = 1/n; tests/lab LabVoigt).
+// ratio rises with n = n_bar (theory.md §8.1, affine: alpha = 1/n; tests/lab LabVoigt).
 TEST(StudyShipped, QuickStiffnessRatioStudyGivesFallingEAndRisingPoisson)
 {
     const fs::path dir = test::scratch_dir("study_shipped");

@@ -1,4 +1,4 @@
-// The modified Burger's bond as a pure update (physics.md §6): C6.1 fibre disk,
+// The modified Burger's bond as a pure update (theory.md §6): C6.1 fibre disk,
 // creep of each channel under a constant load (force-driven inverse) with its A, I, J
 // scaling, constant-rate loading then unloading, C6.2 elastic limit = parallel bond,
 // C6.4 rate-dependent breakage, no breakage in creep, check().
@@ -28,17 +28,17 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double unbreakable = 1.0e30;   // [Pa]
 constexpr double dt = 1.0e-3;            // tau_k / 500 [s]
 
-// Two unequal balls and the mastic of physics.md §9.2 by rule 4 of §6.2:
+// Two unequal balls and the mastic of theory.md §9.2 by rule 4 of §6.2:
 // k = E/(R_a + R_b), c = eta/(R_a + R_b); tau_m = 2 s, tau_k = 0.5 s.
 constexpr double r_a = 1.0e-3, r_b = 2.0e-3, lambda = 0.5, n_b = 2.5;   // [m], [m], [-], [-]
 const BurgersFibre fibre{2.0e9 / (r_a + r_b), 4.0e9 / (r_a + r_b), 1.0e9 / (r_a + r_b), 0.5e9 / (r_a + r_b)};
 const BurgersConstants per_area{fibre.k_maxwell, fibre.c_maxwell, fibre.k_kelvin, fibre.c_kelvin};
 
-// The disk of seed Eqs. 5, 8, computed here (physics.md §2.1).
+// The disk of seed Eqs. 5, 8, computed here (theory.md §2.1).
 const double r_bar = lambda * std::min(r_a, r_b);
 const double area = pi * r_bar * r_bar, inertia = pi * std::pow(r_bar, 4) / 4.0, polar = pi * std::pow(r_bar, 4) / 2.0;
 
-// The four channels of the table of physics.md §6.1, scaled here independently of the law.
+// The four channels of the table of theory.md §6.1, scaled here independently of the law.
 const BurgersConstants normal_ch = per_area.scaled(area);
 const BurgersConstants shear_ch = per_area.scaled(area / n_b);
 const BurgersConstants twist_ch = per_area.scaled(polar / n_b);
@@ -55,7 +55,7 @@ test::TwoBalls two_balls()
     return {r_a, r_b, 0.0, n, n.cross(Vec3::UnitZ()).normalized()};
 }
 
-// A bond driven through exact two-ball kinematics (physics.md §3), one increment at a time.
+// A bond driven through exact two-ball kinematics (theory.md §3), one increment at a time.
 struct Driver {
     BurgersBond::Params p;
     BurgersBond::State s = {};
@@ -71,7 +71,7 @@ struct Driver {
         s = r.state;
         return r;
     }
-    // Loads on A split by channel (physics.md §0.2): F = -F_n n + F_s, M = M_n n + M_s.
+    // Loads on A split by channel (theory.md §0.2): F = -F_n n + F_s, M = M_n n + M_s.
     const Vec3& n() const { return balls.normal; }
     double force_n() const { return -r.force_on_a.dot(n()); }
     Vec3 force_s() const { return r.force_on_a + force_n() * n(); }
@@ -92,7 +92,7 @@ TEST(BurgersBondConstants, ChannelsAreTheFibreConstantsOnAreaInertiaAndPolarMome
     const BurgersBond::Params p = bond(1e6, 2e6);
     const std::pair<const BurgersChannel::Params*, const BurgersConstants*> pairs[] = {
         {&p.normal, &normal_ch}, {&p.shear, &shear_ch}, {&p.twist, &twist_ch}, {&p.bending, &bending_ch}};
-    for (const auto& [got, want] : pairs) {   // physics.md §6.1 table; a few roundings
+    for (const auto& [got, want] : pairs) {   // theory.md §6.1 table; a few roundings
         EXPECT_LT(rel(got->k_maxwell, want->k_m, want->k_m), 1e-14);
         EXPECT_LT(rel(got->c_maxwell, want->c_m, want->c_m), 1e-14);
         EXPECT_LT(rel(got->k_kelvin, want->k_k, want->k_k), 1e-14);
@@ -102,12 +102,12 @@ TEST(BurgersBondConstants, ChannelsAreTheFibreConstantsOnAreaInertiaAndPolarMome
     EXPECT_LT(rel(p.area, area, area), 1e-15);
     EXPECT_LT(rel(p.inertia, inertia, inertia), 1e-15);
     EXPECT_LT(rel(p.polar, polar, polar), 1e-15);
-    // Same tau_m, tau_k in all four channels (physics.md §6.2 reason 2).
+    // Same tau_m, tau_k in all four channels (theory.md §6.2 reason 2).
     for (const BurgersChannel::Params* c : {&p.normal, &p.shear, &p.twist, &p.bending}) {
         EXPECT_LT(rel(c->c_maxwell / c->k_maxwell, 2.0, 2.0), 1e-14);
         EXPECT_LT(rel(c->c_kelvin / c->k_kelvin, 0.5, 0.5), 1e-14);
     }
-    const PairStiffness k = BurgersBond::stiffness(p);   // instantaneous springs K_m (physics.md §7.3)
+    const PairStiffness k = BurgersBond::stiffness(p);   // instantaneous springs K_m (theory.md §7.3)
     EXPECT_EQ(k.normal, p.normal.k_maxwell);
     EXPECT_EQ(k.shear, p.shear.k_maxwell);
     EXPECT_EQ(k.bending, p.bending.k_maxwell);
@@ -120,7 +120,7 @@ TEST(BurgersBondFibre, DiskOfPerAreaFibresIntegratesToTheFourChannels)
 {
     // Fixed normal, random increments of approach, shear, twist and bending for 300 steps.
     // Each fibre at q is a per-area channel: normal input du_n + (dtheta_s x q).n,
-    // shear input -(du_s + dtheta_n n x q) (physics.md §6.2 reason 1, §2.1).
+    // shear input -(du_s + dtheta_n n x q) (theory.md §6.2 reason 1, §2.1).
     const Vec3 n = Vec3(0.3, -1.0, 0.4).normalized();
     Vec3 e1, e2;
     test::plane_basis(n, e1, e2);
@@ -160,7 +160,7 @@ TEST(BurgersBondFibre, DiskOfPerAreaFibresIntegratesToTheFourChannels)
         const double e = std::max({rel(s.normal.force, fn, sf), rel(s.shear.force, fs, sf),
                                    rel(s.twist.force, mn, sm), rel(s.bending.force, ms, sm)});
         worst = std::max(worst, e);
-        ASSERT_LT(e, 1e-9) << "step " << k;   // physics.md §6.4 C6.1
+        ASSERT_LT(e, 1e-9) << "step " << k;   // theory.md §6.4 C6.1
     }
     std::printf("[ fibre disk ] 64 fibres, 300 random steps: max relative difference %.2e\n", worst);
 }
@@ -171,7 +171,7 @@ TEST(BurgersBondCreep, NormalForceCreepsAsJOverArea)
 {
     Driver d{bond()};
     const double f0 = -0.5e6 * area;   // tension [N]
-    d.s.normal.force = f0;             // analytic post-jump state (physics.md §5.4)
+    d.s.normal.force = f0;             // analytic post-jump state (theory.md §5.4)
     d.s.normal_dir = d.n();
     const BurgersClosedForm f(normal_ch);
     double u = f0 / normal_ch.k_m, e = 0.0, drift = 0.0;
@@ -184,14 +184,14 @@ TEST(BurgersBondCreep, NormalForceCreepsAsJOverArea)
         EXPECT_LT(d.force_s().norm() + std::abs(d.moment_n()) + d.moment_s().norm(), 1e-12 * std::abs(f0));
     }
     EXPECT_LT(drift, 1e-12);   // inverse of the A-scaled channel keeps F_n = F0: round-off
-    EXPECT_LT(e, creep_tolerance(normal_ch, f0));   // u_n = F0 J_a(t) / A (physics.md §6.1)
+    EXPECT_LT(e, creep_tolerance(normal_ch, f0));   // u_n = F0 J_a(t) / A (theory.md §6.1)
     std::printf("[ creep normal ] error %.2e of tolerance %.2e\n", e, creep_tolerance(normal_ch, f0));
 }
 
 TEST(BurgersBondCreep, ShearForceCreepsAsNbTimesJOverArea)
 {
     Driver d{bond()};
-    const Vec3 dir = d.balls.tangent.cross(d.n());   // co-rotation shears A along t x n (physics.md §3 b)
+    const Vec3 dir = d.balls.tangent.cross(d.n());   // co-rotation shears A along t x n (theory.md §3 b)
     const Vec3 s0 = 0.3e6 * area * dir;
     d.s.shear.force = s0;
     d.s.normal_dir = d.n();
@@ -257,7 +257,7 @@ TEST(BurgersBondCreep, BendingMomentCreepsAsJOverInertia)
 
 // ---------------------------------------------------------------- constant rate, then unloading
 
-// Loads v [Phi(t) - 2 Phi(t - t1)] per channel, reversal at t1 = 2 s (physics.md §5.2, §6.1).
+// Loads v [Phi(t) - 2 Phi(t - t1)] per channel, reversal at t1 = 2 s (theory.md §5.2, §6.1).
 // Tolerance: BurgersConvergence measured 2.1e-5 of v C_m at dt = 0.0125 s, order 2:
 // 1.4e-7 at dt = 1e-3 s; 1e-6 leaves a factor 7.
 TEST(BurgersBondRamp, LoadingThenUnloadingFollowsPhiInEachChannel)
@@ -305,7 +305,7 @@ TEST(BurgersBondElastic, LockedDashpotsAreTheParallelBond)
 {
     const BurgersFibre elastic{fibre.k_maxwell, inf, fibre.k_kelvin, inf};
     const BurgersBond::Params bp = bond(unbreakable, unbreakable, elastic);
-    ParallelBond::Params pp;   // K_nb = k_mn, K_sb = k_mn / n_b (physics.md §6.2 reason 3)
+    ParallelBond::Params pp;   // K_nb = k_mn, K_sb = k_mn / n_b (theory.md §6.2 reason 3)
     pp.k_n = fibre.k_maxwell;
     pp.k_s = fibre.k_maxwell / n_b;
     pp.radius = r_bar;
@@ -331,7 +331,7 @@ TEST(BurgersBondElastic, LockedDashpotsAreTheParallelBond)
                           rel(x.tau_max, y.tau_max, y.tau_max + 1e-300)});
         }
         std::printf("[ elastic limit %s ] max relative difference %.2e\n", name, e);
-        EXPECT_LT(e, 1e-12) << name;   // physics.md §6.4 C6.2: round-off over the steps
+        EXPECT_LT(e, 1e-12) << name;   // theory.md §6.4 C6.2: round-off over the steps
         EXPECT_GT(f_scale + m_scale, 0.0) << name;
     };
     auto two_ball = [&](test::TwoBallIncrements inc) {
@@ -352,14 +352,14 @@ TEST(BurgersBondElastic, LockedDashpotsAreTheParallelBond)
     }, 400);
 }
 
-// ---------------------------------------------------------------- objectivity (physics.md §0.4, §6.1)
+// ---------------------------------------------------------------- objectivity (theory.md §0.4, §6.1)
 
 TEST(BurgersBondObjectivity, RigidRotationCarriesForcesAndKelvinStates)
 {
     // A loaded bond relaxing (no relative motion) while the pair turns rigidly about an axis
     // across n: the swing of §0.4 is then the exact rotation, so the state must be the
     // rotated state of the same relaxation without rotation, to round-off. Both vectors of
-    // each vector channel are carried (physics.md §6.1); u_k is set across F to see it.
+    // each vector channel are carried (theory.md §6.1); u_k is set across F to see it.
     const test::TwoBalls b = two_balls();
     const Vec3 n0 = b.normal, t0 = b.tangent, w0 = n0.cross(t0);
     BurgersBond::State s0;
@@ -432,7 +432,7 @@ TEST(BurgersBondBreak, BreaksUnderConstantStretchOrBendingRateAtTStar)
     for (bool bending : {false, true}) {
         const double ratio = 3.0;
         const double v = ratio * sigma_c / fibre.c_maxwell;
-        double lo = 0.0, hi = 100.0;   // v Phi_a(t*) = sigma_c (physics.md §6.4), Phi_a increasing
+        double lo = 0.0, hi = 100.0;   // v Phi_a(t*) = sigma_c (theory.md §6.4), Phi_a increasing
         for (int i = 0; i < 200; ++i) {
             const double mid = 0.5 * (lo + hi);
             (v * f.ramp(mid) < sigma_c ? lo : hi) = mid;
@@ -457,7 +457,7 @@ TEST(BurgersBondBreak, NoBreakWhenRateTimesViscosityIsBelowStrength)
     const double sigma_c = 1e6, ratio = 0.8;
     for (bool bending : {false, true}) {
         const BreakRun run = constant_rate(sigma_c, ratio, bending, 20000);   // 20 s = 10 tau_m
-        EXPECT_EQ(run.broken_at, 0) << bending;   // sigma rises monotonically to 0.8 sigma_c (physics.md §6.4)
+        EXPECT_EQ(run.broken_at, 0) << bending;   // sigma rises monotonically to 0.8 sigma_c (theory.md §6.4)
         EXPECT_LT(run.max_sigma_error, 1e-6) << bending;
         EXPECT_GT(run.last_sigma, 0.75 * sigma_c) << bending;   // close to the limit: the test is sharp
         EXPECT_LT(run.last_sigma, ratio * sigma_c) << bending;

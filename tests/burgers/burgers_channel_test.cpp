@@ -1,4 +1,4 @@
-// One Burger's channel as a pure update (physics.md §5): the closed forms used as
+// One Burger's channel as a pure update (theory.md §5): the closed forms used as
 // references, C5.5 trapezoidal rule and order 2, C5.6 step as one increment, the
 // constant-rate fixed point, C5.7 A-stability, C5.8 extremes of tau/dt, huge and tiny
 // viscosities, C5.4 locked elements, check().
@@ -25,7 +25,7 @@ using test::rel;
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// The mastic of physics.md §9.2 read as one channel: K_m 2e6 N/m, C_m 4e6 N s/m,
+// The mastic of theory.md §9.2 read as one channel: K_m 2e6 N/m, C_m 4e6 N s/m,
 // K_k 1e6 N/m, C_k 0.5e6 N s/m (tau_m = 2 s, tau_k = 0.5 s).
 const BurgersConstants mastic{2.0e6, 4.0e6, 1.0e6, 0.5e6};
 
@@ -42,7 +42,7 @@ double max_error(const std::vector<double>& x, const std::function<double(double
 
 TEST(BurgersReference, OracleEqualsTheFormulasOfPhysicsMdAndItsNumbers)
 {
-    // The formulas of physics.md §5.1-5.2 typed here a second time, against the oracle.
+    // The formulas of theory.md §5.1-5.2 typed here a second time, against the oracle.
     const BurgersClosedForm f(mastic);
     const BurgersConstants& c = mastic;
     const double p1 = c.c_m / c.k_m + c.c_m / c.k_k + c.c_k / c.k_k, p2 = c.c_m * c.c_k / (c.k_m * c.k_k);
@@ -58,12 +58,12 @@ TEST(BurgersReference, OracleEqualsTheFormulasOfPhysicsMdAndItsNumbers)
         EXPECT_LT(rel(f.relaxation(t), g, c.k_m), 1e-13) << t;
         EXPECT_LT(rel(f.ramp(t), phi, phi), 1e-13) << t;
     }
-    // G(0+) = K_m, Phi(inf) = C_m, r1 < 1/tau_k < r2 (physics.md §5.1-5.2).
+    // G(0+) = K_m, Phi(inf) = C_m, r1 < 1/tau_k < r2 (theory.md §5.1-5.2).
     EXPECT_LT(rel(f.relaxation(0.0), c.k_m, c.k_m), 1e-14);
     EXPECT_LT(rel(f.ramp(1e3), c.c_m, c.c_m), 1e-14);
     EXPECT_LT(f.r1, 1.0 / c.tau_k());
     EXPECT_GT(f.r2, 1.0 / c.tau_k());
-    // physics.md §9.2: with these constants and t1 = 3 s the unloading force is zero at
+    // theory.md §9.2: with these constants and t1 = 3 s the unloading force is zero at
     // t0 - t1 = 1.667 s (four digits given there: 5e-4 s).
     EXPECT_NEAR(oracle::zero_force_time(f.o, 3.0) - 3.0, 1.667, 5e-4);
 }
@@ -84,14 +84,14 @@ TEST(BurgersTrapezoid, OneStepIsTheTrapezoidalRuleOfTheStateEquations)
         const double du = u(rng) / k_m;
         const BurgersChannel::State<double> next = BurgersChannel::update(c.params(), s, du, dt);
         const Eigen::Vector2d y = test::trapezoid_step(c, {s.force, s.u_kelvin}, du, dt);
-        // 2x2 solve with cond(I - dt/2 Jac) <= ~1e4 here: 1e-12 of the force scale (physics.md §5.4, C5.5).
+        // 2x2 solve with cond(I - dt/2 Jac) <= ~1e4 here: 1e-12 of the force scale (theory.md §5.4, C5.5).
         const double scale = std::abs(s.force) + k_m * std::abs(du) + c.k_k * std::abs(s.u_kelvin);
         EXPECT_LT(rel(next.force, y(0), scale), 1e-12) << trial;
         EXPECT_LT(rel(c.k_k * next.u_kelvin, c.k_k * y(1), scale), 1e-12) << trial;
         // The force-driven inverse undoes the update: the same arithmetic backwards.
         const double back = BurgersChannel::increment_for(c.params(), s, next.force, dt);
         EXPECT_LT(rel(back, du, scale / k_m), 1e-12) << trial;
-        // Vec3 channels are the scalar update per component (physics.md §6.1): round-off.
+        // Vec3 channels are the scalar update per component (theory.md §6.1): round-off.
         const BurgersChannel::State<Vec3> sv{Vec3(s.force, -2 * s.force, 0.5), Vec3(s.u_kelvin, 0.0, -s.u_kelvin)};
         const BurgersChannel::State<Vec3> nv = BurgersChannel::update<Vec3>(c.params(), sv, Vec3(du, 3 * du, -du), dt);
         for (int i = 0; i < 3; ++i) {
@@ -133,7 +133,7 @@ TEST(BurgersConvergence, RampThenUnloadIsSecondOrder)
         r.errors.push_back(max_error(forces, [&](double t) { return f.ramp_unload_force(v, t1, t); }, dt) / (v * mastic.c_m));
     }
     r.report("ramp/unload");
-    r.expect_order(2.0, 0.2);   // physics.md §5.4 C5.5: observed 2.0
+    r.expect_order(2.0, 0.2);   // theory.md §5.4 C5.5: observed 2.0
 }
 
 TEST(BurgersConvergence, CreepByTheForceDrivenInverseIsSecondOrder)
@@ -144,7 +144,7 @@ TEST(BurgersConvergence, CreepByTheForceDrivenInverseIsSecondOrder)
     double force_drift = 0.0;
     for (int n : {30, 60, 120, 240}) {
         const double dt = t_end / n;
-        BurgersChannel::State<double> s{f0, 0.0};   // analytic post-jump state (physics.md §5.4)
+        BurgersChannel::State<double> s{f0, 0.0};   // analytic post-jump state (theory.md §5.4)
         double u = f0 / mastic.k_m, e = 0.0;
         for (int k = 1; k <= n; ++k) {
             const double du = BurgersChannel::increment_for(mastic.params(), s, f0, dt);
@@ -177,7 +177,7 @@ TEST(BurgersConvergence, RelaxationFromThePostJumpStateIsSecondOrder)
 TEST(BurgersConvergence, SmoothInputAgainstCvodeIsSecondOrder)
 {
     // u = U sin(omega t) has no closed form here: the reference is CVODE (BDF, rtol 1e-11) on
-    // the state equations of physics.md §5.1; each step is fed the exact increment of u.
+    // the state equations of theory.md §5.1; each step is fed the exact increment of u.
     const double amp = 1e-3, omega = 2.0, t_end = 3.0;   // [m], [rad/s], [s]
     const oracle::BurgersConstants o{mastic.k_m, mastic.c_m, mastic.k_k, mastic.c_k};
     const oracle::CvodeTolerances tol{1e-11, 1e-11 * mastic.k_m * amp, 1e-11 * amp};
@@ -210,7 +210,7 @@ TEST(BurgersConvergence, StepFedAsOneIncrementIsFirstOrder)
         r.errors.push_back(max_error(forces, [&](double t) { return u0 * f.relaxation(t); }, dt) / (mastic.k_m * u0));
     }
     r.report("step as one increment");
-    r.expect_order(1.0, 0.2);   // physics.md §5.4 C5.6: the jump is a ramp over dt
+    r.expect_order(1.0, 0.2);   // theory.md §5.4 C5.6: the jump is a ramp over dt
 }
 
 // ---------------------------------------------------------------- constant-rate fixed point
@@ -225,11 +225,11 @@ TEST(BurgersConvergence, ConstantRateFixedPointIsExactlyVTimesCm)
             BurgersChannel::State<double> s{v * c.c_m, v * c.c_m / c.k_k};   // F* = v C_m, u_k* = F*/K_k
             for (int k = 0; k < 20; ++k) {
                 s = BurgersChannel::update(c.params(), s, v * dt, dt);
-                // physics.md §5.4: exact for any dt; a few roundings per step
+                // theory.md §5.4: exact for any dt; a few roundings per step
                 EXPECT_LT(rel(s.force, v * c.c_m, v * c.c_m), 1e-13) << ratio << " " << dt_over_tau;
             }
         }
-    // From rest at dt = 10 tau_m the error decays as |rho|^n (physics.md §5.4): after n steps
+    // From rest at dt = 10 tau_m the error decays as |rho|^n (theory.md §5.4): after n steps
     // with |rho|max^n = 1e-15 it is round-off (1e-12 leaves room for the modal constants).
     const BurgersConstants c = test::burgers_from_times(3e5, 1.5, 0.4, 2.0);
     const double dt = 10.0 * 1.5;
@@ -261,7 +261,7 @@ TEST(BurgersStability, UpdateEigenvaluesAreTrapezoidalAndInsideTheUnitCircle)
                 const double err = (got - w).cwiseAbs().maxCoeff();
                 worst = std::max(worst, err);
                 largest = std::max(largest, got.cwiseAbs().maxCoeff());
-                EXPECT_LT(err, 1e-6) << tau_m << " " << tk_ratio << " " << kk_ratio;   // physics.md §5.4 C5.7
+                EXPECT_LT(err, 1e-6) << tau_m << " " << tk_ratio << " " << kk_ratio;   // theory.md §5.4 C5.7
                 EXPECT_LT(got.cwiseAbs().maxCoeff(), 1.0) << tau_m << " " << tk_ratio << " " << kk_ratio;
                 ++cases;
             }
@@ -284,7 +284,7 @@ TEST(BurgersExtremes, LongTimesAreElasticWithMaxwellSpring)
                 const double t = k * dt, u = v * t;
                 const double elastic = c.k_m * u;
                 const double approx = elastic * (1.0 - 0.5 * t * (1.0 / c.tau_m() + c.k_m / (c.k_k * c.tau_k())));
-                // physics.md §5.5: within 1 % of the deviation from K_m u (next term ~ t/tau <= 1e-3 of it)
+                // theory.md §5.5: within 1 % of the deviation from K_m u (next term ~ t/tau <= 1e-3 of it)
                 worst = std::max(worst, std::abs(forces[k - 1] - approx) / std::abs(elastic - approx));
             }
             EXPECT_LT(worst, 0.01) << tau_over_dt << " " << kk_ratio;
@@ -302,12 +302,12 @@ TEST(BurgersExtremes, ShortTimesRingBoundedAndDecayOnlyByRho)
             const double f0 = c.k_m * u0;
             const int n = 200;
             const auto forces = test::channel_forces(c.params(), {f0, 0.0}, [](int) { return 0.0; }, n, dt);
-            // Discrete solution F^k = a1 rho1^k + a2 rho2^k through F^0 = f0 and F^1 (physics.md §5.4).
+            // Discrete solution F^k = a1 rho1^k + a2 rho2^k through F^0 = f0 and F^1 (theory.md §5.4).
             const double a2 = (forces[0] - rho(0) * f0) / (rho(1) - rho(0)), a1 = f0 - a2;
             for (int k = 1; k <= n; ++k) {
                 const double fk = forces[k - 1];
                 ASSERT_TRUE(std::isfinite(fk));
-                EXPECT_LE(std::abs(fk), f0);   // bounded by the start value (physics.md §5.5)
+                EXPECT_LE(std::abs(fk), f0);   // bounded by the start value (theory.md §5.5)
                 const double modal = a1 * std::pow(rho(0), k) + a2 * std::pow(rho(1), k);
                 EXPECT_LT(rel(fk, modal, f0), 1e-9) << k;   // round-off over 200 steps and in rho
                 if (k > 1) {
@@ -354,7 +354,7 @@ TEST(BurgersExtremes, HugeAndTinyViscosities)
         BurgersChannel::State<double> s{v * c.c_m, v * c.c_m / c.k_k};
         for (int k = 0; k < 10; ++k) {
             s = BurgersChannel::update(c.params(), s, v * dt, dt);
-            EXPECT_LT(rel(s.force, v * c.c_m, v * c.c_m), 1e-13) << tiny;   // physics.md §5.4 fixed point
+            EXPECT_LT(rel(s.force, v * c.c_m, v * c.c_m), 1e-13) << tiny;   // theory.md §5.4 fixed point
         }
     }
 }
@@ -365,7 +365,7 @@ TEST(BurgersLimits, LockedMaxwellDashpotIsTheStandardLinearSolid)
 {
     BurgersConstants c = mastic;
     c.c_m = inf;
-    const double k_sum = c.k_m + c.k_k, rate = k_sum / c.c_k;   // physics.md §5.3
+    const double k_sum = c.k_m + c.k_k, rate = k_sum / c.c_k;   // theory.md §5.3
     const double dt = 1e-3 / rate, u0 = 1e-3, f0 = 1e3;
     const int n = 5000;   // t = 5 / rate
     const auto forces = test::channel_forces(c.params(), {c.k_m * u0, 0.0}, [](int) { return 0.0; }, n, dt);
@@ -393,7 +393,7 @@ TEST(BurgersLimits, LockedKelvinDashpotIsMaxwell)
     c.c_k = inf;
     const double dt = 1e-3 * c.tau_m(), u0 = 1e-3;
     const auto forces = test::channel_forces(c.params(), {c.k_m * u0, 0.0}, [](int) { return 0.0; }, 5000, dt);
-    // G = K_m exp(-t/tau_m) (physics.md §5.3); trapezoid error (dt/tau_m)^2/12 of K_m u0.
+    // G = K_m exp(-t/tau_m) (theory.md §5.3); trapezoid error (dt/tau_m)^2/12 of K_m u0.
     EXPECT_LT(max_error(forces, [&](double t) { return u0 * c.k_m * std::exp(-t / c.tau_m()); }, dt) / (c.k_m * u0), 1e-6);
 }
 
@@ -411,7 +411,7 @@ TEST(BurgersLimits, BothDashpotsLockedIsTheSpringKm)
         total += du;
         scale = std::max(scale, c.k_m * std::abs(total));
         s = BurgersChannel::update(c.params(), s, du, 0.1);
-        EXPECT_LT(rel(s.force, c.k_m * total, scale), 1e-12);   // physics.md §5.3: round-off over 1000 steps
+        EXPECT_LT(rel(s.force, c.k_m * total, scale), 1e-12);   // theory.md §5.3: round-off over 1000 steps
         EXPECT_EQ(s.u_kelvin, 0.0);                              // the Kelvin element never moves
     }
 }
@@ -422,7 +422,7 @@ TEST(BurgersLimits, InfiniteMaxwellSpringCreepsFromZero)
     c.k_m = inf;
     const double f0 = 1e3, dt = 1e-3 * c.tau_k();
     BurgersChannel::State<double> s{f0, 0.0};
-    double u = 0.0, e = 0.0;   // physics.md §5.3: no instantaneous elasticity
+    double u = 0.0, e = 0.0;   // theory.md §5.3: no instantaneous elasticity
     for (int k = 1; k <= 3000; ++k) {
         const double du = BurgersChannel::increment_for(c.params(), s, f0, dt);
         s = BurgersChannel::update(c.params(), s, du, dt);
@@ -455,7 +455,7 @@ TEST(BurgersCheck, RejectsNonPositiveAndNaNNamingTheField)
             EXPECT_NE(probs[0].allowed.find("> 0"), std::string::npos);
         }
         BurgersChannel::Params p = good;
-        p.*field = inf;   // infinite locks an element, except K_k (inf/inf, physics.md §5.4)
+        p.*field = inf;   // infinite locks an element, except K_k (inf/inf, theory.md §5.4)
         EXPECT_EQ(BurgersChannel::check(p, "").size(), std::string(name) == "k_kelvin" ? 1u : 0u) << name;
     }
     EXPECT_EQ(BurgersChannel::check(BurgersChannel::Params{}, "").size(), 4u);   // defaults zero: all listed
@@ -463,7 +463,7 @@ TEST(BurgersCheck, RejectsNonPositiveAndNaNNamingTheField)
 
 // ---------------------------------------------------------------- robust form of the update
 
-// physics.md §5.4 typed literally (A, B, C, D), the form the header rewrites; R is double
+// theory.md §5.4 typed literally (A, B, C, D), the form the header rewrites; R is double
 // or long double (64-bit mantissa, eps 5.4e-20: the reference for the round-off of both).
 template <class R>
 struct LiteralState {
@@ -502,7 +502,7 @@ TEST(BurgersRobustForm, EqualsTheLiteralFormOfPhysicsMd)
         const double k_m = std::pow(10.0, decade(rng));
         BurgersConstants c = test::burgers_from_times(k_m, std::pow(10.0, decade(rng)), std::pow(10.0, decade(rng)),
                                                       std::pow(10.0, decade(rng)));
-        const int lock = trial % 4;   // also the locked limits of physics.md §5.3 both forms support
+        const int lock = trial % 4;   // also the locked limits of theory.md §5.3 both forms support
         if (lock == 1) c.c_m = inf;
         if (lock == 2) c.c_k = inf;
         if (lock == 3) c.k_m = inf;
@@ -532,17 +532,17 @@ TEST(BurgersRobustForm, EqualsTheLiteralFormOfPhysicsMd)
                 "(literal form in double: F %.2e); robust vs literal in double %.2e\n",
                 worst_f, worst_k, worst_du, worst_literal, worst_lit_vs_new);
     // Same algebra: the robust form is §5.4 to a few roundings of the terms (eps = 1.1e-16
-    // each), 1e-15 of the scale |F| + |du|/C + K_k |u_k| (physics.md §5.4).
+    // each), 1e-15 of the scale |F| + |du|/C + K_k |u_k| (theory.md §5.4).
     EXPECT_LT(worst_f, 1e-15);
     EXPECT_LT(worst_k, 1e-15);
     EXPECT_LT(worst_du, 1e-15);
     EXPECT_LT(worst_lit_vs_new, 1e-15);   // and the double literal form within its own rounding
 }
 
-// physics.md §5.3 row "C_k -> 0": a Maxwell of spring K_s = K_m K_k/(K_m + K_k) and dashpot C_m.
+// theory.md §5.3 row "C_k -> 0": a Maxwell of spring K_s = K_m K_k/(K_m + K_k) and dashpot C_m.
 // The Kelvin dashpot is free, so from rest (or from the post-jump state F = K_s u0,
 // u_k = F/K_k) u_k = F/K_k at every step and the update is the Maxwell trapezoid
-//   F' = (du + (1/K_s - h/C_m) F)/(1/K_s + h/C_m)   (physics.md §5.4 with C_k = inf, K_m -> K_s).
+//   F' = (du + (1/K_s - h/C_m) F)/(1/K_s + h/C_m)   (theory.md §5.4 with C_k = inf, K_m -> K_s).
 TEST(BurgersRobustForm, VanishingKelvinViscosityIsMaxwellWithTheSeriesSpring)
 {
     const double dt = 1e-3 * mastic.tau_m(), u0 = 1e-3, v = 1e-3;
@@ -591,7 +591,7 @@ TEST(BurgersRobustForm, VanishingKelvinViscosityIsMaxwellWithTheSeriesSpring)
     }
 }
 
-// physics.md §5.3 row "K_k -> inf": Maxwell (K_m, C_m); K_k = 1e300 with any C_k, including
+// theory.md §5.3 row "K_k -> inf": Maxwell (K_m, C_m); K_k = 1e300 with any C_k, including
 // ones for which K_k dt/(2 C_k) overflows in the literal form (1e300/1e-300).
 TEST(BurgersRobustForm, HugeKelvinSpringIsMaxwell)
 {
@@ -643,7 +643,7 @@ TEST(BurgersRobustForm, ExtremeParametersStayFinite)
                             ASSERT_TRUE(std::isfinite(s.force) && std::isfinite(s.u_kelvin) && std::isfinite(r.force)
                                         && std::isfinite(r.u_kelvin) && std::isfinite(x) && std::isfinite(q.force))
                                 << k_m << " " << c_m << " " << k_k << " " << c_k << " " << dt;
-                            // A-stable (physics.md §5.4): |F| of the relaxation never above its start
+                            // A-stable (theory.md §5.4): |F| of the relaxation never above its start
                             // beyond round-off; the incremental stiffness 1/C <= K_m bounds the ramp.
                             EXPECT_LE(std::abs(s.force), f0 * (1.0 + 1e-12));
                             EXPECT_LE(std::abs(r.force), std::min(k_m, 1e308) * du * (k + 1) * (1.0 + 1e-12) + 1e-300);

@@ -1,4 +1,4 @@
-// The Burger's point contact (src/laws/burgers_contact.hpp; physics.md §5 per channel):
+// The Burger's point contact (src/laws/burgers_contact.hpp; theory.md §5 per channel):
 // elastic limit = linear contact, normal channel under a constant approach rate
 // (F = v Phi, order 2), shear channel (constants / n_b), unloading that cannot pull,
 // Coulomb slip, memory dropped on separation; through the engine, creep of a ball
@@ -29,7 +29,7 @@ constexpr double n_b = 2.5;                    // normal-to-shear ratio [-]
 
 // A mastic contact: K_m = 1e5 N/m, tau_m = 2 s, tau_k = 0.5 s, K_k = K_m / 2.
 const BurgersConstants normal_ch = test::burgers_from_times(1.0e5, 2.0, 0.5, 0.5);
-const BurgersConstants shear_ch = normal_ch.scaled(1.0 / n_b);   // physics.md §6.1 ratio rule, computed here
+const BurgersConstants shear_ch = normal_ch.scaled(1.0 / n_b);   // theory.md §6.1 ratio rule, computed here
 
 BurgersContact::Params contact(const BurgersConstants& c, double mu)
 {
@@ -56,9 +56,9 @@ std::vector<double> approach_forces(const BurgersContact::Params& p, double v, d
 
 TEST(BurgersContactElastic, LockedDashpotsAreTheLinearContact)
 {
-    // C_m = C_k = inf: the channel is the spring K_m (physics.md §5.3), so the contact must
+    // C_m = C_k = inf: the channel is the spring K_m (theory.md §5.3), so the contact must
     // equal the linear contact with k_n = K_m, k_s = K_m / n_b through approach, rolling of A
-    // (shear at the contact point), co-rotation (carry, physics.md §0.4) and slip.
+    // (shear at the contact point), co-rotation (carry, theory.md §0.4) and slip.
     // Tolerance 1e-12: the normal channel sums increments, N = 400 round-offs of 1e-16.
     const BurgersConstants locked{normal_ch.k_m, inf, normal_ch.k_k, inf};
     const double mu = 0.3, dt = 1.0e-3;
@@ -67,7 +67,7 @@ TEST(BurgersContactElastic, LockedDashpotsAreTheLinearContact)
     const test::TwoBalls balls = two_balls();
     // Approach for 200 steps while rolling (F_s / F_n = 0.2 < mu: stick), then hold the
     // overlap while rolling on, so slip sets in part-way (near step 300). A also twists about
-    // n, so the stored shear vectors are carried (physics.md §0.4).
+    // n, so the stored shear vectors are carried (theory.md §0.4).
     const auto motion = [&](int k) {
         const double approach = k <= 200 ? 2.0e-8 : 0.0;
         const test::TwoBallIncrements inc{-approach, 0.0, 0.0, 1.0e-4, 1.0e-5};
@@ -92,7 +92,7 @@ TEST(BurgersContactElastic, LockedDashpotsAreTheLinearContact)
 
 TEST(BurgersContactNormal, ConstantApproachRateFollowsVPhiAtOrderTwo)
 {
-    // physics.md §5.2 C5.3: F_n = v Phi(t); kinks on step boundaries, so order 2 (§5.4).
+    // theory.md §5.2 C5.3: F_n = v Phi(t); kinks on step boundaries, so order 2 (§5.4).
     const BurgersClosedForm cf(normal_ch);
     const double v = 1.0e-6, t_end = 4.0;   // [m/s], [s] = 2 tau_m
     double err[2];
@@ -113,7 +113,7 @@ TEST(BurgersContactNormal, ConstantApproachRateFollowsVPhiAtOrderTwo)
 TEST(BurgersContactShear, ConstantRollingRateFollowsVPhiOfTheShearChannel)
 {
     // Overlap held, A spins about t at omega: the contact point slides at v_s = omega (r_a - U/2)
-    // (physics.md §0.3 arm), so |F_s| = v_s Phi_s(t) with the shear constants = normal / n_b.
+    // (theory.md §0.3 arm), so |F_s| = v_s Phi_s(t) with the shear constants = normal / n_b.
     // mu huge: no slip. Tolerance: the order-2 error 0.6 (dt/tau_k)^2 of v_s C_m,s.
     const BurgersClosedForm cf(shear_ch);
     const double overlap = 1.0e-6, omega = 1.0e-3, dt = 1.0e-2, t_end = 4.0;
@@ -135,7 +135,7 @@ TEST(BurgersContactShear, ConstantRollingRateFollowsVPhiOfTheShearChannel)
 
 TEST(BurgersContactNormal, UnloadingAtTheSameRateCannotPull)
 {
-    // Approach at v for t1, withdraw at v (physics.md §5.2): the channel alone would give
+    // Approach at v for t1, withdraw at v (theory.md §5.2): the channel alone would give
     // F = v [Phi(t) - 2 Phi(t - t1)], zero at t0 in (t1, 2 t1), tensile after. The contact
     // follows it up to t0 and then carries nothing (no tension) until it separates at 2 t1,
     // when its memory is dropped. Tolerance before t0: order-2 error 0.6 (dt/tau_k)^2.
@@ -179,7 +179,7 @@ TEST(BurgersContactNormal, UnloadingAtTheSameRateCannotPull)
 
 TEST(BurgersContactSlip, ShearForceIsBoundedByMuTimesTheNormalForce)
 {
-    // Coulomb (physics.md §1.2): |F_s| <= mu F_n at every step, equality while sliding
+    // Coulomb (theory.md §1.2): |F_s| <= mu F_n at every step, equality while sliding
     // (to round-off, 1e-14 relative), and sliding sets in as the relaxing F_n falls.
     const double mu = 0.2, dt = 1.0e-2, overlap = 1.0e-6;
     const test::TwoBalls balls = two_balls(-overlap);
@@ -201,10 +201,10 @@ TEST(BurgersContactSlip, ShearForceIsBoundedByMuTimesTheNormalForce)
 TEST(BurgersContactEngine, BallPressedByAConstantForceCreepsAsF0J)
 {
     // Ball 0 free, pressed against the fixed ball 1 by F0 (contacts.ball_ball = burgers).
-    // Quasi-static creep (physics.md §5.2 C5.1): overlap = F0 J(t). Damped (alpha_d = 0.7),
+    // Quasi-static creep (theory.md §5.2 C5.1): overlap = F0 J(t). Damped (alpha_d = 0.7),
     // tau_k = 1000 T_n. The damped ball follows its creeping equilibrium like a first-order
     // follower whose time constant is the e-folding time of the damped oscillation,
-    // T_n / ln((1 + alpha_d)/(1 - alpha_d)) (log decrement per cycle, physics.md §7.4), and a
+    // T_n / ln((1 + alpha_d)/(1 - alpha_d)) (log decrement per cycle, theory.md §7.4), and a
     // follower lags a ramp by its time constant: assert the time lag (F0 J - U) / (F0 J')
     // lies in [0, that time] once the start transient has decayed (100 T_n).
     World w;

@@ -1,15 +1,15 @@
-// The Burger's bond in the engine, through World, prepare and advance (physics.md §5.4,
+// The Burger's bond in the engine, through World, prepare and advance (theory.md §5.4,
 // §6, §7.1, §7.3, §7.4; checks C7.4 and C6.3).
 //
 // Two balls of radius R, ball 0 fixed, ball 1 free, bonded by a modified Burger's bond
-// (burgers_bond_params, physics.md §6.1); the linear contact is off (ball_ball_law =
+// (burgers_bond_params, theory.md §6.1); the linear contact is off (ball_ball_law =
 // none), so the bond alone acts. The reference constants of each channel are typed here
-// from the fibre constants and the disk of seed Eqs. 5, 8 (physics.md §2.1: R_bar = lambda R,
+// from the fibre constants and the disk of seed Eqs. 5, 8 (theory.md §2.1: R_bar = lambda R,
 // A = pi R_bar^2, I = pi R_bar^4 / 4), not read back from the bond.
 //
 // C7.4, axial motion. z = (x, v, P, u_k): stretch x^n of the bond, velocity v^{n-1/2} of
 // the free ball, tension P = -F_n of the normal channel and its Kelvin stretch u_k = -u_k,n.
-// One engine step (physics.md §7.1 with the channel of §5.4 driven by du = x^{n+1} - x^n):
+// One engine step (theory.md §7.1 with the channel of §5.4 driven by du = x^{n+1} - x^n):
 //   v' = v - dt P / m,  x' = x + dt v',  (P', u_k') = trapezoid(P, u_k; du = dt v'),
 // a linear map z' = M z. The bond starts unloaded (P^0 = 0), so the engine's first half
 // kick changes nothing and z^n = M^n z^0 from the first step on. x feeds nothing back
@@ -20,7 +20,7 @@
 // shear channel, so the centre is dragged along y: two degrees of freedom (y, theta) with
 // energy K_s (y - R theta)^2 / 2 + k_b theta^2 / 2 and inertias m, I. Quasi-statically the
 // shear force is zero (no applied force), so the bending moment is M0 and
-// theta(t) = M0 J_b(t) (physics.md §5.2 with the I-scaled channel), the centre following at
+// theta(t) = M0 J_b(t) (theory.md §5.2 with the I-scaled channel), the centre following at
 // y = R theta. The natural period T_n is the slow mode of that pair: the ball rolls about
 // the bond (inertia near I + m R^2, not I alone: 2 pi sqrt(I / k_b) is 1.9 times too short
 // here, see BendingNaturalPeriodIsTheRollingMode).
@@ -51,14 +51,14 @@ constexpr double lambda = 0.5;         // radius multiplier [-]
 constexpr double shear_ratio = 2.5;    // n_b [-]
 constexpr double k_mn = 5e11;          // Maxwell fibre stiffness, E1/(2R) with E1 = 1 GPa [Pa/m]
 
-// Disk of seed Eqs. 5, 8 (physics.md §2.1), typed independently of bond_disk().
+// Disk of seed Eqs. 5, 8 (theory.md §2.1), typed independently of bond_disk().
 constexpr double r_bar = lambda * radius;
 constexpr double disk_area = pi * r_bar * r_bar;
 constexpr double disk_inertia = pi * r_bar * r_bar * r_bar * r_bar / 4.0;
 
 struct BondedPair {
     World w;
-    BurgersConstants normal;    // channel constants, typed from the fibre (physics.md §6.1)
+    BurgersConstants normal;    // channel constants, typed from the fibre (theory.md §6.1)
     BurgersConstants shear;
     BurgersConstants bending;
     double mass = 0.0;          // of the free ball [kg]
@@ -81,11 +81,11 @@ BondedPair bonded_pair(double tau_m, double tau_k, double kelvin_ratio)
     bond.params = burgers_bond_params(f, shear_ratio, lambda, radius, radius, inf, inf);   // unbreakable
     b.w.burgers_bonds.push_back(bond);
     const BurgersConstants fibre{f.k_maxwell, f.c_maxwell, f.k_kelvin, f.c_kelvin};
-    b.normal = fibre.scaled(disk_area);                      // physics.md §6.1 table
+    b.normal = fibre.scaled(disk_area);                      // theory.md §6.1 table
     b.shear = fibre.scaled(disk_area / shear_ratio);
     b.bending = fibre.scaled(disk_inertia);
     b.mass = density * 4.0 / 3.0 * pi * radius * radius * radius;
-    b.inertia = 0.4 * b.mass * radius * radius;             // physics.md §7.1
+    b.inertia = 0.4 * b.mass * radius * radius;             // theory.md §7.1
     return b;
 }
 
@@ -93,16 +93,16 @@ BondedPair bonded_pair(double tau_m, double tau_k, double kelvin_ratio)
 
 using Vec4 = Eigen::Vector4d;
 
-// One engine step of the file head, with the channel update of physics.md §5.4 typed
+// One engine step of the file head, with the channel update of theory.md §5.4 typed
 // literally (A, B, C, D), independent of laws/burgers_channel.hpp.
 Vec4 axial_step(const BurgersConstants& c, double m, double dt, const Vec4& z)
 {
-    const double v = z(1) - dt * z(2) / m;                   // physics.md §7.1
+    const double v = z(1) - dt * z(2) / m;                   // theory.md §7.1
     const double du = dt * v;
     const double a = 1.0 + c.k_k * dt / (2.0 * c.c_k), b = 1.0 - c.k_k * dt / (2.0 * c.c_k);
     const double cc = 1.0 / c.k_m + dt / (2.0 * c.c_m) + dt / (2.0 * a * c.c_k);
     const double d = dt / (2.0 * c.c_m) + dt / (2.0 * a * c.c_k) - 1.0 / c.k_m;
-    const double p = (du + (1.0 - b / a) * z(3) - d * z(2)) / cc;   // physics.md §5.4
+    const double p = (du + (1.0 - b / a) * z(3) - d * z(2)) / cc;   // theory.md §5.4
     const double u_k = (b * z(3) + dt / (2.0 * c.c_k) * (p + z(2))) / a;
     return {z(0) + du, v, p, u_k};
 }
@@ -153,7 +153,7 @@ void run_axial(double beta, double tau_m_dt, double tau_k_dt, double kelvin_rati
     const std::string where = "beta " + std::to_string(beta) + " tau_m/dt " + std::to_string(tau_m_dt) +
                               " tau_k/dt " + std::to_string(tau_k_dt) + " K_k/K_m " + std::to_string(kelvin_ratio);
 
-    // Spectral radius of the one-step map (physics.md §7.3, C7.4: <= 1 within round-off).
+    // Spectral radius of the one-step map (theory.md §7.3, C7.4: <= 1 within round-off).
     const Eigen::Matrix4d a = amplification(c, m, dt);
     const double rho = spectral_radius(a);
     EXPECT_LE(rho, 1.0 + 1e-9) << where;
@@ -171,7 +171,7 @@ void run_axial(double beta, double tau_m_dt, double tau_k_dt, double kelvin_rati
     const double kappa = svd.singularValues()(0) / svd.singularValues()(2);
     out.kappa2_max = std::max(out.kappa2_max, kappa * kappa);
 
-    // The engine: dt above the per-body estimate sqrt(m / (K_m,n + K_m,s)) (physics.md
+    // The engine: dt above the per-body estimate sqrt(m / (K_m,n + K_m,s)) (theory.md
     // §7.3; the shear spring counts too) needs allow_unstable_dt: beta >= 0.85 here.
     World& w = b.w;
     w.settings.dt_fixed = dt;
@@ -209,7 +209,7 @@ void run_axial(double beta, double tau_m_dt, double tau_k_dt, double kelvin_rati
 
 TEST(BurgersEngineStability, MassOnTheChannelHasSpectralRadiusAtMostOne)
 {
-    // physics.md §7.3, C7.4: dt 0.01-1.9 sqrt(m/K_m), tau_m/dt and tau_k/dt 1e-4-1e6.
+    // theory.md §7.3, C7.4: dt 0.01-1.9 sqrt(m/K_m), tau_m/dt and tau_k/dt 1e-4-1e6.
     Sweep s;
     for (double beta : {0.01, 0.5, 1.0, 1.5, 1.9})
         for (double tau_m : {1e-4, 1e-2, 1.0, 1e2, 1e6})
@@ -226,7 +226,7 @@ TEST(BurgersEngineStability, MassOnTheChannelHasSpectralRadiusAtMostOne)
 
 TEST(BurgersEngineStability, ElasticChannelDivergesAboveTheSpringLimit)
 {
-    // C_m = C_k = inf: the spring K_m of the normal channel (physics.md §5.3); limit 2 sqrt(m/K_m).
+    // C_m = C_k = inf: the spring K_m of the normal channel (theory.md §5.3); limit 2 sqrt(m/K_m).
     for (double beta : {2.1}) {
         BondedPair probe = bonded_pair(inf, inf, 1.0);
         const double dt = beta * std::sqrt(probe.mass / probe.normal.k_m);
@@ -237,7 +237,7 @@ TEST(BurgersEngineStability, ElasticChannelDivergesAboveTheSpringLimit)
         const double v0 = 1e-3;
         w.balls[1].velocity = Vec3(v0, 0, 0);
         prepare(w);
-        // Discrete solution (physics.md §7.3): x^n = dt v0 (r1^n - r2^n)/(r1 - r2),
+        // Discrete solution (theory.md §7.3): x^n = dt v0 (r1^n - r2^n)/(r1 - r2),
         // r1 r2 = 1, r1 = c - sqrt(c^2 - 1), c = 1 - beta^2/2; |r1| = 1.877 at 2.1.
         const double c = 1.0 - 0.5 * beta * beta, r1 = c - std::sqrt(c * c - 1.0), r2 = 1.0 / r1;
         EXPECT_NEAR(spectral_radius(amplification(probe.normal, probe.mass, dt)), std::abs(r1), 1e-12);
@@ -291,7 +291,7 @@ struct CreepRun {
 };
 
 // theta(t) of ball 1 under M0 z from rest, bond unloaded at t = 0, tau_m = periods x T_n,
-// tau_k = tau_m / 4, K_k = K_m / 2 (the mastic of physics.md §9.2 in shape).
+// tau_k = tau_m / 4, K_k = K_m / 2 (the mastic of theory.md §9.2 in shape).
 CreepRun bending_creep(double periods, double alpha)
 {
     const BondedPair shape = bonded_pair(1.0, 1.0, 0.5);
@@ -301,7 +301,7 @@ CreepRun bending_creep(double periods, double alpha)
     BondedPair b = bonded_pair(tau_m, 0.25 * tau_m, 0.5);
     World& w = b.w;
     // dt with a whole number N of steps per discrete slow period: leapfrog phase per step
-    // 2 pi / N = acos(1 - (omega dt)^2/2), i.e. omega dt = 2 sin(pi / N) (physics.md §7.3),
+    // 2 pi / N = acos(1 - (omega dt)^2/2), i.e. omega dt = 2 sin(pi / N) (theory.md §7.3),
     // so a mean over 5 N steps cancels the undamped oscillation exactly.
     const double dt_est = estimate_critical_time_step(w).dt;
     int n_per = 8;
@@ -314,7 +314,7 @@ CreepRun bending_creep(double periods, double alpha)
     prepare(w);
 
     const oracle::BurgersConstants o{b.bending.k_m, b.bending.c_m, b.bending.k_k, b.bending.c_k};
-    const auto j = [&](double t) { return oracle::creep_compliance(o, t); };   // physics.md §5.2
+    const auto j = [&](double t) { return oracle::creep_compliance(o, t); };   // theory.md §5.2
     const auto j_rate = [&](double t) { return 1.0 / o.c_maxwell + std::exp(-t * o.k_kelvin / o.c_kelvin) / o.c_kelvin; };
     // Window: 5 slow periods from 3 tau_m = 12 tau_k. Then the oscillation is gone (alpha >= 0.3
     // leaves ((1 - alpha)/(1 + alpha))^150 of it; alpha = 0 relies on the mean) and so is the
@@ -352,7 +352,7 @@ TEST(BurgersEngineCreep, BendingCreepFollowsTheCreepComplianceWithinTheDampingLa
                     "%.3f; time lag / T_n %.3f, %.3f, %.3f; ripple / (M0/K_m) %.1e\n",
                     alpha, r50.lag, r100.lag, r200.lag, r50.lag / r100.lag, r100.lag / r200.lag, r50.lag * 50.0,
                     r100.lag * 100.0, r200.lag * 200.0, std::max({r50.ripple, r100.ripple, r200.ripple}));
-        // physics.md §10 C6.3: lag < 0.5 T_n / tau_m (the ball trails by less than half a period).
+        // theory.md §10 C6.3: lag < 0.5 T_n / tau_m (the ball trails by less than half a period).
         EXPECT_LT(std::abs(r50.lag), 0.5 / 50.0) << alpha;
         EXPECT_LT(std::abs(r100.lag), 0.5 / 100.0) << alpha;
         EXPECT_LT(std::abs(r200.lag), 0.5 / 200.0) << alpha;

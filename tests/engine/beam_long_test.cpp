@@ -1,4 +1,4 @@
-// Long sweep of C4.8 (physics.md §4, §7.4): dynamic relaxation of bonded cantilevers in
+// Long sweep of C4.8 (theory.md §4, §7.4): dynamic relaxation of bonded cantilevers in
 // the 3-D engine over lambda, n_bar and N up to 20. Label "long" (ctest -L long).
 #include "support/world_support.hpp"
 
@@ -37,7 +37,7 @@ TEST(BeamRelaxationLong, SweepLambdaStiffnessRatioAndLength)
                 }
                 SCOPED_TRACE(testing::Message() << "N=" << n_balls << " lambda=" << lambda << " n_bar=" << n_bar
                                                 << " steps=" << w.step);
-                // physics.md §4.4 C4.8: 1e-3 for delta/L <= 1e-3
+                // theory.md §4.4 C4.8: 1e-3 for delta/L <= 1e-3
                 EXPECT_LE(rel(w.balls[n_balls - 1].position.y(), p * compliance), 1e-3);
                 EXPECT_LE(rel(w.bonds.front().state.moment_s.norm(), p * radius * (2.0 * n_balls - 3.0)), 1e-3);
             }

@@ -1,4 +1,4 @@
-// Bonded chains as cantilevers (physics.md §4, checks C4.1-C4.8).
+// Bonded chains as cantilevers (theory.md §4, checks C4.1-C4.8).
 //
 // BeamStatic*: the chain's exact discrete stiffness, assembled from the §4.1
 // kinematics with the bond springs of parallel_bond_params, solved with Eigen and
@@ -28,7 +28,7 @@ constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr double radius = 1e-3;      // R [m]
 constexpr double modulus = 1e9;      // E_bar [Pa]
 
-// In-plane chain of N balls, ball 1 clamped: DOF (y_i, theta_i), i = 2..N (physics.md §4.1).
+// In-plane chain of N balls, ball 1 clamped: DOF (y_i, theta_i), i = 2..N (theory.md §4.1).
 struct PlaneChain {
     int n_balls = 0;
     ParallelBond::Params bond;
@@ -93,7 +93,7 @@ TEST(BeamStatic, TipForceMatchesExactDiscreteCantilever)
                 worst_cond = std::max(worst_cond, cond);
                 const double tol = 100.0 * eps * cond;   // backward-stable solve, see file head
                 const double kb = c.bond.k_n * c.bond.inertia, ks = c.bond.k_s * c.bond.area;
-                // physics.md §4.2, exact discrete
+                // theory.md §4.2, exact discrete
                 const double delta = p * radius * radius * m * (4.0 * m * m - 1.0) / (3.0 * kb) + m * p / ks;
                 const double theta = p * radius * m * m / kb;
                 SCOPED_TRACE(testing::Message() << "N=" << n_balls << " lambda=" << lambda << " n_bar=" << n_bar
@@ -104,7 +104,7 @@ TEST(BeamStatic, TipForceMatchesExactDiscreteCantilever)
                 const double m_1 = kb * u[1];
                 const double sigma_1 = ParallelBond::sigma_max(c.bond, 0.0, Vec3(0.0, 0.0, m_1));
                 const double sigma_want = 4.0 * p * radius * (2.0 * n_balls - 3.0) / (pi * std::pow(c.bond.radius, 3));
-                EXPECT_LE(rel(sigma_1, sigma_want), tol);   // physics.md §4.3
+                EXPECT_LE(rel(sigma_1, sigma_want), tol);   // theory.md §4.3
                 // Every bond carries shear P: tau_max = P / A (§4.3).
                 for (int j = 1; j <= m; ++j) {
                     const double y_next = u[2 * (j - 1)], th_next = u[2 * (j - 1) + 1];
@@ -113,7 +113,7 @@ TEST(BeamStatic, TipForceMatchesExactDiscreteCantilever)
                     EXPECT_LE(rel(ParallelBond::tau_max(c.bond, Vec3(0.0, shear, 0.0), 0.0), p / c.bond.area), tol);
                 }
             }
-    // physics.md §4.4: cond reaches ~1e9 at N = 40, lambda = 0.1; a fixed 1e-12 would be wrong.
+    // theory.md §4.4: cond reaches ~1e9 at N = 40, lambda = 0.1; a fixed 1e-12 would be wrong.
     EXPECT_GT(worst_cond, 1e8);
 }
 
@@ -181,7 +181,7 @@ TEST(BeamStatic, AxialChainStiffnessIsBondsInSeries)
 TEST(BeamStatic, CompressedChainJointsAreBondAndContactInParallel)
 {
     const double e_c = 3e8;
-    const double k_n = 2.0 * radius * e_c;   // equal balls, physics.md §1.1
+    const double k_n = 2.0 * radius * e_c;   // equal balls, theory.md §1.1
     for (int n_balls : {2, 5, 20}) {
         const PlaneChain c = plane_chain(n_balls, 0.5, 2.5, k_n);
         const int m = n_balls - 1;
@@ -271,7 +271,7 @@ Relaxed relax_cantilever(World& w, double p)
 {
     const int n = static_cast<int>(w.balls.size());
     w.balls[n - 1].applied_force = Vec3(0.0, p, 0.0);
-    w.settings.local_damping = 0.7;   // physics.md §7.4: statics unaffected by alpha_d
+    w.settings.local_damping = 0.7;   // theory.md §7.4: statics unaffected by alpha_d
     prepare_at_fraction(w, 0.8);
     double last = 0.0;
     for (int chunk = 0; chunk < 400; ++chunk) {
@@ -306,7 +306,7 @@ TEST(BeamRelaxation, StaticTipDeflectionAndRootMoment)
         const double length = 2.0 * radius * m;
         const double p = 1e-3 * length / compliance;   // delta_tip / L = 1e-3
         const Relaxed r = relax_cantilever(w, p);
-        // physics.md §4.4 C4.8: 1e-3 when delta/L <= 1e-3 (geometric nonlinearity ~ delta/L)
+        // theory.md §4.4 C4.8: 1e-3 when delta/L <= 1e-3 (geometric nonlinearity ~ delta/L)
         EXPECT_LE(rel(r.tip_deflection, p * compliance), 1e-3) << "N=" << n_balls << " steps=" << r.steps;
         EXPECT_LE(rel(r.root_bond_moment, p * radius * (2.0 * n_balls - 3.0)), 1e-3) << "N=" << n_balls;
         // The chain loads the clamp with +P and the moment P L about z (the clamp reacts

@@ -1,4 +1,4 @@
-// Rigid clumps (physics.md §7.2, §7.3 clump paragraph, §7.4; checks C7.6, C7.7).
+// Rigid clumps (theory.md §7.2, §7.3 clump paragraph, §7.4; checks C7.6, C7.7).
 //
 // Pebbles are ordinary balls with Ball::clump set; the clump integrates V and the
 // space-frame angular momentum L with the quaternion predictor of §7.2.
@@ -41,7 +41,7 @@ TEST(ClumpMass, TwoBallInertiaIsTheClosedForm)
     const Clump& c = w.clumps[0];
     const double m1 = w.balls[0].mass, m2 = w.balls[1].mass;
     const double mu = m1 * m2 / (m1 + m2);
-    const double i_ax = 0.4 * (m1 * r1 * r1 + m2 * r2 * r2);   // physics.md §7.2
+    const double i_ax = 0.4 * (m1 * r1 * r1 + m2 * r2 * r2);   // theory.md §7.2
     const double i_t = i_ax + mu * d * d;
     // Round-off of sums and of a 3x3 symmetric eigen-solve: a few eps of the largest moment.
     EXPECT_NEAR(c.mass, m1 + m2, 1e-15 * (m1 + m2));
@@ -122,7 +122,7 @@ TopRun symmetric_top(int steps)
         advance(w);
         out.l_drift = std::max(out.l_drift, (w.clumps[0].angular_momentum - l0).norm() / l0.norm());
     }
-    // physics.md §7.2: the axis precesses about L at |L|/I_t.
+    // theory.md §7.2: the axis precesses about L at |L|/I_t.
     const Vec3 l_hat = l0.normalized();
     const Vec3 axis = w.clumps[0].orientation * Vec3::UnitX();
     const Vec3 e1 = (axis0 - axis0.dot(l_hat) * l_hat).normalized(), e2 = l_hat.cross(e1);
@@ -141,7 +141,7 @@ TEST(ClumpPrecession, SymmetricTopAxisPrecessesAboutLAtLOverIt)
     std::printf("precession phase error %.3e %.3e %.3e, orders %.3f %.3f; L drift %.1e; energy %.2e %.2e %.2e\n",
                 a.phase_error, b.phase_error, c.phase_error, order1, order2, c.l_drift, a.energy_error,
                 b.energy_error, c.energy_error);
-    EXPECT_GT(order1, 1.8);   // physics.md §7.2: second order (C7.6)
+    EXPECT_GT(order1, 1.8);   // theory.md §7.2: second order (C7.6)
     EXPECT_GT(order2, 1.8);
     EXPECT_LT(c.phase_error, 1e-3);   // and small: the phase itself is ~4 rad
     // Energy 1/2 omega^n . L^n: O(dt^2) at least (measured third order for the symmetric top).
@@ -252,7 +252,7 @@ TEST(ClumpEuler, AsymmetricClumpUnderAnOffCentreForceFollowsEulersEquations)
                 "position %.2e; ledger %.2e %.2e %.2e\n",
                 a.rotation_error, b.rotation_error, c.rotation_error, o1, o2, a.energy_error, b.energy_error,
                 c.energy_error, e1, e2, c.position_error, a.ledger_error, b.ledger_error, c.ledger_error);
-    EXPECT_GT(o1, 1.8);   // physics.md §7.2, C7.7: order 2
+    EXPECT_GT(o1, 1.8);   // theory.md §7.2, C7.7: order 2
     EXPECT_GT(o2, 1.8);
     EXPECT_GT(e1, 1.8);   // energy error O(dt^2)
     EXPECT_GT(e2, 1.8);
@@ -351,7 +351,7 @@ TEST(ClumpContacts, PebblesOfOneClumpNeverTouchNorBond)
 
 // A two-ball clump, axis horizontal, falls flat on a rigid plane (no gravity, no
 // damping, no friction): both pebbles touch at once, so it is one mass 2 m on two
-// linear springs k_n: restitution 1 (physics.md §1, undamped), contact time pi/omega,
+// linear springs k_n: restitution 1 (theory.md §1, undamped), contact time pi/omega,
 // omega = sqrt(2 k_n / M).
 TEST(ClumpImpact, FlatDropOnAPlaneReboundsWithTheLinearContactRestitution)
 {
@@ -423,7 +423,7 @@ TEST(ClumpImpact, ClumpOnABallConservesLinearAndAngularMomentum)
     EXPECT_LT(dj, 1e-13);
 }
 
-// ---- Time step (physics.md §7.3, clump paragraph; C7.2, C7.3) --------------------------
+// ---- Time step (theory.md §7.3, clump paragraph; C7.2, C7.3) --------------------------
 
 Mat3 skew(const Vec3& r)
 {
@@ -461,7 +461,7 @@ Squeezed squeezed_clump(double yaw, double aspect, double stiffness_ratio)
         Vec3 n;
         s.w.walls[wc.wall].surface(b.position, h, n);
         if (h >= b.radius) continue;
-        const Vec3 r_c = b.position + 0.5 * (b.radius + h) * n - c.position;   // physics.md §0.2
+        const Vec3 r_c = b.position + 0.5 * (b.radius + h) * n - c.position;   // theory.md §0.2
         const PairStiffness ps = LinearContact::stiffness(wc.params);
         const Mat3 kc = ps.normal * n * n.transpose() + ps.shear * (Mat3::Identity() - n * n.transpose());
         Eigen::Matrix<double, 3, 6> bm;
@@ -518,7 +518,7 @@ TEST(TimeStepClump, EstimateIsBelowTheTrueLimitOfTheLinearisedClump)
             std::printf("aspect %.1f n %.1f: true limit / estimate = %.3f (%s)\n", aspect, ratio, limit / est.dt,
                         est.describe().c_str());
             EXPECT_EQ(est.clump, 0);
-            EXPECT_LE(est.dt, limit) << "aspect " << aspect << " n " << ratio;   // physics.md §7.3 bound
+            EXPECT_LE(est.dt, limit) << "aspect " << aspect << " n " << ratio;   // theory.md §7.3 bound
         }
     // The 6x6 model is the engine's: bounded at 0.98 and divergent at 1.02 of 2/omega_max (C7.3).
     for (double aspect : {1.2, 2.4}) {
@@ -529,7 +529,7 @@ TEST(TimeStepClump, EstimateIsBelowTheTrueLimitOfTheLinearisedClump)
     }
 }
 
-// ---- Local damping (physics.md §7.4) -----------------------------------------------------
+// ---- Local damping (theory.md §7.4) -----------------------------------------------------
 
 TEST(DampingClump, FreeFallAcceleratesAtOneMinusAlphaG)
 {

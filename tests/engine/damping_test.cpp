@@ -1,4 +1,4 @@
-// Local non-viscous damping (physics.md §7.4, check C7.5).
+// Local non-viscous damping (theory.md §7.4, check C7.5).
 //
 // Oscillator: a free ball bonded to a fixed ball, axial mode, k = K_nb A (linear
 // contact off). With F_d = -alpha |F| sign(v), the outward quarter cycles run at
@@ -85,7 +85,7 @@ TEST(DampingLocal, AmplitudeRatioPerCycleAndPeriod)
         const Trace t = trace(o, 3.2, alpha);
         ASSERT_GE(t.peaks.size(), 3u) << alpha;
         ASSERT_GE(t.crossings.size(), 2u) << alpha;
-        const double ratio = (1.0 - alpha) / (1.0 + alpha);   // physics.md §7.4
+        const double ratio = (1.0 - alpha) / (1.0 + alpha);   // theory.md §7.4
         const double period = pi / o.omega * (1.0 / std::sqrt(1.0 + alpha) + 1.0 / std::sqrt(1.0 - alpha));
         for (std::size_t k = 0; k + 1 < t.peaks.size(); ++k)
             EXPECT_NEAR(t.peaks[k + 1] / t.peaks[k] / ratio, 1.0, 2e-3) << "alpha " << alpha << " cycle " << k;
@@ -128,7 +128,7 @@ TEST(DampingLocal, FreeFallAcceleratesAtOneMinusAlphaG)
         const int steps = 1000;
         for (int n = 0; n < steps; ++n) advance(w);
         const double a = (w.balls[0].velocity.z() - v1) / (steps * w.settings.dt);
-        // physics.md §7.4: (1 - alpha) g, exact per step; round-off of 1000 sums
+        // theory.md §7.4: (1 - alpha) g, exact per step; round-off of 1000 sums
         EXPECT_NEAR(a / (-(1.0 - alpha) * 9.81), 1.0, 1e-10) << alpha;
     }
 }

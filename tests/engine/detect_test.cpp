@@ -1,4 +1,5 @@
-// Neighbour list (detect/) and thread-count independence (style.md §2, §9).
+// Neighbour list (detect/) and thread-count independence (engine/step.cpp: pair slots summed in
+// pair order).
 #include "support/world_support.hpp"
 
 #include "detect/neighbour_list.hpp"

@@ -1,11 +1,11 @@
-// Elastic impacts with the linear contact, undamped (alpha_d = 0; physics.md §1, §7.4).
+// Elastic impacts with the linear contact, undamped (alpha_d = 0; theory.md §1, §7.4).
 //
 // The contact is a linear spring K_n while U_n > 0, so a normal impact is half a
 // period of the oscillator of reduced mass m* (m for a rigid wall): duration
 // pi sqrt(m*/K_n), restitution 1, kinetic energy conserved. Two error sources in
 // the discrete run (omega = sqrt(K_n/m*)):
 //  - inside the contact, the central difference's phase error: the discrete half
-//    period is longer by (omega dt)^2/24 (physics.md §7.3): the DURATION error is
+//    period is longer by (omega dt)^2/24 (theory.md §7.3): the DURATION error is
 //    second order, with that coefficient;
 //  - the two steps in which the contact switches on and off between samples: the
 //    force is continuous with a kink, so the kick F(x^n) dt misses the impulse by
@@ -56,7 +56,7 @@ Impact head_on(double steps, double entry)
     World w = test::world_from_positions({Vec3::Zero(), Vec3(2.0 * radius, 0, 0)}, radius,
                                          test::material(density, e_c, 2.5, 0.0));
     const double mass = w.balls[0].mass;
-    const double k_n = 2.0 * radius * e_c;                  // equal balls, physics.md §1.1
+    const double k_n = 2.0 * radius * e_c;                  // equal balls, theory.md §1.1
     Impact r;
     r.expected = pi * std::sqrt(0.5 * mass / k_n);          // m* = m/2
     const double dt = r.expected / steps;
@@ -93,7 +93,7 @@ Impact on_plane(double steps, double entry, double v_n, double v_t, double mu,
     World w = test::world_from_positions({Vec3(0, 0, radius)}, radius, test::material(density, e_c, 2.5, mu));
     w.walls.push_back(test::plane(Vec3::Zero(), Vec3::UnitZ(), mu, k_w, k_w));
     const double mass = w.balls[0].mass;
-    const double k_n = series(4.0 * radius * e_c, k_w);    // ball spring and wall spring, physics.md §1.1
+    const double k_n = series(4.0 * radius * e_c, k_w);    // ball spring and wall spring, theory.md §1.1
     Impact r;
     r.expected = pi * std::sqrt(mass / k_n);
     const double dt = r.expected / steps;
@@ -134,7 +134,7 @@ TEST(ImpactHeadOn, DurationErrorIsThePhaseErrorOfCentralDifference)
                 const Impact r = head_on(m + shift, entry);
                 const double e = rel(r.duration, r.expected);
                 err.push_back(e);
-                // physics.md §7.3: (omega dt)^2/24 + O(dt^3); 3 % at omega dt <= pi/80
+                // theory.md §7.3: (omega dt)^2/24 + O(dt^3); 3 % at omega dt <= pi/80
                 if (m >= 80.0) {
                     EXPECT_NEAR(e / (r.omega_dt * r.omega_dt / 24.0), 1.0, 0.03) << m << " " << entry;
                 }

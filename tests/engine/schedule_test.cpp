@@ -1,7 +1,7 @@
 // Timed changes (engine/schedule.hpp): a change applies at the first step boundary at or
 // after its time, as the motion over the coming step (prescribed balls, walls) or the load
 // at that boundary (applied loads); a reversal on a step boundary keeps the trapezoidal
-// Burger's update second order (physics.md §5.2, §5.4, §7.1).
+// Burger's update second order (theory.md §5.2, §5.4, §7.1).
 #include "engine/schedule.hpp"
 #include "oracles/burgers_closed_form.hpp"
 #include "support/burgers_support.hpp"
@@ -126,10 +126,10 @@ TEST(ScheduleWall, VelocityChangeMovesTheWallPiecewiseLinearly)
 }
 
 // A free ball under an applied force F0, changed to F1 at t1 = k dt. Leapfrog with the load
-// at t^n (physics.md §7.1, half kick at the start §7.3) is exact for constant acceleration,
+// at t^n (theory.md §7.1, half kick at the start §7.3) is exact for constant acceleration,
 // so x^k = x0 + v0 t1 + a0 t1^2/2; the kick at t^k uses the new load, giving, tau = t - t1,
 //   x = x^k + tau (v0 + a0 t1) + a1 tau^2/2 + tau dt (a1 - a0)/2.
-// With local damping 0 the ledger's damping work stays exactly 0 (physics.md §7.4): the
+// With local damping 0 the ledger's damping work stays exactly 0 (theory.md §7.4): the
 // net load at t^k is refreshed with the change, not left at F0.
 TEST(ScheduleLoad, AppliedForceChangeIsTheLoadAtItsStep)
 {
@@ -163,9 +163,9 @@ TEST(ScheduleLoad, AppliedForceChangeIsTheLoadAtItsStep)
 
 // Two prescribed balls with a Burger's bond: ball 0 moves away at 1e-6 m/s, reversed at
 // t1 = 2 tau_m on a step boundary, to 2 t1. Bond normal force against v [Phi(t) - 2 Phi(t - t1)]
-// (physics.md §5.2): max error over the cycle relative to max |F|, at dt, dt/2, dt/4.
+// (theory.md §5.2): max error over the cycle relative to max |F|, at dt, dt/2, dt/4.
 // The trapezoidal update is order 2 for piecewise-linear input with kinks on step
-// boundaries (physics.md §5.4, C5.5); asserted 2 +- 0.2 (benchmarks/README.md: 2.00).
+// boundaries (theory.md §5.4, C5.5); asserted 2 +- 0.2 (benchmarks/README.md: 2.00).
 double load_unload_error(double dt)
 {
     World w = test::world_from_positions({Vec3(0.0, 0.0, 0.0), Vec3(2.0e-3, 0.0, 0.0)}, 1.0e-3,

@@ -1,4 +1,4 @@
-// Long sweep of C7.2 (physics.md §7.3): the per-body estimate stays below the true
+// Long sweep of C7.2 (theory.md §7.3): the per-body estimate stays below the true
 // limit 2/omega_max of the assembled K, M for many random bonded clusters (with and
 // without touching contacts, size ratio up to 10, n and n_bar 1-100, lambda 0.1-1).
 #include "support/world_support.hpp"
@@ -47,7 +47,7 @@ TEST(TimeStepEstimateLong, BelowTrueLimitForManyRandomClusters)
         prepare(w);
         const double est = estimate_critical_time_step(w).dt;
         const double limit = 2.0 / test::omega_max(test::linear_model(w));
-        EXPECT_LE(est, limit) << "trial " << trial;   // Rayleigh bound of physics.md §7.3
+        EXPECT_LE(est, limit) << "trial " << trial;   // Rayleigh bound of theory.md §7.3
         lo = std::min(lo, limit / est);
     }
     std::printf("smallest (2/omega_max)/dt_est = %.3f\n", lo);

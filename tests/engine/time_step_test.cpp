@@ -1,8 +1,8 @@
-// Time stepping and its stability (physics.md §7.1, §7.3; checks C7.1-C7.3).
+// Time stepping and its stability (theory.md §7.1, §7.3; checks C7.1-C7.3).
 //
 // The single oscillator is a free ball bonded to a fixed ball, moving along the
 // bond axis: a mass m on the spring k = K_nb A (the linear contact is switched
-// off, so nothing else acts). Start (physics.md §7.3): x^0 at rest length, given
+// off, so nothing else acts). Start (theory.md §7.3): x^0 at rest length, given
 // v^0, first kick by dt/2, so v^{1/2} = v^0. The bond is incremental and starts
 // unloaded, so after n steps it holds F = -k s^n with s^n = x^n - x^0 and
 //   s^{n+1} - 2 s^n + s^{n-1} = -(omega dt)^2 s^n,  s^0 = 0,  s^1 = dt v^0,
@@ -79,7 +79,7 @@ TEST(TimeStepSingleSpring, DiscreteSolutionOverTheStableRange)
             advance(s.w);
             worst = std::max(worst, std::abs(stretch(s) - discrete_stretch(omega_dt, dt_v0, n)));
         }
-        // physics.md §7.3 C7.1: 1e-9 of the amplitude (round-off grows ~ n eps)
+        // theory.md §7.3 C7.1: 1e-9 of the amplitude (round-off grows ~ n eps)
         EXPECT_LE(worst, 1e-9 * amplitude) << "omega dt = " << omega_dt;
         EXPECT_EQ(s.w.balls[1].position.y(), 0.0);   // the axial mode stays axial
     }
@@ -171,7 +171,7 @@ TEST(TimeStepEstimate, BelowTrueLimitForOneBondOrContact)
                     }
                     w.settings.dt_fixed = 1e-300;
                     const double est = estimate(w), limit = true_limit(w);
-                    // physics.md §7.3: Rayleigh bound, dt_est <= 2 / omega_max (ratio >= 1)
+                    // theory.md §7.3: Rayleigh bound, dt_est <= 2 / omega_max (ratio >= 1)
                     EXPECT_LE(est, limit) << ratio << " " << lambda << " " << n_bar << " " << bonded;
                     lo = std::min(lo, limit / est);
                     hi = std::max(hi, limit / est);
@@ -180,7 +180,7 @@ TEST(TimeStepEstimate, BelowTrueLimitForOneBondOrContact)
     EXPECT_GE(lo, 1.0);
 }
 
-// physics.md §7.3 per-body formula, exactly, for one free ball on one bond (plus a
+// theory.md §7.3 per-body formula, exactly, for one free ball on one bond (plus a
 // touching contact): k_t = K_n + K_s, k_r = K_s rho^2 + k_b + k_t.
 TEST(TimeStepEstimate, PerBodyFormulaForOneBondAndContact)
 {
@@ -249,7 +249,7 @@ TEST(TimeStepEstimate, BelowTrueLimitForRandomBondedClusters)
         World w = random_cluster(rng, 3 + trial % 8, ratio, lambda, n_bar, n_c, trial % 2 == 0);
         w.settings.dt_fixed = 1e-300;
         const double est = estimate(w), limit = true_limit(w);
-        EXPECT_LE(est, limit) << "trial " << trial;   // physics.md §7.3 bound
+        EXPECT_LE(est, limit) << "trial " << trial;   // theory.md §7.3 bound
         lo = std::min(lo, limit / est);
         hi = std::max(hi, limit / est);
     }

@@ -1,4 +1,4 @@
-// Walls: plane and cylinder contact, reaction force, moving platen (physics.md §0.2, §1.1).
+// Walls: plane and cylinder contact, reaction force, moving platen (theory.md §0.2, §1.1).
 #include "support/world_support.hpp"
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ double rel(double got, double want) { return std::abs(got - want) / std::abs(wan
 
 // Several separated balls pressed into one oblique plane with different overlaps and
 // sliding velocities: the wall's reaction is minus the sum of the forces on the balls
-// (Newton's third law, stage 4), and each normal part is K_n delta (physics.md §1.2).
+// (Newton's third law, stage 4), and each normal part is K_n delta (theory.md §1.2).
 TEST(WallPlane, ReactionEqualsSumOfBallForces)
 {
     const Vec3 normal = Vec3(0.3, -0.2, 1.0).normalized();
@@ -52,7 +52,7 @@ TEST(WallPlane, ReactionEqualsSumOfBallForces)
 }
 
 // A ball inside a cylinder (mould) of inner radius R_c, its centre at radial distance
-// R_c - R + delta: force K_n delta radially inward, no torque (physics.md §0.2).
+// R_c - R + delta: force K_n delta radially inward, no torque (theory.md §0.2).
 TEST(WallCylinder, InnerContactPushesRadiallyInward)
 {
     const Vec3 axis = Vec3(0.1, 1.0, -0.3).normalized();

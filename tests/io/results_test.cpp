@@ -1,4 +1,4 @@
-// Result files (io/results.hpp, style.md §9): the HDF5 layout read back through
+// Result files (io/results.hpp, paper/output-format.md): the HDF5 layout read back through
 // the HDF5 C API, the CSV history, the XDMF index ParaView reads, and the
 // .partial discipline. Storage is exact: an IEEE binary64 written as
 // H5T_IEEE_F64LE, or printed with 17 significant digits, reads back to the same
@@ -230,7 +230,7 @@ TEST(OutputSnapshot, CopiesTheWorldAndTheRimStressesOfEachBond)
         EXPECT_EQ(s.bond_moment_n[k], st.moment_n);
         EXPECT_EQ(s.bond_moment_s[k], st.moment_s);
         // seed Eqs. 6-7 with A = pi R^2, I = pi R^4/4, J = pi R^4/2 from the bond radius
-        // (physics.md §2.1), evaluated here independently of the law's members.
+        // (theory.md §2.1), evaluated here independently of the law's members.
         const double rb = p.radius;
         const double area = std::numbers::pi * rb * rb;
         const double sigma = -st.force_n / area + st.moment_s.norm() * rb / (area * rb * rb / 4.0);
@@ -341,7 +341,7 @@ TEST(OutputHdf5, HistoryAndBreakagesRoundTripBitwise)
     EXPECT_EQ(read_i32(f.id, "/breakages/b").values, (std::vector<std::int32_t>{1, 7, 4}));
     expect_vec3s(read_doubles(f.id, "/breakages/point"), {br[0].point, br[1].point, br[2].point}, "point");
     const auto mode = read_dataset<std::uint8_t>(f.id, "/breakages/mode", H5T_STD_U8LE, H5T_NATIVE_UINT8);
-    EXPECT_EQ(mode.values, (std::vector<std::uint8_t>{1, 3, 2}));   // physics.md §2.3 codes
+    EXPECT_EQ(mode.values, (std::vector<std::uint8_t>{1, 3, 2}));   // theory.md §2.3 codes
     expect_doubles(read_doubles(f.id, "/breakages/sigma_max"), {2.5e6, 3.0e6, -1.0e5}, "sigma_max");
     expect_doubles(read_doubles(f.id, "/breakages/tau_max"), {1.0e5, 7.5e6, 8.0e6}, "tau_max");
 }

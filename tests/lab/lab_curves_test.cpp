@@ -1,7 +1,7 @@
 // Laboratory curves (issue 5 item 3): units named in a CSV header converted to SI, every
 // bad input reported with file, line, column, value and what is allowed, the alignment of
 // a simulated curve with a measured one (numbers derived by hand), and the Burger's
-// complex-modulus fit recovering the constants of closed-form data (physics.md §5).
+// complex-modulus fit recovering the constants of closed-form data (theory.md §5).
 #include "io/lab_tables.hpp"
 #include "lab/lab_curves.hpp"
 #include "core/check.hpp"
@@ -267,7 +267,7 @@ oracle::BurgersConstants as_oracle(const BurgersModuli& b)
 
 TEST(BurgersDynamicModulus, AgreesWithTheOracle)
 {
-    // physics.md §5: the same series compliance, written twice (src/lab and verification/oracles).
+    // theory.md §5: the same series compliance, written twice (src/lab and verification/oracles).
     const BurgersModuli b{1e7, 1e6, 3e6, 3e6};
     for (double w : {1e-3, 0.1, 1.0, 10.0, 1e4}) {
         const std::complex<double> g = burgers_complex_modulus(b, w);
@@ -275,7 +275,7 @@ TEST(BurgersDynamicModulus, AgreesWithTheOracle)
         EXPECT_NEAR(std::abs(g), o.magnitude, 1e-14 * o.magnitude) << w;   // a few ulps
         EXPECT_NEAR(std::arg(g), o.phase, 1e-14) << w;
     }
-    // Limits: viscous G* -> i omega eta_m, elastic -> G_m (physics.md §5 complex modulus).
+    // Limits: viscous G* -> i omega eta_m, elastic -> G_m (theory.md §5 complex modulus).
     EXPECT_NEAR(std::arg(burgers_complex_modulus(b, 1e-9)), pi / 2, 1e-6);
     EXPECT_NEAR(std::abs(burgers_complex_modulus(b, 1e12)), 1e7, 1e-4 * 1e7);
 }
@@ -347,7 +347,7 @@ TEST(BurgersDynamicModulus, RejectsSweepsItCannotFit)
 
 TEST(BurgersDynamicModulus, ShearToUniaxial)
 {
-    // E = 2 G (1 + nu) for every constant (physics.md §9: proportional operators).
+    // E = 2 G (1 + nu) for every constant (theory.md §9: proportional operators).
     const BurgersModuli e = uniaxial_from_shear({1.0, 2.0, 3.0, 4.0}, 0.5);
     EXPECT_DOUBLE_EQ(e.modulus_maxwell, 3.0);
     EXPECT_DOUBLE_EQ(e.viscosity_kelvin, 12.0);

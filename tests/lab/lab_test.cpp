@@ -1,5 +1,5 @@
 // Laboratory tests on a prepared specimen (lab/, issue 4 item 7): the affine algebra
-// (physics.md §8.1, C8.1), the Voigt trends of an elastic bonded specimen against
+// (theory.md §8.1, C8.1), the Voigt trends of an elastic bonded specimen against
 // n = k_n/k_s (§8.2: E below the Voigt bound, E falling and nu rising with n), platen
 // balance at a quasi-static rate, faster loading stiffer with Burger's bonds, the creep
 // servo's stress error, and a reused (saved and loaded) specimen giving the same numbers.
@@ -40,7 +40,7 @@ SpecimenSpec small_specimen(bool burgers)
     b.stiffness_ratio = 2.0;
     b.tensile = {StrengthDistribution::Kind::constant, 1e12};
     b.shear = {StrengthDistribution::Kind::constant, 1e12};
-    if (burgers) {   // mastic time-scaled: tau_m = 4 ms, tau_k = 1 ms (physics.md §9.2 ratios)
+    if (burgers) {   // mastic time-scaled: tau_m = 4 ms, tau_k = 1 ms (theory.md §9.2 ratios)
         b.law = BondSpec::Law::burgers_bond;
         b.burgers = {2.0e9, 8.0e6, 1.0e9, 1.0e6};
     } else {
@@ -88,7 +88,7 @@ World with_stiffness_ratio(const World& base, double n)
 TEST(AffineAlgebra, IsotropicFabricGivesTheClosedForms)
 {
     // C8.1: the 12 icosahedron vertices are a spherical 5-design, so their fourth moments
-    // are exactly isotropic: the projection must equal physics.md §8.1 to round-off.
+    // are exactly isotropic: the projection must equal theory.md §8.1 to round-off.
     const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
     std::vector<AffineSpring> springs;
     const double k_n = 3.0e6, alpha = 0.3, ell = 2.0e-3;   // [N/m], [-], [m]
@@ -112,7 +112,7 @@ TEST(AffineAlgebra, IsotropicFabricGivesTheClosedForms)
     EXPECT_NEAR(e.stiffness(3, 3) / mu, 1.0, 1e-12);
 }
 
-// Axial Young's modulus of the affine tensor: 1 / S_33, S = C^-1 (physics.md §8.2: the
+// Axial Young's modulus of the affine tensor: 1 / S_33, S = C^-1 (theory.md §8.2: the
 // relaxed assembly is softer in every mode, so its compliance S_33 is larger).
 double affine_axial_modulus(const World& w)
 {
@@ -158,7 +158,7 @@ TEST(LabGauges, RadialStrainIsTheShellStretchAndIgnoresABallBrokenFree)
 
 TEST(LabVoigt, ElasticSpecimenFollowsTheTrendsAndStaysBelowTheBound)
 {
-    // physics.md §8.2 (C8.2): E_DEM <= E_V for a linear elastic assembly (no slip: small
+    // theory.md §8.2 (C8.2): E_DEM <= E_V for a linear elastic assembly (no slip: small
     // strain), E increasing with alpha = 1/n (falling with n) and nu decreasing with alpha
     // (rising with n); E_DEM / E_V in the calibrated band (0.2, 1]. E_V is the axial modulus
     // 1/S_33 of the affine tensor of this anisotropic fabric. Quasi-static: rate 0.1/s,
@@ -211,7 +211,7 @@ TEST(LabUniaxial, FasterLoadingGivesAStifferBurgersSpecimen)
 {
     // A Burger's bond relaxes over tau_m = 4 ms: loading to 2e-4 at 1/s takes 0.2 ms (elastic,
     // E -> the K_m network), at 0.02/s 10 ms > tau_m (relaxed): E must rise with the rate
-    // (physics.md §5.2: Phi(t)/t falls with t).
+    // (theory.md §5.2: Phi(t)/t falls with t).
     double e_prev = 0.0;
     for (double rate : {0.02, 0.2, 1.0}) {
         World w = burgers_specimen();
@@ -263,7 +263,7 @@ TEST(LabClumps, SpheresReplacedByRigidTwoBallClumpsOfTheSameMass)
 {
     // Issue 4 item 2: every sphere replaced by a two-ball clump of the same volume (aspect
     // ratio 1.5, bodies/clump.hpp): one clump per sphere, two pebbles each, the true solid
-    // mass kept (density scaled, physics.md §7.2 choice) to round-off; the clumps stay rigid
+    // mass kept (density scaled, theory.md §7.2 choice) to round-off; the clumps stay rigid
     // through a test (pebble distance to 1e-12 of itself: the exact rotation of §7.2).
     SpecimenSpec spec = small_specimen(false);
     spec.packing.mould_diameter_m = spec.packing.mould_height_m = 30e-3;

@@ -1,4 +1,4 @@
-// Linear contact law as a pure update (physics.md §1; seed Eqs. 1, 3):
+// Linear contact law as a pure update (theory.md §1; seed Eqs. 1, 3):
 // C1.1 stiffness, C1.2 normal overlap, C1.3 co-rotation slip, C1.5 wall drag,
 // first touch and separation, extremes (§10), check().
 #include "laws/linear_contact.hpp"
@@ -45,7 +45,7 @@ TEST(ContactStiffness, SeriesOfUnequalBallsBothWays)
     for (double ratio : {1.0, 10.0, 0.1})
         for (double n : {1.0, 2.5, 100.0}) {
             const double r_a = r, r_b = ratio * r;
-            // physics.md §1.1: K_n = k_a k_b / (k_a + k_b) = 4 E_c R_a R_b / (R_a + R_b)
+            // theory.md §1.1: K_n = k_a k_b / (k_a + k_b) = 4 E_c R_a R_b / (R_a + R_b)
             const double k_n = 4.0 * e_c * r_a * r_b / (r_a + r_b);
             const LinearContact::Params ab = pair_params(r_a, r_b, n, 0.5);
             const LinearContact::Params ba = pair_params(r_b, r_a, n, 0.5);
@@ -64,14 +64,14 @@ TEST(ContactStiffness, SeriesShearWithDifferentRatiosAndSmallerFriction)
     // k_s = 4 E R / n per ball in series: 4 E R_a R_b / (n_b R_a + n_a R_b)
     const double k_s = 4.0 * e_c * r_a * r_b / (n_b * r_a + n_a * r_b);
     EXPECT_LT(rel(p.k_s, k_s, k_s), 1e-12);   // round-off
-    EXPECT_EQ(p.mu, 0.2);                      // physics.md §1.2: mu = min(f_a, f_b)
+    EXPECT_EQ(p.mu, 0.2);                      // theory.md §1.2: mu = min(f_a, f_b)
 }
 
 TEST(ContactStiffness, EqualBallsGiveTwoRadiusModulus)
 {
     for (double r : {1.0e-4, 2.0e-3, 0.05}) {
         const LinearContact::Params p = pair_params(r, r, 2.5, 0.5);
-        EXPECT_LT(rel(p.k_n, 2.0 * r * e_c, 2.0 * r * e_c), 1e-12);   // physics.md §1.1, round-off
+        EXPECT_LT(rel(p.k_n, 2.0 * r * e_c, 2.0 * r * e_c), 1e-12);   // theory.md §1.1, round-off
     }
 }
 
@@ -86,10 +86,10 @@ TEST(ContactStiffness, WallInSeriesAndRigidWall)
     EXPECT_LT(rel(finite.k_s, (k_b / n) * k_ws / (k_b / n + k_ws), finite.k_s), 1e-12);
     EXPECT_EQ(finite.mu, 0.3);                                                          // min(f, f_w)
     const LinearContact::Params rigid = linear_contact_params(ball, {inf, inf, 0.9});
-    EXPECT_EQ(rigid.k_n, k_b);           // physics.md §1.1: k^w = inf gives the ball's spring exactly
+    EXPECT_EQ(rigid.k_n, k_b);           // theory.md §1.1: k^w = inf gives the ball's spring exactly
     EXPECT_EQ(rigid.k_s, k_b / n);
     EXPECT_EQ(rigid.mu, 0.6);
-    // A rigid wall doubles the stiffness seen against an equal ball (physics.md §1.1).
+    // A rigid wall doubles the stiffness seen against an equal ball (theory.md §1.1).
     EXPECT_LT(rel(rigid.k_n, 2.0 * pair_params(r, r, n, 0.6).k_n, rigid.k_n), 1e-12);
 }
 
@@ -107,7 +107,7 @@ TEST(ContactNormal, ObliqueOverlapPushesAApartWithoutCouple)
         BodyMotion b{x_a + (r_a + r_b - delta) * n, Vec3::Zero(), Vec3::Zero()};
         const ContactGeometry g = ball_ball_geometry(a, r_a, b, r_b);
         const LinearContact::Result res = LinearContact::update(p, {}, g, dt);
-        const Vec3 f = -p.k_n * delta * n;   // physics.md §1.2, C1.2
+        const Vec3 f = -p.k_n * delta * n;   // theory.md §1.2, C1.2
         // overlap from positions: cancellation in d - R_a - R_b costs eps d / delta ~ 2e-14
         EXPECT_LT(rel(res.force_on_a, f, f.norm()), 1e-12);
         EXPECT_LT(rel(res.force_n, p.k_n * delta, p.k_n * delta), 1e-12);
@@ -135,7 +135,7 @@ TEST(ContactNormal, GapGivesNoForce)
 
 // ---------------------------------------------------------------- C1.3
 
-// Elastic-perfectly-plastic closed form of physics.md §1.3 along the loading
+// Elastic-perfectly-plastic closed form of theory.md §1.3 along the loading
 // direction s = -(t x n): each leg adds K_s d dphi and is clipped to +-mu K_n delta.
 struct CoRotationCase {
     double r_a, r_b, n, f;
@@ -169,7 +169,7 @@ double co_rotation_cycle_error(const CoRotationCase& c, int steps, bool& all_fin
             const ContactGeometry g = test::geometry_of(test::two_ball_step(balls, inc, 0, dt), c.r_a, c.r_b);
             const LinearContact::Result r = LinearContact::update(p, s, g, dt);
             s = r.state;
-            const double trial = along + sign * p.k_s * d * dphi;   // physics.md §1.3
+            const double trial = along + sign * p.k_s * d * dphi;   // theory.md §1.3
             along = std::clamp(trial, -f_max, f_max);
             err = std::max(err, rel(r.state.shear_force, along * s_dir, scale));
             all_finite = all_finite && r.force_on_a.allFinite() && r.state.shear_force.allFinite();
@@ -203,7 +203,7 @@ TEST(ContactShear, ZeroFrictionGivesExactlyZeroShear)
     const auto run = test::drive<LinearContact>(
         p, {}, 2e-3, 2e-3, [&](int k) { return test::two_ball_step(balls, inc, k, dt); }, 50, dt);
     for (const auto& st : run) {
-        EXPECT_EQ(st.result.state.shear_force, Vec3::Zero());   // physics.md §1.2: f = 0, F_s == 0
+        EXPECT_EQ(st.result.state.shear_force, Vec3::Zero());   // theory.md §1.2: f = 0, F_s == 0
         EXPECT_TRUE(st.result.active);
     }
 }
@@ -231,7 +231,7 @@ TEST(ContactWall, SlidingWallDragsBallUpToFrictionLimit)
                 const ContactGeometry g = ball_surface_geometry(ball, r, normal, r - delta, u * t);
                 const LinearContact::Result res = LinearContact::update(p, s, g, h);
                 s = res.state;
-                const double drag = std::min(p.k_s * u * k * h, f_max);   // physics.md §1.3, C1.5
+                const double drag = std::min(p.k_s * u * k * h, f_max);   // theory.md §1.3, C1.5
                 const Vec3 f = -p.k_n * delta * normal + drag * t;         // pushed off the wall, dragged along
                 err = std::max(err, rel(res.force_on_a, f, p.k_n * delta));
             }
@@ -288,7 +288,7 @@ TEST(ContactMemory, SeparationDropsShearMemory)
     const LinearContact::Result away =
         LinearContact::update(p, loaded, test::geometry_of(test::two_ball_step(apart, {}, 0, dt), r, r), dt);
     EXPECT_FALSE(away.active);
-    EXPECT_EQ(away.state.shear_force, Vec3::Zero());   // physics.md §1.2: reset to 0
+    EXPECT_EQ(away.state.shear_force, Vec3::Zero());   // theory.md §1.2: reset to 0
     EXPECT_EQ(away.state.normal, Vec3::Zero());
     const LinearContact::Result back =
         LinearContact::update(p, away.state, test::geometry_of(test::two_ball_step(balls, {}, 0, dt), r, r), dt);
@@ -296,7 +296,7 @@ TEST(ContactMemory, SeparationDropsShearMemory)
     EXPECT_EQ(back.state.shear_force, Vec3::Zero());
 }
 
-// ---------------------------------------------------------------- extremes, physics.md §10
+// ---------------------------------------------------------------- extremes, theory.md §10
 
 TEST(ContactExtremes, StiffnessRatioSizeRatioFrictionSweep)
 {

@@ -1,4 +1,4 @@
-// Objectivity of the laws (physics.md §0.3-0.4): C1.4 rigid rotation carries the
+// Objectivity of the laws (theory.md §0.3-0.4): C1.4 rigid rotation carries the
 // stored in-plane vectors with second-order accuracy and keeps their length;
 // C2.4 swapping the roles of a and b gives the same loads on each physical ball.
 #include "laws/linear_contact.hpp"
@@ -77,7 +77,7 @@ template <class Law>
 void expect_second_order_carry(const RotationSetup& su, const typename Law::Params& p,
                                const typename Law::State& s0, double l_scale)
 {
-    const double phi = 1.0;   // physics.md §0.4, C1.4: Phi = 1 rad
+    const double phi = 1.0;   // theory.md §0.4, C1.4: Phi = 1 rad
     std::vector<double> errors;
     for (int steps : {16, 32, 64, 128, 256}) {
         const RotationOutcome o = rotate<Law>(su, p, s0, phi, steps);
@@ -90,7 +90,7 @@ void expect_second_order_carry(const RotationSetup& su, const typename Law::Para
         EXPECT_LT(o.scalar_drift, 1e-10) << steps;   // V ~ round-off: F_n, M_n unchanged
     }
     for (std::size_t i = 0; i + 1 < errors.size(); ++i) {
-        EXPECT_GE(order(errors[i], errors[i + 1]), 1.9) << i;   // physics.md §0.4: order 2.00 observed
+        EXPECT_GE(order(errors[i], errors[i + 1]), 1.9) << i;   // theory.md §0.4: order 2.00 observed
         EXPECT_LE(order(errors[i], errors[i + 1]), 2.1) << i;   // and not better: the test sees the error
     }
     ::testing::Test::RecordProperty("error_N16", std::to_string(errors.front()));
@@ -205,7 +205,7 @@ TEST(ObjectivitySwap, ExchangingAAndBGivesTheSameLoadsOnEachBallC24)
             err_f = std::max({err_f, (lf.force_a - lb.force_a).norm(), (lf.force_b - lb.force_b).norm()});
             err_m = std::max({err_m, (lf.moment_a - lb.moment_a).norm(), (lf.moment_b - lb.moment_b).norm()});
         }
-        // physics.md §0.3: identical to round-off; accumulated over 60 steps, ~1e-14
+        // theory.md §0.3: identical to round-off; accumulated over 60 steps, ~1e-14
         EXPECT_LT(err_f, 1e-10 * f_scale) << "ratio " << ratio;
         EXPECT_LT(err_m, 1e-10 * m_scale) << "ratio " << ratio;
         EXPECT_GT(f_scale, 0.0);

@@ -1,4 +1,4 @@
-// Parallel bond as a pure update (physics.md §2-3; seed Eqs. 2, 4-8):
+// Parallel bond as a pure update (theory.md §2-3; seed Eqs. 2, 4-8):
 // C2.1 constants and disk quadrature, C2.2 rim stresses, C3.1-C3.5, C3.3b, C3.7
 // two-ball cases, C3.6 breakage, extremes (§10), check().
 #include "laws/linear_contact.hpp"
@@ -34,7 +34,7 @@ struct Config {
     }
 };
 
-// physics.md §3 extremes: size ratio 1 and 10 both ways, lambda 0.1-1, n_bar 1-100, g = 0 and g > 0.
+// theory.md §3 extremes: size ratio 1 and 10 both ways, lambda 0.1-1, n_bar 1-100, g = 0 and g > 0.
 std::vector<Config> configs()
 {
     std::vector<Config> out;
@@ -52,7 +52,7 @@ ParallelBond::Params bond(const Config& c, double sigma_c = unbreakable, double 
     return parallel_bond_params(e_bar, c.n_bar, c.lambda, c.r_a, c.r_b, sigma_c, tau_c);
 }
 
-// Closed-form constants of physics.md §2.1, computed here independently.
+// Closed-form constants of theory.md §2.1, computed here independently.
 struct Closed {
     double k_nb, k_sb, r_bar, area, inertia, polar;
 };
@@ -113,7 +113,7 @@ TEST(BondStiffness, DiskQuadratureGivesAreaAndMoments)
     EXPECT_LT(rel(area, p.area, p.area), 1e-12);
     EXPECT_LT(rel(inertia, p.inertia, p.inertia), 1e-12);
     EXPECT_LT(rel(polar, p.polar, p.polar), 1e-12);
-    // The moment stiffnesses are the per-area springs integrated over the disk (physics.md §2.1):
+    // The moment stiffnesses are the per-area springs integrated over the disk (theory.md §2.1):
     // a rotation theta_s tilts the normal springs, u_n(q) = (theta_s x q) . n;
     // a twist theta_n n shears them, u_s(q) = theta_n n x q.
     const Vec3 theta_s = 1e-3 * e1 - 2e-3 * e2;
@@ -149,7 +149,7 @@ TEST(BondStress, RimMaximaEqualEqs6And7AndFieldsIntegrateBack)
         s.moment_n = scale_f * p.radius * u(rng);
         s.moment_s = scale_f * p.radius * Vec3(u(rng), u(rng), u(rng));
         s.moment_s -= s.moment_s.dot(n) * n;
-        // physics.md §2.3: compressive normal stress and shear traction on A at q from the centre.
+        // theory.md §2.3: compressive normal stress and shear traction on A at q from the centre.
         auto compression = [&](const Vec3& q) { return s.force_n / p.area - s.moment_s.cross(q).dot(n) / p.inertia; };
         auto traction = [&](const Vec3& q) { return Vec3(s.force_s / p.area + (s.moment_n / p.polar) * n.cross(q)); };
         Vec3 e1, e2;
@@ -194,7 +194,7 @@ TEST(BondStress, RimMaximaEqualEqs6And7AndFieldsIntegrateBack)
 
 // ---------------------------------------------------------------- C3.1-C3.5, C3.3b, C3.7
 
-// Round-off of N = 40 summed increments is ~ N eps = 1e-14; physics.md §3 allows 1e-9.
+// Round-off of N = 40 summed increments is ~ N eps = 1e-14; theory.md §3 allows 1e-9.
 constexpr double two_ball_tol = 1e-9;
 constexpr int n_steps = 40;
 
@@ -211,7 +211,7 @@ TEST(BondTwoBalls, StretchC31)
         for (int k = 1; k <= n_steps; ++k) {
             const ParallelBond::Result& r = steps[k - 1].result;
             const double d_k = k * inc.stretch;
-            const double f = x.k_nb * x.area * d_k;   // physics.md §3 (a): F_n = -K_nb A delta
+            const double f = x.k_nb * x.area * d_k;   // theory.md §3 (a): F_n = -K_nb A delta
             EXPECT_LT(rel(r.state.force_n, -f, f), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.force_on_a, f * balls.normal, f), two_ball_tol) << c.name();   // pulled towards B
             EXPECT_LT(r.couple_on_a.norm(), two_ball_tol * f * x.r_bar);
@@ -234,7 +234,7 @@ TEST(BondTwoBalls, ShearByCoRotationC32)
         for (int k = 1; k <= n_steps; ++k) {
             const ParallelBond::Result& r = steps[k - 1].result;
             const double phi = k * inc.co_rotation;
-            const double f = x.k_sb * x.area * d * phi;   // physics.md §3 (b)
+            const double f = x.k_sb * x.area * d * phi;   // theory.md §3 (b)
             EXPECT_LT(rel(r.state.force_s, -f * dir, f), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.force_on_a, -f * dir, f), two_ball_tol) << c.name();
             EXPECT_LT(r.couple_on_a.norm(), two_ball_tol * f * x.r_bar) << c.name();
@@ -255,7 +255,7 @@ TEST(BondTwoBalls, BendingByCounterRotationC33)
         for (int k = 1; k <= n_steps; ++k) {
             const ParallelBond::Result& r = steps[k - 1].result;
             const double theta = k * inc.bending;
-            const double m = x.k_nb * x.inertia * theta;   // physics.md §3 (c)
+            const double m = x.k_nb * x.inertia * theta;   // theory.md §3 (c)
             EXPECT_LT(rel(r.state.moment_s, -m * balls.tangent, m), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.couple_on_a, -m * balls.tangent, m), two_ball_tol) << c.name();
             // no shear: F_s is round-off of rho_a omega_a + rho_b omega_b = 0
@@ -279,7 +279,7 @@ TEST(BondTwoBalls, RotatingAAloneBendsAndShearsC33b)
             const ParallelBond::Result& r = steps[k - 1].result;
             const double theta = k * inc.a_rotation;
             const double m = x.k_nb * x.inertia * theta;
-            const double f = x.k_sb * x.area * rho_a * theta;   // physics.md §3 notes, C3.3b
+            const double f = x.k_sb * x.area * rho_a * theta;   // theory.md §3 notes, C3.3b
             EXPECT_LT(rel(r.state.moment_s, -m * balls.tangent, m), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.state.force_s, -f * dir, f), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.tau_max, x.k_sb * rho_a * theta, x.k_sb * rho_a * theta), two_ball_tol) << c.name();
@@ -299,7 +299,7 @@ TEST(BondTwoBalls, TwistC34)
         for (int k = 1; k <= n_steps; ++k) {
             const ParallelBond::Result& r = steps[k - 1].result;
             const double phi = k * inc.twist;
-            const double m = x.k_sb * x.polar * phi;   // physics.md §3 (d)
+            const double m = x.k_sb * x.polar * phi;   // theory.md §3 (d)
             EXPECT_LT(rel(r.state.moment_n, -m, m), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.couple_on_a, -m * balls.normal, m), two_ball_tol) << c.name();
             EXPECT_LT(r.force_on_a.norm(), two_ball_tol * m / x.r_bar) << c.name();
@@ -320,7 +320,7 @@ TEST(BondTwoBalls, StretchPlusBendingC35)
         for (int k = 1; k <= n_steps; ++k) {
             const ParallelBond::Result& r = steps[k - 1].result;
             const double delta = k * inc.stretch, theta = k * inc.bending;
-            const double f = x.k_nb * x.area * delta, m = x.k_nb * x.inertia * theta;   // physics.md §3 (e)
+            const double f = x.k_nb * x.area * delta, m = x.k_nb * x.inertia * theta;   // theory.md §3 (e)
             const double sigma = x.k_nb * (delta + x.r_bar * theta);
             EXPECT_LT(rel(r.state.force_n, -f, f), two_ball_tol) << c.name();
             EXPECT_LT(rel(r.state.moment_s, -m * balls.tangent, m), two_ball_tol) << c.name();
@@ -337,7 +337,7 @@ TEST(BondTwoBalls, CompressionWithContactInParallelC37)
         const test::TwoBalls balls = two_balls(c);
         const LinearContact::Params cp =
             linear_contact_params(ball_springs(c.r_a, e_c, 2.5, 0.5), ball_springs(c.r_b, e_c, 2.5, 0.5));
-        const double k_n = 4.0 * e_c * c.r_a * c.r_b / (c.r_a + c.r_b);   // physics.md §1.1
+        const double k_n = 4.0 * e_c * c.r_a * c.r_b / (c.r_a + c.r_b);   // theory.md §1.1
         test::TwoBallIncrements inc;
         inc.stretch = -0.1 * std::min(c.r_a, c.r_b) / n_steps;   // approach
         const test::Motion motion = [&](int k) { return test::two_ball_step(balls, inc, k, dt); };
@@ -345,7 +345,7 @@ TEST(BondTwoBalls, CompressionWithContactInParallelC37)
         const auto l = test::drive<LinearContact>(cp, {}, c.r_a, c.r_b, motion, n_steps, dt);
         for (int k = 1; k <= n_steps; ++k) {
             const double delta = -k * inc.stretch;
-            // physics.md §3 (f): (K_n + K_nb A) delta at g = 0; with g > 0 the contact joins at delta = g
+            // theory.md §3 (f): (K_n + K_nb A) delta at g = 0; with g > 0 the contact joins at delta = g
             const double f = x.k_nb * x.area * delta + k_n * std::max(delta - c.gap, 0.0);
             const Vec3 total = b[k - 1].result.force_on_a + l[k - 1].result.force_on_a;
             // overlap from positions: cancellation eps d / delta ~ 1e-13
@@ -375,7 +375,7 @@ constexpr int break_steps = 60;
 
 void expect_broken_state_cleared(const ParallelBond::Result& r)
 {
-    EXPECT_EQ(r.force_on_a, Vec3::Zero());   // physics.md §2.3: loads vanish in the breaking step
+    EXPECT_EQ(r.force_on_a, Vec3::Zero());   // theory.md §2.3: loads vanish in the breaking step
     EXPECT_EQ(r.couple_on_a, Vec3::Zero());
     EXPECT_EQ(r.state.force_n, 0.0);
     EXPECT_EQ(r.state.normal, Vec3::Zero());
@@ -386,7 +386,7 @@ TEST(BondBreakage, StretchBreaksAtTensileStrengthC36)
     const double sigma_c = 1.3e6;
     for (const Config& c : configs()) {
         const Closed x = closed(c);
-        const double delta_star = sigma_c / x.k_nb;    // physics.md §3 (a)
+        const double delta_star = sigma_c / x.k_nb;    // theory.md §3 (a)
         const double f_star = sigma_c * x.area;
         test::TwoBallIncrements inc;
         inc.stretch = delta_star / break_fraction;
@@ -410,7 +410,7 @@ TEST(BondBreakage, ShearBreaksAtShearStrengthC36)
     for (const Config& c : configs()) {
         const Closed x = closed(c);
         const test::TwoBalls balls = two_balls(c);
-        const double phi_star = tau_c / (x.k_sb * balls.distance());   // physics.md §3 (b)
+        const double phi_star = tau_c / (x.k_sb * balls.distance());   // theory.md §3 (b)
         const double s_star = tau_c * x.area;
         test::TwoBallIncrements inc;
         inc.co_rotation = phi_star / break_fraction;
@@ -432,7 +432,7 @@ TEST(BondBreakage, BendingBreaksAtTensileStrengthC36)
     const double sigma_c = 1.3e6;
     for (const Config& c : configs()) {
         const Closed x = closed(c);
-        const double theta_star = sigma_c / (x.k_nb * x.r_bar);           // physics.md §3 (c)
+        const double theta_star = sigma_c / (x.k_nb * x.r_bar);           // theory.md §3 (c)
         const double m_star = sigma_c * pi * std::pow(x.r_bar, 3) / 4.0;
         test::TwoBallIncrements inc;
         inc.bending = theta_star / break_fraction;
@@ -454,7 +454,7 @@ TEST(BondBreakage, TwistBreaksAtShearStrengthC36)
     const double tau_c = 2.1e6;
     for (const Config& c : configs()) {
         const Closed x = closed(c);
-        const double phi_star = tau_c / (x.k_sb * x.r_bar);               // physics.md §3 (d)
+        const double phi_star = tau_c / (x.k_sb * x.r_bar);               // theory.md §3 (d)
         const double t_star = tau_c * pi * std::pow(x.r_bar, 3) / 2.0;
         test::TwoBallIncrements inc;
         inc.twist = phi_star / break_fraction;
@@ -486,7 +486,7 @@ TEST(BondBreakage, StretchPlusBendingBreaksOnTheInteractionLineC36)
         ASSERT_GT(b.flagged, 1) << c.name();
         EXPECT_EQ(b.flagged, int(std::ceil(break_fraction))) << c.name();
         // Force control: the loads carried just before lie within one increment below
-        // F/A + M R_bar/I = sigma_c (physics.md §3 (e)).
+        // F/A + M R_bar/I = sigma_c (theory.md §3 (e)).
         const ParallelBond::State& s = steps[b.flagged - 2].result.state;
         const double interaction = -s.force_n / x.area + s.moment_s.norm() * x.r_bar / x.inertia;
         EXPECT_LT(interaction, sigma_c);

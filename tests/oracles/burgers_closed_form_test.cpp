@@ -1,4 +1,4 @@
-// Closed forms of a Burger's channel (physics.md §5, §9.2) checked against identities
+// Closed forms of a Burger's channel (theory.md §5, §9.2) checked against identities
 // that do not use them: operator roots, interconversion, limit models, Fourier integrals.
 #include "oracles/burgers_closed_form.hpp"
 
@@ -19,7 +19,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// tau_m = 2 s, tau_k = 0.5 s, K_k/K_m = 0.5: the continuum example of physics.md §9.2 per unit.
+// tau_m = 2 s, tau_k = 0.5 s, K_k/K_m = 0.5: the continuum example of theory.md §9.2 per unit.
 const BurgersConstants base{.k_maxwell = 2.0, .c_maxwell = 4.0, .k_kelvin = 1.0, .c_kelvin = 0.5};
 
 double tau_k(const BurgersConstants& c) { return c.c_kelvin / c.k_kelvin; }
@@ -71,7 +71,7 @@ double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
 TEST(BurgersClosedForm, RatesAreTheOperatorRoots)
 {
-    // physics.md §5.1: r1, r2 solve p2 r^2 - p1 r + 1 = 0; Vieta: r1 r2 = 1/p2, r1 + r2 = p1/p2.
+    // theory.md §5.1: r1, r2 solve p2 r^2 - p1 r + 1 = 0; Vieta: r1 r2 = 1/p2, r1 + r2 = p1/p2.
     const OperatorCoefficients p = operator_coefficients(base);
     const BurgersRates r = rates(base);
     EXPECT_NEAR(p.p1, 2.0 + 4.0 + 0.5, 1e-15);   // tau_m + C_m/K_k + tau_k
@@ -84,7 +84,7 @@ TEST(BurgersClosedForm, RatesAreTheOperatorRoots)
 
 TEST(BurgersClosedForm, RelaxationStartsAtMaxwellSpringAndIntegratesToMaxwellDashpot)
 {
-    // physics.md §5.2: G(0+) = K_m, Phi(inf) = C_m, initial slope of Phi is K_m.
+    // theory.md §5.2: G(0+) = K_m, Phi(inf) = C_m, initial slope of Phi is K_m.
     const RelaxationSpectrum s = relaxation_spectrum(base);
     EXPECT_LT(rel(relaxation_modulus(base, 0.0), base.k_maxwell), 1e-15);   // round-off
     EXPECT_LT(rel(s.w1 + s.w2, base.c_maxwell), 1e-15);
@@ -99,7 +99,7 @@ TEST(BurgersClosedForm, RelaxationStartsAtMaxwellSpringAndIntegratesToMaxwellDas
 
 TEST(BurgersClosedForm, InterconversionIntegralEqualsTime)
 {
-    // physics.md §5.2: int_0^t G(s) J(t - s) ds = t (GSL QAG, relative target 1e-13).
+    // theory.md §5.2: int_0^t G(s) J(t - s) ds = t (GSL QAG, relative target 1e-13).
     double worst = 0.0;
     for (double t : {0.01, 0.3, 1.0, 4.0, 20.0}) {
         const double value =
@@ -130,7 +130,7 @@ TEST(BurgersClosedForm, RelaxationIntegralIsTheIntegralOfTheModulus)
 
 TEST(BurgersClosedForm, CreepComplianceHasItsThreeParts)
 {
-    // physics.md §5.2: J = 1/K_m + t/C_m + (1 - exp(-t/tau_k))/K_k, checked at 0, tau_k and late.
+    // theory.md §5.2: J = 1/K_m + t/C_m + (1 - exp(-t/tau_k))/K_k, checked at 0, tau_k and late.
     EXPECT_DOUBLE_EQ(creep_compliance(base, 0.0), 1.0 / base.k_maxwell);
     EXPECT_LT(rel(creep_compliance(base, 0.5), 0.5 + 0.5 / 4.0 + (1.0 - std::exp(-1.0))), 1e-15);
     EXPECT_LT(rel(creep_compliance(base, 100.0), 0.5 + 25.0 + 1.0), 1e-15);   // exp(-200) vanishes
@@ -138,7 +138,7 @@ TEST(BurgersClosedForm, CreepComplianceHasItsThreeParts)
 
 TEST(BurgersClosedForm, UnloadingForceVanishesInsideTheUnloadingInterval)
 {
-    // physics.md §5.2: F = v [Phi(t) - 2 Phi(t - t1)] is zero at t0 in (t1, 2 t1), tensile after.
+    // theory.md §5.2: F = v [Phi(t) - 2 Phi(t - t1)] is zero at t0 in (t1, 2 t1), tensile after.
     const double v = 1e-3, t1 = 3.0;
     const double t0 = zero_force_time(base, t1);
     EXPECT_GT(t0, t1);
@@ -155,11 +155,11 @@ TEST(BurgersClosedForm, UnloadingForceVanishesInsideTheUnloadingInterval)
 
 TEST(ContinuumClosedForm, ExampleZeroStressTimeIsOnePointSixSixSevenSecondsAfterReversal)
 {
-    // physics.md §9.2: E1 = 2 GPa, eta1 = 4 GPa s, E2 = 1 GPa, eta2 = 0.5 GPa s, t1 = 3 s.
+    // theory.md §9.2: E1 = 2 GPa, eta1 = 4 GPa s, E2 = 1 GPa, eta2 = 0.5 GPa s, t1 = 3 s.
     const BurgersMaterial m{.e1 = 2e9, .eta1 = 4e9, .e2 = 1e9, .eta2 = 0.5e9};
     const double t1 = 3.0;
     const double t0 = zero_stress_time(m, t1);
-    EXPECT_NEAR(t0 - t1, 1.667, 5e-4);   // the three decimals quoted in physics.md
+    EXPECT_NEAR(t0 - t1, 1.667, 5e-4);   // the three decimals theory.md §9.2 quotes
     // The material is the channel with renamed constants; dividing every constant by 1e9 scales
     // stresses and leaves the times (hence t0) unchanged.
     EXPECT_EQ(t0, zero_force_time(as_constants(m), t1));
@@ -214,7 +214,7 @@ TEST(BurgersRates, TwoHundredRandomSetsKeepTheirOrderAndSigns)
 }
 
 // ---------------------------------------------------------------------------------------
-// C5.4: each limit of physics.md §5.3 reached by a finite ratio R and compared with the limit
+// C5.4: each limit of theory.md §5.3 reached by a finite ratio R and compared with the limit
 // model written from its own mechanics. The deviation is first order in 1/R: it must be below
 // 1e-6 at R = 1e9 and shrink by ~1e3 from R = 1e6 to 1e9 (between 300x and 3000x).
 
@@ -241,7 +241,7 @@ void expect_first_order_limit(const std::function<BurgersConstants(double)>& at_
     const LimitDeviation d6 = deviation(at_ratio(1e6), limit, limit_j, times);
     const LimitDeviation d9 = deviation(at_ratio(1e9), limit, limit_j, times);
     std::printf("C5.4 %-26s R=1e6: G %.2e J %.2e   R=1e9: G %.2e J %.2e\n", name, d6.g, d6.j, d9.g, d9.j);
-    EXPECT_LT(d9.g, 1e-6) << name;   // physics.md §10 C5.4
+    EXPECT_LT(d9.g, 1e-6) << name;   // theory.md §10 C5.4
     EXPECT_LT(d9.j, 1e-6) << name;
     for (auto [a, b] : {std::pair{d6.g, d9.g}, std::pair{d6.j, d9.j}}) {
         if (a < 1e-13) continue;   // exact already (e.g. J in a limit that leaves it unchanged)
@@ -320,7 +320,7 @@ TEST(BurgersLimits, StiffMaxwellSpringRemovesInstantaneousElasticity)
 
 TEST(BurgersLimits, ExactInfinitiesGiveTheLimitModelsWithoutNaN)
 {
-    // The general functions accept the limits themselves (physics.md §5.3) and match the models.
+    // The general functions accept the limits themselves (theory.md §5.3) and match the models.
     struct Case {
         BurgersConstants c;
         RelaxationSpectrum limit;
@@ -376,7 +376,7 @@ TEST(BurgersComplexModulus, HighFrequencyIsTheMaxwellSpring)
 TEST(BurgersComplexModulus, EqualsFourierTransformOfRelaxationModulusAndOperatorRatio)
 {
     // G*(omega) = i omega int_0^inf G(s) exp(-i omega s) ds  (QAWF), and
-    // G*(omega) = (q1 i omega + q2 (i omega)^2) / (1 + p1 i omega + p2 (i omega)^2)  (physics.md §5.1).
+    // G*(omega) = (q1 i omega + q2 (i omega)^2) / (1 + p1 i omega + p2 (i omega)^2)  (theory.md §5.1).
     const OperatorCoefficients p = operator_coefficients(base);
     double worst_fourier = 0.0, worst_operator = 0.0;
     for (double omega : {0.03, 0.3, 1.0, 3.0, 30.0}) {

@@ -1,4 +1,4 @@
-// The CVODE reference against the closed forms (physics.md §5.2, §9.1-9.2; C5.1-C5.3, C9.1):
+// The CVODE reference against the closed forms (theory.md §5.2, §9.1-9.2; C5.1-C5.3, C9.1):
 // two independent routes to the same Burger's response must agree to 1e-8.
 #include "oracles/burgers_closed_form.hpp"
 #include "oracles/cvode_reference.hpp"
@@ -17,12 +17,12 @@
 namespace adem::oracle {
 namespace {
 
-// tau_m = 2 s, tau_k = 1 s (tau_k/tau_m = 0.5, physics.md §10 C5.1-C5.3), K_k/K_m = 0.5.
+// tau_m = 2 s, tau_k = 1 s (tau_k/tau_m = 0.5, theory.md §10 C5.1-C5.3), K_k/K_m = 0.5.
 const BurgersConstants channel{.k_maxwell = 2e6, .c_maxwell = 4e6, .k_kelvin = 1e6, .c_kelvin = 1e6};
-// physics.md §9.2 example.
+// theory.md §9.2 example.
 const BurgersMaterial binder{.e1 = 2e9, .eta1 = 4e9, .e2 = 1e9, .eta2 = 0.5e9};
 
-// physics.md §9.1: rtol 1e-10, atol 1e-10 of each component's scale. The global error of BDF
+// theory.md §9.1: rtol 1e-10, atol 1e-10 of each component's scale. The global error of BDF
 // stays within ~10-100 rtol, so 1e-8 relative is the agreement asserted below.
 CvodeTolerances tolerances(double force_scale, double displacement_scale)
 {
@@ -75,7 +75,7 @@ double brent(F f, double lo, double hi)
 
 TEST(BurgersCvode, AnalyticJacobianEqualsFiniteDifferenceOfTheRates)
 {
-    // physics.md §9.1 Jacobian against central differences of the right-hand side. The rates are
+    // theory.md §9.1 Jacobian against central differences of the right-hand side. The rates are
     // linear in y, so the difference is exact up to round-off ~ eps |f| / h ~ 1e-10 relative.
     const Eigen::Vector2d y(3e3, 2e-3);
     const Eigen::Vector2d h(1e-2 * y[0], 1e-2 * y[1]);
@@ -95,7 +95,7 @@ TEST(BurgersCvode, AnalyticJacobianEqualsFiniteDifferenceOfTheRates)
 
 TEST(BurgersCvode, CreepUnderConstantForceMatchesCompliance)
 {
-    // C5.1: u = F0 J(t), force-driven creep form of physics.md §9.1, t in 0 .. 10 tau_m.
+    // C5.1: u = F0 J(t), force-driven creep form of theory.md §9.1, t in 0 .. 10 tau_m.
     const double f0 = 1e3;
     const std::vector<double> times = linspace(0.0, 20.0, 201);
     const std::vector<double> u =
@@ -201,7 +201,7 @@ TEST(BurgersCvode, ZeroForceTimeOfUnloadingMatchesClosedForm)
     const double t0_cvode = brent(f, t1 + 1e-3, 2.0 * t1);
     const double t0 = zero_force_time(channel, t1);
     std::printf("C5.2b t0: closed form %.12f s, CVODE %.12f s, difference %.2e s\n", t0, t0_cvode, t0_cvode - t0);
-    EXPECT_NEAR(t0_cvode, t0, 1e-6);   // physics.md §9.3, C9.1: zero-stress time to 1e-6 s
+    EXPECT_NEAR(t0_cvode, t0, 1e-6);   // theory.md §9.3, C9.1: zero-stress time to 1e-6 s
 }
 
 // ---------------------------------------------------------------------------------------
@@ -222,8 +222,8 @@ TEST(ContinuumCvode, StrainRampAndUnloadMatchesClosedFormAndZeroStressTime)
     const double t0 = zero_stress_time(binder, t1);
     std::printf("C9.1 continuum: CVODE vs closed form %.2e; t0 - t1 closed %.9f s, CVODE %.9f s (diff %.2e s)\n", err,
                 t0 - t1, t0_cvode - t1, t0_cvode - t0);
-    EXPECT_LT(err, 1e-8);               // brief: 1e-8 (physics.md asks 1e-7)
-    EXPECT_NEAR(t0_cvode, t0, 1e-6);    // physics.md §9.3
+    EXPECT_LT(err, 1e-8);               // 1e-8, tighter than the 1e-7 of theory.md §9.1
+    EXPECT_NEAR(t0_cvode, t0, 1e-6);    // theory.md §9.3
     EXPECT_NEAR(t0_cvode - t1, 1.667, 5e-4);
 }
 

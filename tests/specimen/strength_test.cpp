@@ -1,4 +1,4 @@
-// Bond strength sampling (physics.md §2.4, C2.3): truncated normal and Weibull
+// Bond strength sampling (theory.md §2.4, C2.3): truncated normal and Weibull
 // moments against closed forms, positivity, reproducible per (seed, pair, stream).
 #include "specimen/strength.hpp"
 
@@ -15,7 +15,7 @@
 namespace adem {
 namespace {
 
-constexpr int n_draws = 400000;   // physics.md §2.4 C2.3: 4e5 draws
+constexpr int n_draws = 400000;   // theory.md §2.4 C2.3: 4e5 draws
 constexpr double n_se = 4.5;      // C2.3: within 4.5 standard errors
 
 // Mean, variance and fourth central moment of the distribution actually sampled.
@@ -90,7 +90,7 @@ TEST(StrengthSampling, TruncatedNormalMeanAndVarianceC23)
         const Sample s = draw_many(d, 11);
         SCOPED_TRACE("mu/s = " + std::to_string(ratio));
         expect_moments(d, m, s);
-        // physics.md §2.4: the mean exceeds mu; at mu/s = 0.5 by 0.51 s
+        // theory.md §2.4: the mean exceeds mu; at mu/s = 0.5 by 0.51 s
         EXPECT_GT(m.mean, d.mean);
         if (ratio == 0.5) {
             EXPECT_NEAR((m.mean - d.mean) / d.std, 0.51, 0.005);

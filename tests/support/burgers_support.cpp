@@ -8,7 +8,7 @@ namespace adem::test {
 
 Eigen::Matrix2d burgers_jacobian(const BurgersConstants& c)
 {
-    Eigen::Matrix2d j;   // physics.md §5.1, y = (F, u_k)
+    Eigen::Matrix2d j;   // theory.md §5.1, y = (F, u_k)
     j << -c.k_m * (1.0 / c.c_m + 1.0 / c.c_k), c.k_m * c.k_k / c.c_k,
          1.0 / c.c_k, -c.k_k / c.c_k;
     return j;
@@ -34,7 +34,7 @@ Eigen::Matrix2d update_matrix(const BurgersChannel::Params& p, double dt)
 
 Eigen::Vector2d trapezoid_eigenvalues(const BurgersClosedForm& f, double dt)
 {
-    auto rho = [&](double r) { return (1.0 - 0.5 * r * dt) / (1.0 + 0.5 * r * dt); };   // physics.md §5.4
+    auto rho = [&](double r) { return (1.0 - 0.5 * r * dt) / (1.0 + 0.5 * r * dt); };   // theory.md §5.4
     return {rho(f.r1), rho(f.r2)};
 }
 
@@ -61,7 +61,7 @@ PairKinematics two_ball_kinematics(const TwoBalls& balls, double total_stretch, 
     out.a.velocity = -(inc.stretch / dt) * n;
     const ContactGeometry g = geometry_of(out, balls.r_a, balls.r_b);
     const double ratio = g.branch_a.norm() / g.branch_b.norm();    // rho_a / rho_b
-    const Vec3 bend_a = (inc.bending / dt / (1.0 + ratio)) * t;     // physics.md §3 case (c)
+    const Vec3 bend_a = (inc.bending / dt / (1.0 + ratio)) * t;     // theory.md §3 case (c)
     out.a.spin = ((inc.co_rotation + inc.a_rotation) / dt) * t + (inc.twist / dt) * n + bend_a;
     out.b.spin = (inc.co_rotation / dt) * t - ratio * bend_a;
     return out;

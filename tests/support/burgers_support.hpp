@@ -1,5 +1,5 @@
 // support/burgers_support.hpp -- builders for the Burger's law tests (tests/burgers/):
-// closed forms of one channel (physics.md §5.1-5.3) from verification/oracles,
+// closed forms of one channel (theory.md §5.1-5.3) from verification/oracles,
 // independent of src/laws, the channel's state equations
 // (for the trapezoidal rule solved directly), its update matrix at du = 0,
 // drivers that feed a displacement history through BurgersChannel::update, and
@@ -15,7 +15,7 @@
 
 namespace adem::test {
 
-// Burger's constants of one channel (physics.md §5.1); infinities lock elements.
+// Burger's constants of one channel (theory.md §5.1); infinities lock elements.
 struct BurgersConstants {
     double k_m = 1.0;   // K_m [N/m]
     double c_m = 1.0;   // C_m [N s/m]
@@ -34,7 +34,7 @@ inline BurgersConstants burgers_from_times(double k_m, double tau_m, double tau_
     return {k_m, tau_m * k_m, kelvin_ratio * k_m, tau_k * kelvin_ratio * k_m};
 }
 
-// Closed forms of physics.md §5.2 by the independent oracle (verification/oracles).
+// Closed forms of theory.md §5.2 by the independent oracle (verification/oracles).
 struct BurgersClosedForm {
     BurgersConstants c;
     oracle::BurgersConstants o;
@@ -49,11 +49,11 @@ struct BurgersClosedForm {
     double creep(double t) const { return oracle::creep_compliance(o, t); }        // J(t) [m/N]
     double relaxation(double t) const { return oracle::relaxation_modulus(o, t); }  // G(t) [N/m]
     double ramp(double t) const { return t > 0.0 ? oracle::relaxation_integral(o, t) : 0.0; }   // Phi(t)
-    // Constant rate v from rest, reversed at t1 (physics.md §5.2): F = v [Phi(t) - 2 Phi(t - t1)].
+    // Constant rate v from rest, reversed at t1 (theory.md §5.2): F = v [Phi(t) - 2 Phi(t - t1)].
     double ramp_unload_force(double v, double t1, double t) const { return oracle::ramp_unload_force(o, v, t1, t); }
 };
 
-// State equations y' = Jac y + b u' of y = (F, u_k) (physics.md §5.1).
+// State equations y' = Jac y + b u' of y = (F, u_k) (theory.md §5.1).
 Eigen::Matrix2d burgers_jacobian(const BurgersConstants& c);
 
 // The trapezoidal rule applied to the state equations over one step with mean rate
@@ -73,7 +73,7 @@ std::vector<double> channel_forces(const BurgersChannel::Params& p, BurgersChann
 // Order of convergence from errors at dt and dt/2.
 inline double observed_order(double e_coarse, double e_fine) { return std::log2(e_coarse / e_fine); }
 
-// Two balls as in physics.md §3 moved by increments that may change every step:
+// Two balls as in theory.md §3 moved by increments that may change every step:
 // `total_stretch` is the separation of A from its start after the step (A at -total n),
 // `inc` the increments of that step (as in two_ball_step).
 PairKinematics two_ball_kinematics(const TwoBalls& balls, double total_stretch, const TwoBallIncrements& inc,

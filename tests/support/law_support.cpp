@@ -14,10 +14,10 @@ PairKinematics two_ball_step(const TwoBalls& balls, const TwoBallIncrements& inc
     out.a.centre = -(k * inc.stretch) * n;
     out.b.centre = balls.distance() * n;
     out.a.velocity = -(inc.stretch / dt) * n;
-    // Arms at step k, as the geometry will compute them (physics.md §0.2).
+    // Arms at step k, as the geometry will compute them (theory.md §0.2).
     const ContactGeometry g = geometry_of(out, balls.r_a, balls.r_b);
     const double ratio = g.branch_a.norm() / g.branch_b.norm();   // rho_a / rho_b
-    const Vec3 bend_a = (inc.bending / dt / (1.0 + ratio)) * t;    // physics.md §3 case (c)
+    const Vec3 bend_a = (inc.bending / dt / (1.0 + ratio)) * t;    // theory.md §3 case (c)
     out.a.spin = ((inc.co_rotation + inc.a_rotation) / dt) * t + (inc.twist / dt) * n + bend_a;
     out.b.spin = (inc.co_rotation / dt) * t - ratio * bend_a;
     return out;

@@ -3,7 +3,7 @@
 // update with the state fed back, the engine's lever-arm rule, disk quadrature.
 //
 // Every motion is given as the kinematics at step k = 1..N: positions x^k and
-// the velocities and spins of the increment that led there (physics.md §0.3).
+// the velocities and spins of the increment that led there (theory.md §0.3).
 // Positions are moved with the motion, so the geometry the law sees is exact.
 #pragma once
 #include "geometry/contact_geometry.hpp"
@@ -20,7 +20,7 @@ struct PairKinematics {
     BodyMotion a, b;
 };
 
-// Two balls as in physics.md §3: A at the origin, B at d n, d = r_a + r_b + gap.
+// Two balls as in theory.md §3: A at the origin, B at d n, d = r_a + r_b + gap.
 struct TwoBalls {
     double r_a = 1.0;                // [m]
     double r_b = 1.0;                // [m]
@@ -30,7 +30,7 @@ struct TwoBalls {
     double distance() const { return r_a + r_b + gap; }
 };
 
-// Per-step increments of the motions of the table of physics.md §3 (any combination).
+// Per-step increments of the motions of the table of theory.md §3 (any combination).
 struct TwoBallIncrements {
     double stretch = 0.0;      // A moves by -stretch n per step (negative: approach)   [m]
     double co_rotation = 0.0;  // both balls spin about t by this angle per step, fixed centres [rad]
@@ -44,7 +44,7 @@ PairKinematics two_ball_step(const TwoBalls& balls, const TwoBallIncrements& inc
 
 // Rigid rotation of the pair about `centre` with spin `omega` [rad/s]: positions at step k
 // from the exact rotation by k |omega| dt, velocities omega x (x^k - centre), spins omega,
-// so the relative velocity at the contact point vanishes (physics.md §0.4).
+// so the relative velocity at the contact point vanishes (theory.md §0.4).
 PairKinematics rigid_rotation_step(const Vec3& x_a0, const Vec3& x_b0, const Vec3& centre,
                                    const Vec3& omega, int k, double dt);
 
@@ -85,7 +85,7 @@ std::vector<Step<Law>> drive(const typename Law::Params& p, typename Law::State 
 }
 
 // Loads on the two physical balls from a pair's force and couple on a, by the
-// engine's rule (geometry/contact_geometry.hpp, physics.md §0.2).
+// engine's rule (geometry/contact_geometry.hpp, theory.md §0.2).
 struct BallLoads {
     Vec3 force_a, moment_a, force_b, moment_b;   // [N], [N m] about each centre
 };

@@ -1,6 +1,6 @@
 // tests/verify/continuum_test.cpp -- the continuum group of the verification suite
 // (verification/cases/continuum.cpp): the GSL fit recovers known Burger's constants from a
-// closed-form curve, the affine Burger's extension is §8.1 applied per constant (physics.md
+// closed-form curve, the affine Burger's extension is §8.1 applied per constant (theory.md
 // §9.3), and each quick case passes.
 #include "cases/continuum.hpp"
 
@@ -56,7 +56,7 @@ void expect_passes(const std::string& name)
 
 TEST(ContinuumFit, RecoversBurgersConstantsFromTheClosedForm)
 {
-    // A loading branch sigma = eps_dot Phi(t) (physics.md §9.2) of the §9.2 binder over
+    // A loading branch sigma = eps_dot Phi(t) (theory.md §9.2) of the §9.2 binder over
     // 0..t1 = 3 s (1.5 tau_m, 6 tau_k): noise-free, so the fit must return the constants
     // to the driver's tolerance; asserted 1e-6 (the brief), measured ~1e-10.
     const oracle::BurgersMaterial truth{2e9, 4e9, 1e9, 0.5e9};
@@ -79,7 +79,7 @@ TEST(ContinuumFit, RecoversBurgersConstantsFromTheClosedForm)
 TEST(ContinuumFit, RecoversBurgersConstantsFromLoadingAndUnloading)
 {
     // The same binder loaded to t1 = 3 s and unloaded at the same rate to its zero-stress
-    // time t0 (physics.md §9.2, sigma = eps_dot [Phi(t) - 2 Phi(t - t1)]), fitted from each
+    // time t0 (theory.md §9.2, sigma = eps_dot [Phi(t) - 2 Phi(t - t1)]), fitted from each
     // of two starts, one of them far off (times x 10 and x 0.1): noise-free, so the best fit
     // must return the constants; asserted 1e-6 as above.
     const oracle::BurgersMaterial truth{2e9, 4e9, 1e9, 0.5e9};
@@ -132,7 +132,7 @@ TEST(ContinuumFit, StandardErrorsCoverTheTruthUnderNoise)
 
 TEST(ContinuumAffine, BurgersConstantsAreSection81PerConstant)
 {
-    // physics.md §9.3: E_i = f(alpha)/(3V) sum_c l_c^2 k_i A_c with f = (2 + 3 alpha)/(4 + alpha),
+    // theory.md §9.3: E_i = f(alpha)/(3V) sum_c l_c^2 k_i A_c with f = (2 + 3 alpha)/(4 + alpha),
     // alpha = 1/n_b, for each Burger's constant; this is the isotropic projection of §8.1.
     // Equal balls on an FCC lattice, Burger's bonds to nearest neighbours. Exact algebra: 1e-12.
     World w;

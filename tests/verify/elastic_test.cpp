@@ -1,5 +1,5 @@
 // The elastic verification cases (verification/cases/elastic.cpp): every quick case passes
-// against its closed form (physics.md §1-4, §7; the tolerances are the cases' own, each
+// against its closed form (theory.md §1-4, §7; the tolerances are the cases' own, each
 // justified in the case and its page), writes the figures it lists; and every case of the
 // whole table has a unique name and a teaching page with the four sections.
 #include "cases/elastic.hpp"

@@ -1,5 +1,5 @@
 // The closed form a two-ball Burger's scene follows (verification/cases/burgers/scene_reference.hpp)
-// is refused for a load history it cannot describe (physics.md §5.2): the constant-rate form
+// is refused for a load history it cannot describe (theory.md §5.2): the constant-rate form
 // follows one reversal at the same speed, the creep form a constant pull, both a tracked
 // Burger's bond; each refusal names the [[schedule]] entry or key. The scene is that of
 // tests/app/schedule_input_test.cpp: ball 0 pulled from the held ball 1 and reversed at t1.
@@ -153,7 +153,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "law = \"parallel_bond\"\nmodulus = 1.0e9", BondReference::Load::rate, "output.track_bonds", ""}));
 
 // The valid scene is one the constant-rate form follows: v = (v_0 - v_1) . n = -1e-6 m/s,
-// reversed at the step boundary of t = 2 s; constants from the [bonds] moduli (physics.md
+// reversed at the step boundary of t = 2 s; constants from the [bonds] moduli (theory.md
 // §6.2: E/(R_a + R_b) over A = pi (0.5 mm)^2), to round-off.
 TEST(BurgersSceneReference, FollowsTheValidSceneFromItsOwnConstants)
 {

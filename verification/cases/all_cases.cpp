@@ -1,4 +1,4 @@
-// verification/suite/cases.cpp -- the table of cases, in reading order: the laws
+// verification/cases/all_cases.cpp -- the table of cases, in reading order: the laws
 // (seed Eqs. 1-8), two balls, chains, impacts and time steps, the Burger's model,
 // the elastic micromechanics and the continuum check, then laboratory data.
 // Each group lives in verification/cases/GROUP.cpp and returns its cases in order.
@@ -17,7 +17,6 @@ std::vector<Case> all_cases()
     auto add = [&cases](std::vector<Case> group) {
         for (auto& c : group) cases.push_back(std::move(c));
     };
-    (void)add;   // groups are added below as they land
     add(elastic_cases());
     add(burgers_cases());
     add(continuum_cases());

@@ -1,7 +1,7 @@
 // verification/cases/burgers.cpp -- the Burger's model, read top to bottom.
 //
 // A Burger's channel is a Maxwell element (spring K_m, dashpot C_m) in series with a
-// Kelvin element (spring K_k parallel to dashpot C_k), physics.md §5. The DEM advances
+// Kelvin element (spring K_k parallel to dashpot C_k), theory.md §5. The DEM advances
 // it one time step at a time with the trapezoidal update of §5.4 (laws/burgers_channel.hpp).
 // These cases put that update, the bond and the contact built from it, and two shipped
 // scenes next to two independent judges: the closed forms of verification/oracles
@@ -16,7 +16,7 @@
 //   |u - F0 J| <= (F0 / K_k) (dt / tau_k)^2 / 12,
 // with the spectrum (a_i, r_i, w_i) of oracle::relaxation_spectrum. The factor 1/e is
 // kept as margin. CVODE runs with rtol 1e-12, so its error (10-100 rtol) is 1e3 below
-// the 1e-9 of the verification matrix (physics.md §10).
+// the 1e-9 of the verification matrix (theory.md §10).
 #include "cases/burgers.hpp"
 
 #include "cases/burgers/scene_reference.hpp"
@@ -67,7 +67,7 @@ double tau_m(const Constants& c) { return c.c_maxwell / c.k_maxwell; }
 double tau_k(const Constants& c) { return c.c_kelvin / c.k_kelvin; }
 Constants scaled(const Constants& c, double f) { return {c.k_maxwell * f, c.c_maxwell * f, c.k_kelvin * f, c.c_kelvin * f}; }
 
-// The mastic of physics.md §9.2 read as one channel [N/m, N s/m]: tau_m = 2 s, tau_k = 0.5 s.
+// The mastic of theory.md §9.2 read as one channel [N/m, N s/m]: tau_m = 2 s, tau_k = 0.5 s.
 const Constants mastic{2.0e6, 4.0e6, 1.0e6, 0.5e6};
 
 // A check whose error is a measure computed by the case (a maximum over a history, a
@@ -133,7 +133,7 @@ double creep_bound(const Constants& c, double f0, double dt)
     return std::abs(f0) / c.k_kelvin * std::pow(dt / tau_k(c), 2) / 12.0;
 }
 
-// The ramp reversed at t1 (physics.md §5.2): v Phi(t), then v [Phi(t) - 2 Phi(t - t1)].
+// The ramp reversed at t1 (theory.md §5.2): v Phi(t), then v [Phi(t) - 2 Phi(t - t1)].
 double load_unload_force(const Constants& c, double v, double t1, double t)
 {
     return t <= t1 ? oracle::ramp_force(c, v, t) : oracle::ramp_unload_force(c, v, t1, t);
@@ -211,7 +211,7 @@ CaseResult creep_relaxation(const CaseContext& ctx)
         if (i % 4 == 3) cv_j.emplace_back(times[i], cv_u[i] * c.k_maxwell / f0);
     }
     res.checks.push_back(within("creep: CVODE vs closed form u = F0 J(t), 0-6 s [m]", cv_ref, cv_got, cv_worst / u_max,
-                                "max abs error / max u", 1e-9));   // physics.md §10 C5.1
+                                "max abs error / max u", 1e-9));   // theory.md §10 C5.1
     const double creep_tol = creep_bound(c, f0, dt);
     res.checks.push_back(within("creep: DEM vs closed form at t = " + fmt(worst_t) + " s [m]", worst_ref, worst_got,
                                 worst / creep_tol, "max abs error / Kelvin trapezoid bound (F0/K_k)(dt/tau_k)^2/12", 1.0));
@@ -241,7 +241,7 @@ CaseResult creep_relaxation(const CaseContext& ctx)
         if (i % 4 == 3) cv_g.emplace_back(times[i], cv_f[i].force / f_start);
     }
     res.checks.push_back(within("relaxation: CVODE vs closed form F = u0 G(t), 0-6 s [N]", cv_ref, cv_got,
-                                cv_worst / f_start, "max abs error / (K_m u0)", 1e-9));   // physics.md §10 C5.2
+                                cv_worst / f_start, "max abs error / (K_m u0)", 1e-9));   // theory.md §10 C5.2
     const double relax_tol = relaxation_bound(c, u0, dt);
     res.checks.push_back(within("relaxation: DEM vs closed form at t = " + fmt(worst_t) + " s [N]", worst_ref, worst_got,
                                 worst / relax_tol, "max abs error / trapezoid bound u0 sum a_i (r_i dt)^2/12", 1.0));
@@ -263,7 +263,7 @@ CaseResult creep_relaxation(const CaseContext& ctx)
 // ================================================================ C5.3 ramp, unloading, t0
 //
 // u = v t up to t1, then back at the same rate: F = v Phi(t), then v [Phi(t) - 2 Phi(t - t1)].
-// The force crosses zero at t0 in (t1, 2 t1), before the displacement does (physics.md §5.2).
+// The force crosses zero at t0 in (t1, 2 t1), before the displacement does (theory.md §5.2).
 
 // t0 from CVODE: Newton on the CVODE force from the state (t_a, y_a) just before the crossing,
 // each iterate a fresh integration over (t_a, t] (no breakpoint inside: the rate is -v there).
@@ -275,7 +275,7 @@ double cvode_zero_time(const Constants& c, double v, double t_a, oracle::Channel
         const oracle::ChannelState y =
             t > t_a ? oracle::integrate_displacement_driven(c, [v](double) { return -v; }, y_a, t_a, {t}, {}, tol)[0] : y_a;
         const double f_dot = c.k_maxwell * (-v - y.force / c.c_maxwell - (y.force - c.k_kelvin * y.u_kelvin) / c.c_kelvin);
-        t -= y.force / f_dot;   // physics.md §5.1, F' of the state
+        t -= y.force / f_dot;   // theory.md §5.1, F' of the state
     }
     return t;
 }
@@ -322,7 +322,7 @@ CaseResult ramp_unload(const CaseContext& ctx)
         if (times[i] > t1 && cv[i].force > 0.0) before = i;
     }
     res.checks.push_back(within("CVODE vs closed form F, 0-2 t1 [N]", cv_ref, cv_got, cv_worst / peak,
-                                "max abs error / max |F|", 1e-9));   // physics.md §10 C5.3
+                                "max abs error / max |F|", 1e-9));   // theory.md §10 C5.3
 
     // The zero-force time t0.
     const double t0 = oracle::zero_force_time(c, t1);
@@ -416,7 +416,7 @@ CaseResult rates_signs(const CaseContext& ctx)
 //
 // Each dashpot or spring pushed by a factor 1e9 towards its limit; the DEM channel under a
 // ramp and the Burger's closed form against the limit model written from its own mechanics
-// (oracle::sls_spectrum, maxwell_spectrum, elastic_spectrum). Tolerance 1e-6 (physics.md
+// (oracle::sls_spectrum, maxwell_spectrum, elastic_spectrum). Tolerance 1e-6 (theory.md
 // §10); the limit is approached to t/(1e9 tau) ~ 1e-8 and the trapezoid at dt = 1e-4 s
 // adds v sum w (r dt)^2/12 ~ 3e-8 of the force.
 
@@ -465,7 +465,7 @@ CaseResult limits(const CaseContext& ctx)
         plot.series.push_back(series("limit model", ref, "points pt 6 ps 1.2"));
     }
     // K_m -> inf: no instantaneous elasticity, creep starts from u = 0:
-    // J = t/C_m + (1 - exp(-t/tau_k))/K_k (physics.md §5.3), through the force-driven inverse.
+    // J = t/C_m + (1 - exp(-t/tau_k))/K_k (theory.md §5.3), through the force-driven inverse.
     {
         const Constants c{big * km, cm, kk, ck};
         const BurgersChannel::Params p = params_of(c);
@@ -509,7 +509,7 @@ CaseResult convergence(const CaseContext& ctx)
         const double du = u(rng), f0 = c.k_maxwell * u(rng), uk0 = u(rng);
         Eigen::Matrix2d a;
         a << -c.k_maxwell * (1.0 / c.c_maxwell + 1.0 / c.c_kelvin), c.k_maxwell * c.k_kelvin / c.c_kelvin,
-            1.0 / c.c_kelvin, -c.k_kelvin / c.c_kelvin;   // physics.md §5.1
+            1.0 / c.c_kelvin, -c.k_kelvin / c.c_kelvin;   // theory.md §5.1
         const Eigen::Vector2d y0(f0, uk0), b(c.k_maxwell, 0.0);
         const Eigen::Matrix2d id = Eigen::Matrix2d::Identity();
         const Eigen::Vector2d y1 = (id - 0.5 * dt * a).partialPivLu().solve((id + 0.5 * dt * a) * y0 + b * du);
@@ -566,11 +566,11 @@ CaseResult convergence(const CaseContext& ctx)
             const double q = observed_order(l->error[i], l->error[i + 1]);
             min_order = std::min(min_order, q);
             res.checks.push_back(at_least_check("order of " + l->name + ", dt " + fmt(l->dt[i]) + " -> " + fmt(l->dt[i + 1]) + " s",
-                                                1.95, q));   // physics.md §10 C5.5
+                                                1.95, q));   // theory.md §10 C5.5
         }
     const double q_jump = observed_order(jump.error[2], jump.error[3]);
     res.checks.push_back(absolute_check("order of the step fed as one increment, dt " + fmt(jump.dt[2]) + " -> " + fmt(jump.dt[3]) + " s",
-                                        1.0, q_jump, 0.1, "order"));   // physics.md §5.4 C5.6: the jump is a ramp over dt
+                                        1.0, q_jump, 0.1, "order"));   // theory.md §5.4 C5.6: the jump is a ramp over dt
 
     // Fixed point under constant rate: exactly v C_m for any dt (a few roundings per step).
     double fixed = 0.0;
@@ -650,7 +650,7 @@ CaseResult a_stability(const CaseContext& ctx)
         formula.emplace_back(x, (1 - 0.5 * rd) / (1 + 0.5 * rd));
     }
     res.checks.push_back(within("eigenvalues of the update vs (1 - r dt/2)/(1 + r dt/2), " + std::to_string(sets) + " sets",
-                                0.0, worst, worst, "max abs difference", 1e-6));   // physics.md §10 C5.7
+                                0.0, worst, worst, "max abs difference", 1e-6));   // theory.md §10 C5.7
     res.checks.push_back(at_most_check("max imaginary part of the eigenvalues (real rates)", 1e-6, imag));
     Check strict = at_most_check("max |rho| over the sweep (A-stable: strictly below 1)", 1.0, largest);
     strict.passed = largest < 1.0;
@@ -669,7 +669,7 @@ CaseResult a_stability(const CaseContext& ctx)
 // F = K_m u [1 - t/2 (1/tau_m + K_m/(K_k tau_k))], within 1 % of the deviation.
 // tau <= 1e-4 dt: no NaN, |F| bounded by its start (relaxation) or by K_m |du| (ramp), a
 // period-2 ringing that decays only by |rho| per step, and the two-step mean at the
-// quasi-static limit within the initial deviation times 2/(r1 dt) (physics.md §5.5).
+// quasi-static limit within the initial deviation times 2/(r1 dt) (theory.md §5.5).
 
 CaseResult extremes(const CaseContext& ctx)
 {
@@ -741,7 +741,7 @@ CaseResult extremes(const CaseContext& ctx)
 // ================================================================ C6.1, C6.2 the bond's channels
 //
 // C6.1: a disk of independent per-area Burger's fibres, each driven by the motion of its
-// own point q of the disk, integrates to the four channels of physics.md §6.1. The loads
+// own point q of the disk, integrates to the four channels of theory.md §6.1. The loads
 // are affine in q, so a polar quadrature (3 Gauss radii x 8 angles) is exact.
 // C6.2: with both dashpots locked (C = inf) the bond is the parallel bond of §2 with
 // K_nb = k_mn, K_sb = k_mn / n_b, for stretch, shear, bending, twist and a mixed motion.
@@ -892,7 +892,7 @@ CreepRun bending_creep(double periods, double alpha, bool record)
     bond.a = 0, bond.b = 1;
     bond.params = burgers_bond_params(f, n_b, lambda, radius, radius, inf, inf);
     w.burgers_bonds.push_back(bond);
-    // dt with a whole number N of steps per discrete slow period (physics.md §7.3:
+    // dt with a whole number N of steps per discrete slow period (theory.md §7.3:
     // omega dt = 2 sin(pi/N)), so a 5-period mean cancels the undamped ringing exactly.
     const double dt_est = estimate_critical_time_step(w).dt;
     int n_per = 8;
@@ -946,7 +946,7 @@ CaseResult bond_bending_creep(const CaseContext& ctx)
             if (record) plot_theta = r.theta, plot_ref = r.ref;
             lags.push_back(r.lag);
             res.checks.push_back(at_most_check("alpha_d " + fmt(alpha) + ", tau_m = " + fmt(per) + " T_n: |time lag| / tau_m",
-                                               0.5 / per, std::abs(r.lag)));   // physics.md §10 C6.3
+                                               0.5 / per, std::abs(r.lag)));   // theory.md §10 C6.3
             if (alpha > 0.0) res.checks.push_back(at_least_check("alpha_d " + fmt(alpha) + ", tau_m = " + fmt(per) +
                                                                  " T_n: lag behind, not ahead", 0.0, r.lag));
             if (alpha == 0.7) lag_points.emplace_back(per, r.lag * per);
@@ -977,7 +977,7 @@ CaseResult bond_bending_creep(const CaseContext& ctx)
 // Two held balls, one moved at a constant stretch rate v (or the two spun at -+theta'/2, a
 // pure bending rate): the rim stress is sigma = v Phi_a(t) (or R_bar theta' Phi_a(t)) with
 // Phi_a of the per-area normal fibre; it rises to v c_mn, so the bond breaks iff
-// v c_mn > sigma_c, at t* with v Phi_a(t*) = sigma_c (physics.md §6.4), within one step.
+// v c_mn > sigma_c, at t* with v Phi_a(t*) = sigma_c (theory.md §6.4), within one step.
 
 struct BreakRun {
     int broke_step = -1;       // engine step whose update broke the bond (advance() counts it first: state time step dt)
@@ -1083,7 +1083,7 @@ CaseResult bond_rate_breakage(const CaseContext& ctx)
 //
 // Ball 1 (mass m) on the normal channel of a bond to a held ball, moving along the bond:
 // z = (x, v, P, u_k) (stretch, half-step velocity, tension -F_n, Kelvin stretch). One engine
-// step (physics.md §7.1 with the channel of §5.4 driven by du = dt v') is a linear map z' = M z,
+// step (theory.md §7.1 with the channel of §5.4 driven by du = dt v') is a linear map z' = M z,
 // typed here with the literal A, B, C, D of §5.4. Its spectral radius must not exceed 1 for
 // dt up to 1.9 sqrt(m/K_m) and every tau/dt in 1e-4..1e6, and the engine must follow the map.
 
@@ -1091,11 +1091,11 @@ using Vec4 = Eigen::Vector4d;
 
 Vec4 axial_step(const Constants& c, double m, double dt, const Vec4& z)
 {
-    const double v = z(1) - dt * z(2) / m, du = dt * v;   // physics.md §7.1
+    const double v = z(1) - dt * z(2) / m, du = dt * v;   // theory.md §7.1
     const double a = 1.0 + c.k_kelvin * dt / (2.0 * c.c_kelvin), b = 1.0 - c.k_kelvin * dt / (2.0 * c.c_kelvin);
     const double cc = 1.0 / c.k_maxwell + dt / (2.0 * c.c_maxwell) + dt / (2.0 * a * c.c_kelvin);
     const double d = dt / (2.0 * c.c_maxwell) + dt / (2.0 * a * c.c_kelvin) - 1.0 / c.k_maxwell;
-    const double p = (du + (1.0 - b / a) * z(3) - d * z(2)) / cc;   // physics.md §5.4
+    const double p = (du + (1.0 - b / a) * z(3) - d * z(2)) / cc;   // theory.md §5.4
     const double u_k = (b * z(3) + dt / (2.0 * c.c_kelvin) * (p + z(2))) / a;
     return {z(0) + du, v, p, u_k};
 }
@@ -1381,30 +1381,30 @@ std::vector<Case> burgers_cases()
 {
     return {
         {"burgers_creep_relaxation", "Creep and relaxation of one Burger's channel: DEM, closed form, CVODE",
-         "physics.md §5.2 (C5.1, C5.2)", true, creep_relaxation},
+         "theory.md §5.2 (C5.1, C5.2)", true, creep_relaxation},
         {"burgers_ramp_unload", "Ramp and unloading at the same rate; the zero-force time t0",
-         "physics.md §5.2 (C5.3, C5.2b t0)", true, ramp_unload},
-        {"burgers_rates_signs", "Relaxation rates and signs of 200 random channels", "physics.md §5.1-5.2 (C5.2b)", true,
+         "theory.md §5.2 (C5.3, C5.2b t0)", true, ramp_unload},
+        {"burgers_rates_signs", "Relaxation rates and signs of 200 random channels", "theory.md §5.1-5.2 (C5.2b)", true,
          rates_signs},
-        {"burgers_limits", "Limits: standard linear solid, Maxwell, Kelvin as a spring, spring", "physics.md §5.3 (C5.4)",
+        {"burgers_limits", "Limits: standard linear solid, Maxwell, Kelvin as a spring, spring", "theory.md §5.3 (C5.4)",
          true, limits},
         {"burgers_convergence", "The trapezoidal update: one step is the trapezoidal rule, order 2; a step as one increment, order 1",
-         "physics.md §5.4 (C5.5, C5.6)", true, convergence},
-        {"burgers_a_stability", "A-stability: eigenvalues of the update", "physics.md §5.4 (C5.7)", true, a_stability},
-        {"burgers_extremes", "Extremes of tau/dt from 1e-4 to 1e8", "physics.md §5.5 (C5.8)", true, extremes},
+         "theory.md §5.4 (C5.5, C5.6)", true, convergence},
+        {"burgers_a_stability", "A-stability: eigenvalues of the update", "theory.md §5.4 (C5.7)", true, a_stability},
+        {"burgers_extremes", "Extremes of tau/dt from 1e-4 to 1e8", "theory.md §5.5 (C5.8)", true, extremes},
         {"burgers_bond_channels", "Modified Burger's bond: fibre disk = four channels; elastic limit = parallel bond",
-         "physics.md §6.1-6.2 (C6.1, C6.2)", true, bond_channels},
+         "theory.md §6.1-6.2 (C6.1, C6.2)", true, bond_channels},
         {"burgers_bond_bending_creep", "Bending creep of a free ball on a Burger's bond, within the damping lag",
-         "physics.md §6.4, §7.4 (C6.3)", true, bond_bending_creep},
-        {"burgers_bond_rate_breakage", "Rate-dependent breakage of a Burger's bond", "physics.md §6.4 (C6.4)", true,
+         "theory.md §6.4, §7.4 (C6.3)", true, bond_bending_creep},
+        {"burgers_bond_rate_breakage", "Rate-dependent breakage of a Burger's bond", "theory.md §6.4 (C6.4)", true,
          bond_rate_breakage},
-        {"burgers_mass_stability", "A mass on a Burger's channel: spectral radius at most 1", "physics.md §7.3 (C7.4)", true,
+        {"burgers_mass_stability", "A mass on a Burger's channel: spectral radius at most 1", "theory.md §7.3 (C7.4)", true,
          mass_stability},
         {"burgers_point_contact", "Burger's point contact: elastic limit = linear contact; constant approach F = v Phi",
-         "physics.md §5.2, §6.2; laws/burgers_contact.hpp", true, point_contact},
-        {"burgers_scene_creep", "Shipped scene two_ball_burgers_creep.toml against F0 J(t)", "physics.md §5.2, §6 (C5.1)",
+         "theory.md §5.2, §6.2; laws/burgers_contact.hpp", true, point_contact},
+        {"burgers_scene_creep", "Shipped scene two_ball_burgers_creep.toml against F0 J(t)", "theory.md §5.2, §6 (C5.1)",
          true, scene_creep},
-        {"burgers_scene_rate", "Shipped scene two_ball_burgers_rate.toml against v Phi and t0", "physics.md §5.2, §6 (C5.3)",
+        {"burgers_scene_rate", "Shipped scene two_ball_burgers_rate.toml against v Phi and t0", "theory.md §5.2, §6 (C5.3)",
          true, scene_rate},
     };
 }

@@ -1,5 +1,5 @@
 // verification/cases/continuum.cpp -- the continuum group (see continuum.hpp):
-// physics.md §8 (C8.1, C8.2) and §9 (C9.1, C9.2, the coupled check of §9.3).
+// theory.md §8 (C8.1, C8.2) and §9 (C9.1, C9.2, the coupled check of §9.3).
 #include "cases/continuum.hpp"
 
 #include "oracles/cvode_reference.hpp"
@@ -62,7 +62,7 @@ void plot(CaseResult& r, const CaseContext& ctx, const std::string& file, PlotSp
     r.figures.push_back(png);
 }
 
-// physics.md §9.1 settings, 1e3 tighter than any assertion below that uses them.
+// theory.md §9.1 settings, 1e3 tighter than any assertion below that uses them.
 oracle::CvodeTolerances continuum_tolerances(double stress_scale, double strain_scale)
 {
     return {.rtol = 1e-10, .atol_0 = 1e-10 * stress_scale, .atol_1 = 1e-10 * strain_scale};
@@ -87,7 +87,7 @@ std::vector<double> cvode_load_unload(const BurgersMaterial& m, double eps_dot, 
 CaseResult run_cvode_closed_form(const CaseContext& ctx)
 {
     CaseResult r;
-    const BurgersMaterial binder{.e1 = 2e9, .eta1 = 4e9, .e2 = 1e9, .eta2 = 0.5e9};   // physics.md §9.2
+    const BurgersMaterial binder{.e1 = 2e9, .eta1 = 4e9, .e2 = 1e9, .eta2 = 0.5e9};   // theory.md §9.2
     const double eps_dot = 1e-5, t1 = 3.0, sigma0 = 1e5;                              // [1/s], [s], [Pa]
     const double t0 = oracle::zero_stress_time(binder, t1);
     std::vector<double> t;
@@ -104,7 +104,7 @@ CaseResult run_cvode_closed_form(const CaseContext& ctx)
         const double e = std::abs(s_cv[i] - s_cf[i]) / peak;
         (t[i] <= t1 ? err_load : err_unload) = std::max(t[i] <= t1 ? err_load : err_unload, e);
     }
-    // physics.md §9.3: closed form vs CVODE verified to 1e-8; asserted 1e-7 (C9.1).
+    // theory.md §9.3: closed form vs CVODE verified to 1e-8; asserted 1e-7 (C9.1).
     r.checks.push_back({"loading sigma(t), max |CVODE - closed form| / peak [-]", 0.0, err_load, err_load, "relative to peak",
                         1e-7, err_load <= 1e-7});
     r.checks.push_back({"unloading sigma(t) to t0, max |CVODE - closed form| / peak [-]", 0.0, err_unload, err_unload,
@@ -130,8 +130,8 @@ CaseResult run_cvode_closed_form(const CaseContext& ctx)
     gsl_root_fsolver_free(solver);
     // C9.1: t0 to 1e-6 s (CVODE's global error 1e-9 of sigma moves t0 by ~1e-9 s).
     r.checks.push_back(absolute_check("zero-stress time t0 of CVODE vs closed form [s]", t0, t0_cv, 1e-6, "s"));
-    // physics.md §9.2 states t0 - t1 = 1.667 s for this binder (4 digits given: 5e-4 s).
-    r.checks.push_back(absolute_check("t0 - t1 vs physics.md §9.2's 1.667 s [s]", 1.667, t0 - t1, 5e-4, "s"));
+    // theory.md §9.2 states t0 - t1 = 1.667 s for this binder (4 digits given: 5e-4 s).
+    r.checks.push_back(absolute_check("t0 - t1 vs theory.md §9.2's 1.667 s [s]", 1.667, t0 - t1, 5e-4, "s"));
     r.checks.push_back(at_least_check("t0 > t1 (stress vanishes before the strain) [s]", t1, t0));
     r.checks.push_back(at_most_check("t0 < 2 t1 [s]", 2.0 * t1, t0));
 
@@ -181,7 +181,7 @@ CaseResult run_voigt_algebra(const CaseContext& ctx)
     CaseResult r;
     const double k_n = 3.0e6, radius = 1.0e-3;   // [N/m], [m]
     // (a) FCC: the 12 neighbour branches of one ball (each contact shared by two balls: k/2),
-    // volume per ball a^3/4; Z = 12, phi = pi/(3 sqrt 2): c = 3 Z phi / (2 pi R) (physics.md §8.1).
+    // volume per ball a^3/4; Z = 12, phi = pi/(3 sqrt 2): c = 3 Z phi / (2 pi R) (theory.md §8.1).
     const double a = 2.0 * std::sqrt(2.0) * radius;
     std::vector<Vec3> fcc;
     for (int i = -1; i <= 1; ++i)
@@ -210,7 +210,7 @@ CaseResult run_voigt_algebra(const CaseContext& ctx)
         const AffineEstimate e = affine_estimate(s, a * a * a / 4.0);
         const double ck = c_closed * k_n;
         const double e_closed = ck / 3.0 * (2.0 + 3.0 * alpha) / (4.0 + alpha), nu_closed = (1.0 - alpha) / (4.0 + alpha);
-        // C8.1 to 1e-5 (physics.md §8.2); the algebra is exact, so round-off (1e-15) is expected.
+        // C8.1 to 1e-5 (theory.md §8.2); the algebra is exact, so round-off (1e-15) is expected.
         r.checks.push_back(relative_check("FCC projection E, alpha = " + fmt("%.2f", alpha) + " [Pa]", e_closed, e.youngs, 1e-5));
         r.checks.push_back(absolute_check("FCC projection nu, alpha = " + fmt("%.2f", alpha) + " [-]", nu_closed, e.poisson, 1e-5, "-"));
         r.checks.push_back(relative_check("FCC bulk K = c K_n / 9, alpha = " + fmt("%.2f", alpha) + " [Pa]", ck / 9.0, e.bulk, 1e-5));
@@ -235,7 +235,7 @@ CaseResult run_voigt_algebra(const CaseContext& ctx)
     p.series.push_back({"FCC fabric, projected E", zip(alphas, e_fcc), "points pt 7 ps 1.5"});
     p.series.push_back({"FCC fabric, projected nu", zip(alphas, nu_fcc), "points pt 5 ps 1.5"});
     plot(r, ctx, "voigt_algebra.png", p);
-    r.summary = format("isotropic projections equal physics.md §8.1 for the FCC fabric; icosahedron tensor isotropic to %.1e", worst);
+    r.summary = format("isotropic projections equal theory.md §8.1 for the FCC fabric; icosahedron tensor isotropic to %.1e", worst);
     return r;
 }
 
@@ -510,14 +510,14 @@ CaseResult run_network_creep(const CaseContext& ctx, bool full)
     const double order = std::log2(coarse.error / fine.error);
     // §9.3 / C9.2: one channel shape => the bulk creep shape is the micro J(t) with one scale;
     // the remaining error is inertia + the trapezoidal/central-difference steps, both O(h^2)
-    // (h = dt/tau with dt/T_n fixed by mass scaling). Tolerance 1e-4 (physics.md §10 C9.2).
+    // (h = dt/tau with dt/T_n fixed by mass scaling). Tolerance 1e-4 (theory.md §10 C9.2).
     r.checks.push_back({"Burger's bonds only: max |u - s J_n * dS| / max u, fine level [-]", 0.0, fine.error, fine.error,
                         "relative to max", 1e-4, fine.error <= 1e-4});
-    // Order 2 (physics.md §10 C9.2): measured over one halving; 1.7 allows the constant floor
+    // Order 2 (theory.md §10 C9.2): measured over one halving; 1.7 allows the constant floor
     // of geometric nonlinearity (~ strain 1e-6) and the ringing's phase.
     r.checks.push_back(at_least_check("convergence order of that error under dt, T_n -> /2 [-]", 1.7, order));
     // Mixed network (half the bonds elastic, same K_m): not a Burger's material; its creep
-    // growth deviates from the micro shape by O(1) (physics.md §9.3 reports 62 % for its set-up).
+    // growth deviates from the micro shape by O(1) (theory.md §9.3 reports 62 % for its set-up).
     const double dev_growth = std::abs((mixed.growth - 1.0) / (mixed.growth_ref - 1.0) - 1.0);
     r.checks.push_back(at_least_check("mixed network: one-scale shape error (must be >> 1e-4) [-]", 1e-2, mixed.error));
     r.checks.push_back({"mixed network: creep growth after the ramp vs the micro shape's, relative deviation [-]", 0.0,
@@ -627,7 +627,7 @@ CaseResult run_coupled(const CaseContext& ctx, bool full)
     // Maxwell dashpot locked).
     //  - to the whole constant-rate test, loading and unloading while the DEM stress is
     //    above the seating stress: the fit that predicts creep (asserted below);
-    //  - to the loading branch alone, physics.md §9.3's recipe: reported. The loading branch
+    //  - to the loading branch alone, theory.md §9.3's recipe: reported. The loading branch
     //    does not pin the four constants down: the quick and refined specimens came out as
     //    a solid and as a fluid, whose creep predictions missed by 37 % and 65 %.
     const double secant = load.value[load.value.size() / 20] / (eps_dot * load.t[load.value.size() / 20]);
@@ -687,7 +687,7 @@ CaseResult run_coupled(const CaseContext& ctx, bool full)
             k.affine_creep = std::max(k.affine_creep, std::abs(e_aff[i] - creep.value[i]) / e_end);
         }
 
-    // Checks: physics.md §9.3 honest tolerances for a mixture with elastic aggregate contacts.
+    // Checks: theory.md §9.3 honest tolerances for a mixture with elastic aggregate contacts.
     r.checks.push_back({"fitted Burger's on loading and unloading: RMS residual / peak [-]", 0.0, k.fit_rms, k.fit_rms,
                         "relative to peak", 0.10, k.fit_rms <= 0.10});
     r.checks.push_back({"Burger's fitted to the loading branch alone: RMS residual / peak [-]", 0.0, k.loading_rms,
@@ -787,21 +787,21 @@ std::vector<Case> continuum_cases()
 {
     std::vector<Case> c;
     c.push_back({"continuum_cvode_closed_form", "Uniaxial Burger's continuum: CVODE against the closed forms",
-                 "physics.md §9.1, §9.2 (C9.1)", true, run_cvode_closed_form});
+                 "theory.md §9.1, §9.2 (C9.1)", true, run_cvode_closed_form});
     c.push_back({"continuum_voigt_algebra", "Affine (Voigt) estimate: the isotropic projections of §8.1",
-                 "physics.md §8.1 (C8.1)", true, run_voigt_algebra});
+                 "theory.md §8.1 (C8.1)", true, run_voigt_algebra});
     c.push_back({"continuum_voigt_trends", "Elastic bonded specimen against n = k_n/k_s: below the Voigt bound, E falls, nu rises",
-                 "physics.md §8.2 (C8.2), seed Eqs. 2-4", true, [](const CaseContext& x) { return run_voigt_trends(x, false); }});
+                 "theory.md §8.2 (C8.2), seed Eqs. 2-4", true, [](const CaseContext& x) { return run_voigt_trends(x, false); }});
     c.push_back({"continuum_voigt_trends_full", "Voigt trends, 40 mm specimen, five ratios n",
-                 "physics.md §8.2 (C8.2), seed Eqs. 2-4", false, [](const CaseContext& x) { return run_voigt_trends(x, true); }});
+                 "theory.md §8.2 (C8.2), seed Eqs. 2-4", false, [](const CaseContext& x) { return run_voigt_trends(x, true); }});
     c.push_back({"continuum_network_creep", "Network creep: one channel shape gives the micro creep shape; a mixed network does not",
-                 "physics.md §9.3 (C9.2)", true, [](const CaseContext& x) { return run_network_creep(x, false); }});
+                 "theory.md §9.3 (C9.2)", true, [](const CaseContext& x) { return run_network_creep(x, false); }});
     c.push_back({"continuum_network_creep_full", "Network creep, taller block, finer time steps",
-                 "physics.md §9.3 (C9.2)", false, [](const CaseContext& x) { return run_network_creep(x, true); }});
+                 "theory.md §9.3 (C9.2)", false, [](const CaseContext& x) { return run_network_creep(x, true); }});
     c.push_back({"continuum_coupled", "Graded Burger's specimen vs the homogeneous Burger's continuum (fitted and affine)",
-                 "physics.md §9.3, paper/scenes/dense_graded.toml", true, [](const CaseContext& x) { return run_coupled(x, false); }});
+                 "theory.md §9.3, paper/scenes/dense_graded.toml", true, [](const CaseContext& x) { return run_coupled(x, false); }});
     c.push_back({"continuum_coupled_refined", "Coupled check refined: 40 mm specimen, half the time step",
-                 "physics.md §9.3, paper/scenes/dense_graded.toml", false,
+                 "theory.md §9.3, paper/scenes/dense_graded.toml", false,
                  [](const CaseContext& x) { return run_coupled(x, true); }});
     return c;
 }

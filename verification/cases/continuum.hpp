@@ -1,5 +1,5 @@
 // verification/cases/continuum.hpp -- the continuum group of `asphalt-dem verify`:
-// the elastic micromechanics (physics.md §8: C8.1 the affine algebra, C8.2 the Voigt
+// the elastic micromechanics (theory.md §8: C8.1 the affine algebra, C8.2 the Voigt
 // trends of an elastic bonded specimen) and the continuum check (§9: C9.1 CVODE against
 // the closed forms, C9.2 network creep with one channel shape and the mixed case, and
 // the coupled check of a graded Burger's specimen against the homogeneous Burger's
@@ -19,7 +19,7 @@ std::vector<Case> continuum_cases();
 
 // The Burger's continuum (E1, eta1, E2, eta2) fitted by least squares (lab/continuum.hpp,
 // log-parameters) to a constant strain-rate test from `initial`: sigma(t) = eps_dot Phi(t)
-// while loading (physics.md §9.2) and, for t > t_turn, the unloading at -eps_dot that
+// while loading (theory.md §9.2) and, for t > t_turn, the unloading at -eps_dot that
 // follows, eps_dot [Phi(t) - 2 Phi(t - t_turn)]. The default t_turn fits a loading branch.
 // standard_error: of each modulus/viscosity (delta method).
 struct BurgersFit {
@@ -39,7 +39,7 @@ BurgersFit fit_burgers_constant_rate_best(const std::vector<double>& time, const
                                           double t_turn = std::numeric_limits<double>::infinity(),
                                           double* first_over_best = nullptr);
 
-// physics.md §9.3 affine prediction: the axial modulus 1/S_33 of the affine tensor of each
+// theory.md §9.3 affine prediction: the axial modulus 1/S_33 of the affine tensor of each
 // Burger's constant of the bonds of w (lab/continuum.hpp), volume V.
 oracle::BurgersMaterial affine_burgers_material(const World& w, double volume);
 

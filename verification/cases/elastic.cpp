@@ -1,5 +1,5 @@
 // verification/cases/elastic.cpp -- the elastic cases (elastic.hpp): laws at the law
-// level (physics.md §1-2, seed Eqs. 1-8), the shipped two-ball, cantilever and impact
+// level (theory.md §1-2, seed Eqs. 1-8), the shipped two-ball, cantilever and impact
 // scenes run step by step as `asphalt-dem run` runs them (§3, §4, impacts), and the
 // time stepping and local damping of a one-spring oscillator (§7). Every reference is
 // a closed form evaluated here from the inputs, never from the engine's own constants.
@@ -47,7 +47,7 @@ void figure(const CaseContext& ctx, CaseResult& r, const std::string& file, cons
 }
 
 // The shipped two-ball scenes: R = 1 mm, E_bar = 1e9 Pa, n_bar = 2.5, lambda = 0.5, rates 1e-3
-// (m/s or rad/s), contact E_c = 1e9 Pa (their headers; physics.md §2.1).
+// (m/s or rad/s), contact E_c = 1e9 Pa (their headers; theory.md §2.1).
 struct TwoBallConstants {
     double radius = 1.0e-3, modulus = 1.0e9, n_bar = 2.5, lambda = 0.5, rate = 1.0e-3, e_c = 1.0e9;
     double k_nb() const { return modulus / (2.0 * radius); }   // seed Eq. 2
@@ -84,7 +84,7 @@ HistoryComparison compare_history(const CaseContext& ctx, CaseResult& r, const S
     c.final_reference = closed_form(t.back());
     c.final_computed = y.back();
     PlotSpec spec{title, x_label, y_label, {{"engine (" + column + ")", computed, "points pt 7 ps 0.6"},
-                                            {"closed form, physics.md §3", reference, "lines"}}, x_scale, 1.0};
+                                            {"closed form, theory.md §3", reference, "lines"}}, x_scale, 1.0};
     figure(ctx, r, file, spec);
     return c;
 }
@@ -179,7 +179,7 @@ CaseResult normal_overlap(const CaseContext& ctx)
         b.centre = a.centre + (r_a + r_b - delta) * n;
         const ContactGeometry g = ball_ball_geometry(a, r_a, b, r_b);
         const LinearContact::Result res = LinearContact::update(p, {}, g, 1e-6);
-        const Vec3 expected = -p.k_n * delta * n;   // physics.md §1.2, on A
+        const Vec3 expected = -p.k_n * delta * n;   // theory.md §1.2, on A
         worst_force = std::max(worst_force, (res.force_on_a - expected).norm() / expected.norm());
         worst_couple = std::max(worst_couple, res.couple_on_a.norm());
         computed.emplace_back(delta, res.force_n);
@@ -200,7 +200,7 @@ CaseResult normal_overlap(const CaseContext& ctx)
     r.checks.push_back(absolute_check("|force| with a 1 nm gap [N]", 0.0, apart.force_on_a.norm(), 0.0, "N"));
     figure(ctx, r, "normal_force.png",
            {"Linear contact, oblique normal: F_n against overlap", "overlap delta [um]", "F_n [N]",
-            {{"LinearContact::update", computed, "points pt 7"}, {"K_n delta (physics.md §1.2)", reference, "lines"}},
+            {{"LinearContact::update", computed, "points pt 7"}, {"K_n delta (theory.md §1.2)", reference, "lines"}},
             1e6, 1.0});
     r.summary = "Normal n = (1, 2, -2)/3, radii 1 and 2 mm, K_n = 2e6 N/m, overlaps 10-200 um.";
     return r;
@@ -322,7 +322,7 @@ CaseResult bond_disk_case(const CaseContext&)
 }
 
 // ---------------------------------------------------------------------------------------
-// C2.2 peripheral stresses: the stress fields of physics.md §2.3 on the rim, their extremes
+// C2.2 peripheral stresses: the stress fields of theory.md §2.3 on the rim, their extremes
 // against seed Eqs. 6-7, and the fields integrated back to the loads.
 
 CaseResult rim_stress(const CaseContext& ctx)
@@ -339,7 +339,7 @@ CaseResult rim_stress(const CaseContext& ctx)
         auto in_plane = [&](double s) { return Vec3(s * (u(rng) * e1 + u(rng) * e2)); };
         const double f_n = u(rng) * 1.0, m_n = u(rng) * 1e-4;
         const Vec3 f_s = in_plane(1.0), m_s = in_plane(1e-4);
-        // compressive normal stress and shear traction at in-plane p (physics.md §2.3)
+        // compressive normal stress and shear traction at in-plane p (theory.md §2.3)
         auto sigma_t = [&](const Vec3& pp) { return -(f_n / p.area - m_s.cross(pp).dot(n) / p.inertia); };
         auto tau = [&](const Vec3& pp) { return Vec3(f_s / p.area + (m_n / p.polar) * n.cross(pp)); };
         // extremes: tension largest where p is along n x M_s; shear where n x p is along sign(M_n) F_s
@@ -390,14 +390,14 @@ CaseResult rim_stress(const CaseContext& ctx)
                                      worst_sampled));
     figure(ctx, r, "rim_stress.png",
            {"Tensile stress around the bond rim (one random load set)", "angle on the rim [rad]", "sigma [Pa]",
-            {{"field of physics.md §2.3", sig_rim, "lines"}, {"sigma_max, seed Eq. 6", sig_max, "lines dt 2"}},
+            {{"field of theory.md §2.3", sig_rim, "lines"}, {"sigma_max, seed Eq. 6", sig_max, "lines dt 2"}},
             1.0, 1.0});
     r.summary = "50 random load sets (F_n of either sign, M_s, F_s, M_n) on a bond of R_bar = 0.5 mm.";
     return r;
 }
 
 // ---------------------------------------------------------------------------------------
-// C3.x two-ball scenes (physics.md §3). Round-off tolerance: 1e-9 (physics.md §3).
+// C3.x two-ball scenes (theory.md §3). Round-off tolerance: 1e-9 (theory.md §3).
 
 constexpr double two_ball_tolerance = 1e-9;
 
@@ -481,7 +481,7 @@ CaseResult two_ball_compression(const CaseContext& ctx)
 {
     CaseResult r;
     const TwoBallConstants c;
-    const double k_n = 2.0 * c.radius * c.e_c;   // equal balls: K_n = 2 R E_c (physics.md §1.1)
+    const double k_n = 2.0 * c.radius * c.e_c;   // equal balls: K_n = 2 R E_c (theory.md §1.1)
     const SceneRun run = run_shipped(ctx, "two_ball_compression", /*every_step=*/true);
     const auto f = compare_history(ctx, r, run, "ball.0.force_x",
                                    [&](double t) { return -(k_n + c.k_nb() * c.area()) * c.rate * t; },
@@ -502,7 +502,7 @@ CaseResult two_ball_break(const CaseContext& ctx)
     const TwoBallConstants c;
     const double sigma_c = 1.0e6, dt = 1.0e-6;
     const SceneRun run = run_shipped(ctx, "two_ball_break", /*every_step=*/true);
-    const double delta_star = sigma_c / c.k_nb();               // physics.md §3 (a)
+    const double delta_star = sigma_c / c.k_nb();               // theory.md §3 (a)
     const double step_star = delta_star / c.rate / dt;          // 2000
     const auto& steps = run["step"];
     const auto& broken = run["bonds_broken"];
@@ -530,7 +530,7 @@ CaseResult two_ball_break(const CaseContext& ctx)
 }
 
 // ---------------------------------------------------------------------------------------
-// C4.8 cantilever by dynamic relaxation (physics.md §4.2, §4.3).
+// C4.8 cantilever by dynamic relaxation (theory.md §4.2, §4.3).
 
 CaseResult cantilever(const CaseContext& ctx)
 {
@@ -579,7 +579,7 @@ CaseResult cantilever(const CaseContext& ctx)
     figure(ctx, r, "deflection.png",
            {"Cantilever of 10 bonded balls, tip load 4 mN", "x [mm]", "deflection y [um]",
             {{"engine, after dynamic relaxation", dem, "points pt 7 ps 1.2"},
-             {"discrete chain, physics.md §4.1-4.2", disc, "linespoints pt 6"},
+             {"discrete chain, theory.md §4.1-4.2", disc, "linespoints pt 6"},
              {"Timoshenko beam, E_eff I and (kappa G A)_eff", beam, "lines dt 2"}},
             1e3, 1e6});
     Points hist;
@@ -777,7 +777,7 @@ Oscillator oscillator(double omega_dt, double alpha, const Vec3& v0, const Vec3&
 
 // The ball starts at rest position with v^{1/2} = v0: x^n = (v0/omega') sin(n phi) ... the
 // discrete solution of x^{n+1} - 2 x^n + x^{n-1} = -(omega dt)^2 x^n with x^0 = 0, x^1 = v0 dt:
-// x^n = v0 dt sin(n phi)/sin(phi), cos(phi) = 1 - (omega dt)^2/2 (physics.md §7.3).
+// x^n = v0 dt sin(n phi)/sin(phi), cos(phi) = 1 - (omega dt)^2/2 (theory.md §7.3).
 double discrete_sine(double v0, double dt, double omega_dt, int n)
 {
     const double phi = std::acos(1.0 - 0.5 * omega_dt * omega_dt);
@@ -961,7 +961,7 @@ CaseResult local_damping(const CaseContext& ctx)
         r.checks.push_back(relative_check("period [s]" + tag, period, crossings[1] - crossings[0], 2e-3));
         series.push_back({"alpha_d = " + format_number(alpha), trace, "lines"});
     }
-    {   // free fall from rest: the start half kick v^{1/2} = g dt/2 (physics.md §7.3; sign(0) = 0, undamped),
+    {   // free fall from rest: the start half kick v^{1/2} = g dt/2 (theory.md §7.3; sign(0) = 0, undamped),
         // then (1 - alpha) g dt per step
         World w;
         Material mat;
@@ -994,42 +994,42 @@ std::vector<Case> elastic_cases()
 {
     return {
         {"elastic_contact_stiffness", "Contact stiffness: 4 R E_c per ball, springs in series",
-         "physics.md §1.1 (C1.1), seed Eqs. 1, 3", true, contact_stiffness},
+         "theory.md §1.1 (C1.1), seed Eqs. 1, 3", true, contact_stiffness},
         {"elastic_normal_overlap", "Normal overlap: F_n = K_n delta along an oblique normal",
-         "physics.md §1.2 (C1.2), seed Eq. 1", true, normal_overlap},
+         "theory.md §1.2 (C1.2), seed Eq. 1", true, normal_overlap},
         {"elastic_corotation_slip", "Co-rotation shear, Coulomb slip and elastic back-off",
-         "physics.md §1.2-1.3 (C1.3), seed Eq. 1", true, corotation_slip},
+         "theory.md §1.2-1.3 (C1.3), seed Eq. 1", true, corotation_slip},
         {"elastic_bond_disk", "Bond disk: A, I, J by quadrature; K_nb, K_sb, R_bar",
-         "physics.md §2.1 (C2.1), seed Eqs. 2, 4, 5, 8", true, bond_disk_case},
+         "theory.md §2.1 (C2.1), seed Eqs. 2, 4, 5, 8", true, bond_disk_case},
         {"elastic_rim_stress", "Peripheral bond stresses: rim extremes of the stress fields",
-         "physics.md §2.3 (C2.2), seed Eqs. 6, 7", true, rim_stress},
-        {"elastic_two_ball_stretch", "Two bonded balls pulled apart", "physics.md §3 (a) (C3.1), seed Eq. 5", true,
+         "theory.md §2.3 (C2.2), seed Eqs. 6, 7", true, rim_stress},
+        {"elastic_two_ball_stretch", "Two bonded balls pulled apart", "theory.md §3 (a) (C3.1), seed Eq. 5", true,
          two_ball_stretch},
-        {"elastic_two_ball_shear", "Two bonded balls sheared by co-rotation", "physics.md §3 (b) (C3.2), seed Eq. 5", true,
+        {"elastic_two_ball_shear", "Two bonded balls sheared by co-rotation", "theory.md §3 (b) (C3.2), seed Eq. 5", true,
          two_ball_shear},
-        {"elastic_two_ball_bending", "Two bonded balls bent by counter-rotation", "physics.md §3 (c) (C3.3)", true,
+        {"elastic_two_ball_bending", "Two bonded balls bent by counter-rotation", "theory.md §3 (c) (C3.3)", true,
          two_ball_bending},
-        {"elastic_two_ball_twist", "Two bonded balls twisted about the bond axis", "physics.md §3 (d) (C3.4)", true,
+        {"elastic_two_ball_twist", "Two bonded balls twisted about the bond axis", "theory.md §3 (d) (C3.4)", true,
          two_ball_twist},
-        {"elastic_two_ball_compression", "Bond and contact in parallel under compression", "physics.md §3 (f) (C3.7)",
+        {"elastic_two_ball_compression", "Bond and contact in parallel under compression", "theory.md §3 (f) (C3.7)",
          true, two_ball_compression},
-        {"elastic_two_ball_break", "A bond stretched to failure", "physics.md §2.3, §3 (a) (C3.6), seed Eq. 6", true,
+        {"elastic_two_ball_break", "A bond stretched to failure", "theory.md §2.3, §3 (a) (C3.6), seed Eq. 6", true,
          two_ball_break},
-        {"elastic_cantilever", "Bonded-ball cantilever by dynamic relaxation", "physics.md §4.1-4.3 (C4.8), §7.4", true,
+        {"elastic_cantilever", "Bonded-ball cantilever by dynamic relaxation", "theory.md §4.1-4.3 (C4.8), §7.4", true,
          cantilever},
-        {"elastic_normal_impact", "Head-on impact of two equal spheres", "physics.md §1.1-1.2, §7.1 (linear contact)",
+        {"elastic_normal_impact", "Head-on impact of two equal spheres", "theory.md §1.1-1.2, §7.1 (linear contact)",
          true, normal_impact},
-        {"elastic_wall_impact", "A sphere bouncing on a rigid wall", "physics.md §1.1 (rigid wall), §7.1", true,
+        {"elastic_wall_impact", "A sphere bouncing on a rigid wall", "theory.md §1.1 (rigid wall), §7.1", true,
          wall_impact},
-        {"elastic_oblique_impact", "Oblique impact with sliding friction", "physics.md §1.2 (Coulomb slip), §0.2", true,
+        {"elastic_oblique_impact", "Oblique impact with sliding friction", "theory.md §1.2 (Coulomb slip), §0.2", true,
          oblique_impact},
         {"elastic_central_difference", "Central difference: the discrete cosine and the limit omega dt = 2",
-         "physics.md §7.1, §7.3 (C7.1)", true, central_difference},
+         "theory.md §7.1, §7.3 (C7.1)", true, central_difference},
         {"elastic_stability_limit", "The true stability limit 2/omega_max of a ball on a bond",
-         "physics.md §7.3 (C7.3)", true, stability_limit},
-        {"elastic_convergence_order", "Second-order convergence of the leapfrog", "physics.md §7.1, §7.3 (C7.1)", true,
+         "theory.md §7.3 (C7.3)", true, stability_limit},
+        {"elastic_convergence_order", "Second-order convergence of the leapfrog", "theory.md §7.1, §7.3 (C7.1)", true,
          convergence_order},
-        {"elastic_local_damping", "Local non-viscous damping: decay, period, free fall", "physics.md §7.4 (C7.5)", true,
+        {"elastic_local_damping", "Local non-viscous damping: decay, period, free fall", "theory.md §7.4 (C7.5)", true,
          local_damping},
     };
 }

@@ -80,7 +80,7 @@ std::vector<fs::path> plot_sweeps(const fs::path& dir, const std::string& stem, 
 // ## Case 1: the import path, with a sweep generated from the closed form
 //
 // Two sweeps ("20 C" and "40 C") of the Burger's complex modulus G* = 1/J* of
-// physics.md §5, computed by the oracle (verification/oracles/burgers_closed_form.hpp),
+// theory.md §5, computed by the oracle (verification/oracles/burgers_closed_form.hpp),
 // are written as a CSV file in the units a laboratory might use (frequency in Hz, |G*| in
 // kPa, phase in degrees) with a `# source:` line that says they are generated. The file is
 // read back through the same reader as measured data (units converted to SI) and each
@@ -108,7 +108,7 @@ CaseResult import_fit(const CaseContext& ctx)
         }
     const fs::path csv = ctx.output_dir / "closed_form_sweep.csv";
     write_lab_csv(csv,
-                  "generated from the closed form G* = 1/J* of the Burger's model (physics.md §5, "
+                  "generated from the closed form G* = 1/J* of the Burger's model (theory.md §5, "
                   "verification/oracles/burgers_closed_form.hpp), G_m, eta_m, G_k, eta_k = 2e7 Pa, 5e6 Pa s, 8e6 Pa, "
                   "1.6e7 Pa s at 20 C and 1e6, 5e4, 4e5, 2e5 at 40 C (not measured data)",
                   {"temperature [C]", "frequency [Hz]", "|G*| [kPa]", "phase angle [deg]"}, {col_t, col_f, col_g, col_d});
@@ -158,7 +158,7 @@ CaseResult import_fit(const CaseContext& ctx)
 // ## Case 2: aligning a simulated curve with a measured one
 //
 // The "measured" curve is the closed-form stress history of a uniaxial Burger's material
-// (physics.md §9.2) loaded at a constant strain rate to t1 = 3 s and unloaded at the same
+// (theory.md §9.2) loaded at a constant strain rate to t1 = 3 s and unloaded at the same
 // rate: sigma = eps_dot Phi(t), then eps_dot [Phi(t) - 2 Phi(t - t1)]; its peak is at t1.
 // It is written to CSV in kPa and read back. The "simulated" curves are the same history
 // scaled by s = 1.05 (A: on the same times) and also delayed by a = 0.16 s (B: on a 20x
@@ -179,7 +179,7 @@ CaseResult alignment(const CaseContext& ctx)
     const fs::path csv = ctx.output_dir / "closed_form_ramp_unload.csv";
     write_lab_csv(csv,
                   "generated from the closed form of a uniaxial Burger's material under loading and unloading "
-                  "at 1e-4 1/s (physics.md §9.2; E1 = 2 GPa, eta1 = 4 GPa s, E2 = 1 GPa, eta2 = 0.5 GPa s, "
+                  "at 1e-4 1/s (theory.md §9.2; E1 = 2 GPa, eta1 = 4 GPa s, E2 = 1 GPa, eta2 = 0.5 GPa s, "
                   "t1 = 3 s) (not measured data)",
                   {"time [s]", "axial stress [kPa]"}, {tm, sm_kpa});
     const LabCurve measured = read_lab_curve(csv, CurveKind::stress_time);
@@ -349,11 +349,11 @@ std::vector<Case> laboratory_cases()
 {
     return {
         {"laboratory_curve_import_fit", "A closed-form Burger's dynamic-modulus sweep through CSV and back, fitted",
-         "physics.md §5 (complex modulus G* = 1/J*), verification/oracles/burgers_closed_form.hpp", true, import_fit},
+         "theory.md §5 (complex modulus G* = 1/J*), verification/oracles/burgers_closed_form.hpp", true, import_fit},
         {"laboratory_curve_alignment", "A closed-form stress history against itself scaled and delayed",
-         "physics.md §9.2 (uniaxial ramp and unload), linear interpolation error bound h^2/8 |y''|", true, alignment},
+         "theory.md §9.2 (uniaxial ramp and unload), linear interpolation error bound h^2/8 |y''|", true, alignment},
         {"laboratory_binder_dsr_burgers", "Burger's fit of a real binder DSR frequency sweep, per temperature",
-         "physics.md §5 (complex modulus), ../shared/data/README.md (FHWA TFHRC PTF lane 1 binder)", true,
+         "theory.md §5 (complex modulus), ../shared/data/README.md (FHWA TFHRC PTF lane 1 binder)", true,
          binder_dsr},
     };
 }

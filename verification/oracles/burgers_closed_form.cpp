@@ -1,4 +1,4 @@
-// oracles/burgers_closed_form.cpp -- closed forms of a Burger's channel (physics.md §5).
+// oracles/burgers_closed_form.cpp -- closed forms of a Burger's channel (theory.md §5).
 #include "oracles/burgers_closed_form.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -70,7 +70,7 @@ void validate(const BurgersConstants& c)
 
 OperatorCoefficients operator_coefficients(const BurgersConstants& c)
 {
-    const double tau_m = c.c_maxwell / c.k_maxwell;                  // physics.md §5.1
+    const double tau_m = c.c_maxwell / c.k_maxwell;                  // theory.md §5.1
     const double tau_k = c.c_kelvin / c.k_kelvin;
     return {.p1 = tau_m + c.c_maxwell / c.k_kelvin + tau_k,
             .p2 = tau_m * tau_k,
@@ -87,7 +87,7 @@ BurgersRates rates(const BurgersConstants& c)
 RelaxationSpectrum relaxation_spectrum(const BurgersConstants& c)
 {
     validate(c);
-    if (std::isinf(c.c_maxwell)) {                                    // physics.md §5.3, C_m -> inf
+    if (std::isinf(c.c_maxwell)) {                                    // theory.md §5.3, C_m -> inf
         if (kelvin_locked(c)) return elastic_spectrum(c.k_maxwell);
         return sls_spectrum(c.k_maxwell, c.k_kelvin, c.c_kelvin);
     }
@@ -95,7 +95,7 @@ RelaxationSpectrum relaxation_spectrum(const BurgersConstants& c)
 
     // Finite C_m, K_k, C_k (C_k may be 0, K_m may be inf). With a = tau_m, b = C_m/K_k,
     // c = tau_k: p1 = a + b + c, p2 = a c and p1^2 - 4 p2 = (a - c)^2 + b (b + 2a + 2c),
-    // a sum of non-negative terms (physics.md §5.1, no cancellation).
+    // a sum of non-negative terms (theory.md §5.1, no cancellation).
     const double tau_m = c.c_maxwell / c.k_maxwell;
     const double tau_k = c.c_kelvin / c.k_kelvin;
     const double b = c.c_maxwell / c.k_kelvin;
@@ -109,9 +109,9 @@ RelaxationSpectrum relaxation_spectrum(const BurgersConstants& c)
     const double w = b + x;              // 1 - r1 tau_k = 2b/w, r2 tau_k - 1 = w/(2 tau_m)
     const double scale = c.c_maxwell / delta;   // C_m / (p2 (r2 - r1))
     RelaxationSpectrum out;
-    out.r1 = 2.0 / (p1 + delta);                                      // physics.md §5.1
+    out.r1 = 2.0 / (p1 + delta);                                      // theory.md §5.1
     out.r2 = (p1 + delta) / (2.0 * p2);                               // inf when p2 = 0
-    out.a1 = scale * (2.0 * b / w);                                   // physics.md §5.2, G(t)
+    out.a1 = scale * (2.0 * b / w);                                   // theory.md §5.2, G(t)
     out.a2 = scale * (w / (2.0 * tau_m));                             // inf when K_m = inf
     out.w1 = out.a1 * (p1 + delta) / 2.0;                             // a1 / r1
     out.w2 = scale * w * tau_k / (p1 + delta);                        // a2 / r2, finite for K_m = inf
@@ -131,7 +131,7 @@ double relaxation_integral(const RelaxationSpectrum& s, double t)
 double creep_compliance(const BurgersConstants& c, double t)
 {
     validate(c);
-    return 1.0 / c.k_maxwell + t / c.c_maxwell + kelvin_creep(c.k_kelvin, c.c_kelvin, t);   // physics.md §5.2
+    return 1.0 / c.k_maxwell + t / c.c_maxwell + kelvin_creep(c.k_kelvin, c.c_kelvin, t);   // theory.md §5.2
 }
 
 double relaxation_modulus(const BurgersConstants& c, double t)
@@ -146,7 +146,7 @@ double relaxation_integral(const BurgersConstants& c, double t)
 
 double ramp_force(const BurgersConstants& c, double v, double t)
 {
-    return v * relaxation_integral(c, t);                             // physics.md §5.2, C5.3
+    return v * relaxation_integral(c, t);                             // theory.md §5.2, C5.3
 }
 
 double ramp_unload_force(const BurgersConstants& c, double v, double t1, double t)
@@ -154,7 +154,7 @@ double ramp_unload_force(const BurgersConstants& c, double v, double t1, double 
     const RelaxationSpectrum s = relaxation_spectrum(c);
     const double phi = relaxation_integral(s, t);
     if (t <= t1) return v * phi;
-    return v * (phi - 2.0 * relaxation_integral(s, t - t1));          // superposition, physics.md §5.2
+    return v * (phi - 2.0 * relaxation_integral(s, t - t1));          // superposition, theory.md §5.2
 }
 
 double zero_force_time(const BurgersConstants& c, double t1)

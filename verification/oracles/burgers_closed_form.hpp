@@ -1,5 +1,5 @@
-// oracles/burgers_closed_form.hpp -- closed forms of one Burger's channel (physics.md §5)
-// and of the homogeneous uniaxial Burger's material (physics.md §9).
+// oracles/burgers_closed_form.hpp -- closed forms of one Burger's channel (theory.md §5)
+// and of the homogeneous uniaxial Burger's material (theory.md §9).
 //
 // A Burger's channel is a Maxwell element (spring K_m, dashpot C_m) in series with a
 // Kelvin element (spring K_k parallel to dashpot C_k). Everything here is derived from
@@ -28,7 +28,7 @@ struct BurgersConstants {
     double c_kelvin = 0.0;    // C_k, Kelvin dashpot     [0, inf]
 };
 
-// Uniaxial Burger's material of physics.md §9 (compression positive): the same
+// Uniaxial Burger's material of theory.md §9 (compression positive): the same
 // mathematics with (K_m, C_m, K_k, C_k, F, u) -> (E1, eta1, E2, eta2, sigma, epsilon).
 struct BurgersMaterial {
     double e1 = 0.0;     // E1, Maxwell modulus        [Pa]
@@ -42,7 +42,7 @@ BurgersConstants as_constants(const BurgersMaterial& m);
 // Throws std::invalid_argument naming the first constant outside its range above.
 void validate(const BurgersConstants& c);
 
-// F + p1 F' + p2 F'' = q1 u' + q2 u''  (physics.md §5.1).
+// F + p1 F' + p2 F'' = q1 u' + q2 u''  (theory.md §5.1).
 struct OperatorCoefficients {
     double p1 = 0.0;   // [s]
     double p2 = 0.0;   // [s^2]
@@ -52,7 +52,7 @@ struct OperatorCoefficients {
 OperatorCoefficients operator_coefficients(const BurgersConstants& c);
 
 // Roots r1 < r2 of p2 r^2 - p1 r + 1 = 0 [1/s], computed without cancellation
-// (physics.md §5.1). r1 = 0 when C_m = inf; r2 = inf when p2 = 0 (K_m = inf or C_k = 0).
+// (theory.md §5.1). r1 = 0 when C_m = inf; r2 = inf when p2 = 0 (K_m = inf or C_k = 0).
 struct BurgersRates {
     double r1 = 0.0;
     double r2 = 0.0;
@@ -87,7 +87,7 @@ double ramp_unload_force(const BurgersConstants& c, double v, double t1, double 
 // relative tolerance 1e-14 in t). Returns 2 t1 when Phi is linear (elastic limit).
 double zero_force_time(const BurgersConstants& c, double t1);
 
-// Limit models of physics.md §5.3, written from their own mechanics (not from the
+// Limit models of theory.md §5.3, written from their own mechanics (not from the
 // Burger's formulas), so that a Burger's channel with extreme constants can be checked
 // against them. Spring k [N/m], dashpot c [N s/m].
 // Standard linear solid: spring k_m in series with (k_k parallel c_k)  (C_m = inf).
@@ -112,7 +112,7 @@ struct ComplexModulus {
 };
 ComplexModulus complex_modulus(const BurgersConstants& c, double omega);
 
-// Continuum wrappers (physics.md §9.2): strain for stress, stress for strain.
+// Continuum wrappers (theory.md §9.2): strain for stress, stress for strain.
 inline double creep_compliance(const BurgersMaterial& m, double t) { return creep_compliance(as_constants(m), t); }
 inline double relaxation_modulus(const BurgersMaterial& m, double t) { return relaxation_modulus(as_constants(m), t); }
 inline double relaxation_integral(const BurgersMaterial& m, double t) { return relaxation_integral(as_constants(m), t); }

@@ -1,4 +1,4 @@
-// oracles/cvode_reference.cpp -- CVODE (SUNDIALS 6.4) behind RAII; Burger's drivers (physics.md §9.1).
+// oracles/cvode_reference.cpp -- CVODE (SUNDIALS 6.4) behind RAII; Burger's drivers (theory.md §9.1).
 #include "oracles/cvode_reference.hpp"
 
 #include <cvode/cvode.h>
@@ -261,13 +261,13 @@ Eigen::VectorXd pair(double a, double b)
 
 Eigen::Vector2d displacement_driven_rate(const BurgersConstants& c, double u_dot, const Eigen::Vector2d& y)
 {
-    const double kelvin_rate = (y[0] - c.k_kelvin * y[1]) / c.c_kelvin;                 // physics.md §5.1
+    const double kelvin_rate = (y[0] - c.k_kelvin * y[1]) / c.c_kelvin;                 // theory.md §5.1
     return {c.k_maxwell * (u_dot - y[0] / c.c_maxwell - kelvin_rate), kelvin_rate};
 }
 
 Eigen::Matrix2d displacement_driven_jacobian(const BurgersConstants& c)
 {
-    Eigen::Matrix2d j;                                                                  // physics.md §9.1
+    Eigen::Matrix2d j;                                                                  // theory.md §9.1
     j << -c.k_maxwell * (1.0 / c.c_maxwell + 1.0 / c.c_kelvin), c.k_maxwell * c.k_kelvin / c.c_kelvin,
         1.0 / c.c_kelvin, -c.k_kelvin / c.c_kelvin;
     return j;
@@ -275,7 +275,7 @@ Eigen::Matrix2d displacement_driven_jacobian(const BurgersConstants& c)
 
 Eigen::Vector2d force_driven_rate(const BurgersConstants& c, double force, const Eigen::Vector2d& y)
 {
-    return {(force - c.k_kelvin * y[0]) / c.c_kelvin, force / c.c_maxwell};            // physics.md §9.1, creep form
+    return {(force - c.k_kelvin * y[0]) / c.c_kelvin, force / c.c_maxwell};            // theory.md §9.1, creep form
 }
 
 Eigen::Matrix2d force_driven_jacobian(const BurgersConstants& c)

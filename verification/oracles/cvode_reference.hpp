@@ -1,6 +1,6 @@
 // oracles/cvode_reference.hpp -- a stiff ODE reference: SUNDIALS CVODE (BDF, Newton,
 // dense direct solver, caller's analytic Jacobian) behind one small RAII class, and the
-// Burger's channel and uniaxial Burger's material driven through it (physics.md §9.1).
+// Burger's channel and uniaxial Burger's material driven through it (theory.md §9.1).
 //
 // Every SUNDIALS call is checked; a failure throws std::runtime_error naming the call,
 // its flag and CVODE's own message. An exception thrown by the caller's right-hand side
@@ -63,14 +63,14 @@ struct CvodeTolerances {
 };
 
 // The right-hand sides the drivers below integrate, and their analytic Jacobians (exposed so
-// a test can check one against the other). Displacement-driven y = (F, u_k) (physics.md §5.1,
+// a test can check one against the other). Displacement-driven y = (F, u_k) (theory.md §5.1,
 // §9.1); force-driven creep form y = (u_k, u_v).
 Eigen::Vector2d displacement_driven_rate(const BurgersConstants& c, double u_dot, const Eigen::Vector2d& y);
 Eigen::Matrix2d displacement_driven_jacobian(const BurgersConstants& c);
 Eigen::Vector2d force_driven_rate(const BurgersConstants& c, double force, const Eigen::Vector2d& y);
 Eigen::Matrix2d force_driven_jacobian(const BurgersConstants& c);
 
-// Displacement-driven channel (physics.md §5.1), state (F, u_k), analytic Jacobian of
+// Displacement-driven channel (theory.md §5.1), state (F, u_k), analytic Jacobian of
 // §9.1. u_dot(t) is the prescribed displacement rate; the initial state is the caller's
 // (F = K_m u0, u_k = 0 just after a step u0). Returns (F, u_k) at each output time.
 // Requires finite constants with C_k > 0.
@@ -85,14 +85,14 @@ std::vector<ChannelState> integrate_displacement_driven(const BurgersConstants& 
                                                         const std::vector<double>& breakpoints,
                                                         const CvodeTolerances& tol);
 
-// Force-driven channel in creep form (physics.md §9.1): state (u_k, u_v) with
+// Force-driven channel in creep form (theory.md §9.1): state (u_k, u_v) with
 // u_k' = (F - K_k u_k)/C_k, u_v' = F/C_m, from u_k = u_v = 0 at t0. Returns the total
 // displacement u = F(t)/K_m + u_k + u_v at each output time (F at t taken from the right).
 std::vector<double> integrate_force_driven(const BurgersConstants& c, const std::function<double(double)>& force,
                                            double t0, const std::vector<double>& times,
                                            const std::vector<double>& breakpoints, const CvodeTolerances& tol);
 
-// The continuum (physics.md §9.1): strain-driven, state (sigma, eps_k), returns sigma;
+// The continuum (theory.md §9.1): strain-driven, state (sigma, eps_k), returns sigma;
 // stress-driven creep form, returns eps. Same mathematics with E-parameters.
 std::vector<double> integrate_strain_driven(const BurgersMaterial& m, const std::function<double(double)>& eps_dot,
                                             double t0, const std::vector<double>& times,

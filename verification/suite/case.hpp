@@ -56,12 +56,12 @@ struct CaseResult {
 struct Case {
     std::string name;       // snake_case, unique; also the page name verification/pages/NAME.md
     std::string title;      // one line
-    std::string reference;  // where the reference comes from: "physics.md §3 (C3.1), seed Eq. 4"
+    std::string reference;  // where the reference comes from: "theory.md §3 (C3.1), seed Eq. 4"
     bool quick = true;      // in the default set; --full runs every case
     std::function<CaseResult(const CaseContext&)> run;
 };
 
-// The table of cases, in reading order (verification/suite/cases.cpp).
+// The table of cases, in reading order (verification/cases/all_cases.cpp).
 std::vector<Case> all_cases();
 
 }  // namespace adem::verify

@@ -4,6 +4,7 @@
 #include "suite/suite.hpp"
 
 #include "core/check.hpp"
+#include "io/text_file.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -111,20 +112,6 @@ const char* status_word(const CaseRecord& r)
     return r.passed ? "PASS" : "FAIL";
 }
 
-void write_atomically(const fs::path& file, const std::string& text)
-{
-    fs::path partial = file;
-    partial += ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-        out << text;
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    fs::rename(partial, file);
-}
-
 std::string json_text(const SuiteResult& r, const SuiteOptions& o)
 {
     std::ostringstream j;
@@ -187,13 +174,7 @@ std::string report_text(const SuiteResult& r, const SuiteOptions& o)
         if (!c.error.empty()) m << "Error: the case threw: `" << md_cell(c.error) << "`\n\n";
         if (!c.result.summary.empty()) m << c.result.summary << "\n\n";
         if (!c.result.checks.empty()) {
-            m << "| quantity | reference | computed | error | error kind | tolerance | passed |\n"
-                 "|---|---|---|---|---|---|---|\n";
-            for (const Check& ch : c.result.checks)
-                m << "| " << md_cell(ch.quantity) << " | " << md_number(ch.reference) << " | "
-                  << md_number(ch.computed) << " | " << md_number(ch.error) << " | " << md_cell(ch.error_kind)
-                  << " | " << md_number(ch.tolerance) << " | " << (ch.passed ? "yes" : "**no**") << " |\n";
-            m << "\n";
+            m << checks_table(c.result.checks) << "\n";
         } else if (!c.result.skipped) {
             m << "No checks: a case without checks fails.\n\n";
         }
@@ -209,7 +190,46 @@ std::string report_text(const SuiteResult& r, const SuiteOptions& o)
     return m.str();
 }
 
+// The results region of a teaching page: everything between the two markers.
+void update_page(const fs::path& page, const CaseRecord& c)
+{
+    std::ifstream in(page, std::ios::binary);
+    if (!in) throw std::runtime_error("no teaching page " + page.string());
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    const auto begin = s.find(page_results_begin), end = s.find(page_results_end);
+    if (begin == std::string::npos || end == std::string::npos || end < begin)
+        throw std::runtime_error(page.string() + " has no results region: add the lines \"" + page_results_begin +
+                                 "\" and \"" + page_results_end + "\"");
+    const std::size_t from = begin + std::string(page_results_begin).size();
+    s.replace(from, end - from, "\n" + page_results_text(c) + "\n");
+    write_file_atomically(page, s);
+}
+
 }  // namespace
+
+std::string checks_table(const std::vector<Check>& checks)
+{
+    std::ostringstream m;
+    m << "| quantity | reference | computed | error | error kind | tolerance | passed |\n"
+         "|---|---|---|---|---|---|---|\n";
+    for (const Check& ch : checks)
+        m << "| " << md_cell(ch.quantity) << " | " << md_number(ch.reference) << " | " << md_number(ch.computed)
+          << " | " << md_number(ch.error) << " | " << md_cell(ch.error_kind) << " | " << md_number(ch.tolerance)
+          << " | " << (ch.passed ? "yes" : "**no**") << " |\n";
+    return m.str();
+}
+
+std::string page_results_text(const CaseRecord& c)
+{
+    std::ostringstream m;
+    m << "A run of `asphalt-dem verify" << (c.meta.quick ? "" : " --full") << " --only " << c.meta.name << "`, "
+      << (c.passed ? "passed" : "FAILED") << ":\n\n";
+    if (!c.result.summary.empty()) m << c.result.summary << "\n\n";
+    m << checks_table(c.result.checks);
+    return m.str();
+}
 
 const Check* worst_check(const std::vector<Check>& checks)
 {
@@ -306,8 +326,12 @@ SuiteResult run_suite(const std::vector<Case>& cases, const SuiteOptions& option
     r.seconds = std::chrono::duration<double>(clock::now() - t0).count();
     r.json = options.output_dir / "verification.json";
     r.report = options.output_dir / "report.md";
-    write_atomically(r.json, json_text(r, options));
-    write_atomically(r.report, report_text(r, options));
+    write_file_atomically(r.json, json_text(r, options));
+    write_file_atomically(r.report, report_text(r, options));
+    if (options.update_pages)   // only what ran and passed or failed on its checks, never a skip or a throw
+        for (const CaseRecord& c : r.cases)
+            if (!c.result.skipped && c.error.empty())
+                update_page(options.source_dir / "verification" / "pages" / (c.meta.name + ".md"), c);
     return r;
 }
 

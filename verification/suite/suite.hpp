@@ -8,7 +8,9 @@
 //   report.md           one section per case: the table of checks, its figures, a link
 //                       to its teaching page verification/pages/NAME.md
 //   NAME/               each case's figures and files
-// Both files are written .partial and renamed when complete.
+// Both files are written .partial and renamed when complete. With update_pages, the
+// results region of each run case's page verification/pages/NAME.md is rewritten from the
+// run (the table of checks and the summary): the pages show a real run, never typed numbers.
 //
 // A case passes when it ran (not skipped), threw nothing and has at least one check, all
 // passed; a skipped case neither passes nor fails. The suite passes when no case failed.
@@ -29,6 +31,7 @@ struct SuiteOptions {
     bool full = false;
     std::string only;                   // run only cases whose name contains this
     bool progress = false;              // a line per case on stdout
+    bool update_pages = false;          // rewrite each run case's results region in its teaching page
 };
 
 struct CaseRecord {
@@ -52,6 +55,15 @@ SuiteResult run_suite(const std::vector<Case>& cases, const SuiteOptions& option
 std::filesystem::path default_source_dir();
 // SOURCE/../shared/data when that folder exists, else empty (cases needing it skip).
 std::filesystem::path default_data_dir(const std::filesystem::path& source_dir);
+
+// The checks as a Markdown table (the report's, and each teaching page's results region).
+std::string checks_table(const std::vector<Check>& checks);
+
+// A teaching page's results region is the text between these two lines; `asphalt-dem verify
+// --update-pages` rewrites it with page_results_text() of the case's run.
+inline constexpr const char* page_results_begin = "<!-- results: written by asphalt-dem verify --update-pages -->";
+inline constexpr const char* page_results_end = "<!-- end of results -->";
+std::string page_results_text(const CaseRecord& c);
 
 // The check nearest to failing (a failed one first, else the largest error/tolerance);
 // nullptr when there are none.

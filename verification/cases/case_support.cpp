@@ -1,0 +1,54 @@
+// cases/case_support.cpp -- see case_support.hpp.
+#include "cases/case_support.hpp"
+
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+namespace adem::verify {
+
+void figure(const CaseContext& ctx, CaseResult& r, const std::string& file, const PlotSpec& spec)
+{
+    const auto png = ctx.output_dir / file;
+    try {
+        plot_lines(png, spec);
+        r.figures.push_back(png);
+    } catch (const std::exception& e) {
+        r.summary += (r.summary.empty() ? "" : " ") + std::string("(figure ") + file + " not drawn: " + e.what() + ")";
+    }
+}
+
+PlotSeries series(std::string title, Points points, std::string style)
+{
+    return {std::move(title), std::move(points), std::move(style)};
+}
+
+PlotSeries marker(std::string title, double x, double lo, double hi)
+{
+    return {std::move(title), {{x, lo}, {x, hi}}, "lines dt 3"};
+}
+
+Points zip(const std::vector<double>& x, const std::vector<double>& y)
+{
+    Points out;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) out.emplace_back(x[i], y[i]);
+    return out;
+}
+
+Check within(std::string quantity, double reference, double computed, double error, std::string kind,
+             double tolerance)
+{
+    Check c{std::move(quantity), reference, computed, error, std::move(kind), tolerance, false};
+    c.passed = std::isfinite(error) && error <= tolerance;
+    return c;
+}
+
+std::string fmt(double x, int digits)
+{
+    std::ostringstream s;
+    s.precision(digits);
+    s << x;
+    return s.str();
+}
+
+}  // namespace adem::verify
