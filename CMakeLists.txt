@@ -20,7 +20,7 @@ if(ADEM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The six libraries of the design card, found once here so later work only links them.
+# The libraries of the project, found once here; the targets below only link them.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)

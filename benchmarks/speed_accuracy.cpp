@@ -1,6 +1,6 @@
 // benchmarks/speed_accuracy.cpp -- what each speed-up trick costs in accuracy on the default
 // specimen test (paper/scenes/dense_graded.toml: Burger's-bonded specimen, uniaxial
-// loading/unloading, then creep; issue 5 item 5).
+// loading/unloading, then creep).
 //
 //   speed_accuracy [--quick] [--scene FILE] [--work DIR] [--report FILE.md]
 //

@@ -1,6 +1,7 @@
 // app/main.cpp -- the command line: asphalt-dem run | check | study | verify | scene-help.
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
+#include "core/provenance.hpp"
 #include "drivers/lab_run.hpp"
 #include "drivers/paper.hpp"
 #include "drivers/run.hpp"
@@ -136,7 +137,8 @@ int main(int argc, char** argv)
 {
     CLI::App app{"asphalt-dem: discrete element model of visco-elastic asphalt mixtures\n"
                  "(after Cai, McDowell & Airey 2014). Every law is checked against an exact solution;\n"
-                 "see README.md and shared physics reference."};
+                 "see README.md and paper/theory.md."};
+    app.set_version_flag("--version", adem::version_line(), "print the version, the commit it was built from and the build");
     app.require_subcommand(1);
 
     std::string scene_path, output_dir;

@@ -127,8 +127,8 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
 
     const std::map<std::string, std::string> provenance = {
-        {"program", "asphalt-dem"}, {"version", ADEM_VERSION}, {"scene_path", s.path},
-        {"scene_name", s.name},     {"seed", std::to_string(s.seed)}, {"specimen", summary.specimen.string()}};
+        {"scene_path", s.path}, {"scene_name", s.name}, {"seed", std::to_string(s.seed)},
+        {"specimen", summary.specimen.string()}};
     for (const LabTest& test : s.tests) {
         if (test.kind == LabTest::Kind::none) continue;
         World w = specimen;

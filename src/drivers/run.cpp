@@ -198,9 +198,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
 
     const std::filesystem::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
     std::map<std::string, std::string> provenance = {
-        {"program", "asphalt-dem"}, {"version", ADEM_VERSION}, {"scene_path", s.path},
-        {"scene_name", s.name},     {"seed", std::to_string(s.seed)},
-        {"build", __DATE__ " " __TIME__}};
+        {"scene_path", s.path}, {"scene_name", s.name}, {"seed", std::to_string(s.seed)}};
     if (resumed) {
         provenance["restarted_from"] = options.restart.string();
         provenance["restart_step"] = std::to_string(resumed->step);

@@ -7,6 +7,8 @@
 // for_each_pair_set() plus the field lists of its law.
 #include "io/checkpoint.hpp"
 
+#include "core/provenance.hpp"
+
 #include "io/hdf5_file.hpp"
 
 #include <chrono>
@@ -752,16 +754,6 @@ void check_consistency(const W& w, const fs::path& file)
         bad(file, "/detection", "positions at detection do not match the balls and walls");
 }
 
-std::string utc_now()
-{
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
 constexpr const char* format_name = "asphalt-dem checkpoint";
 
 void write_progress(hid_t root, const CheckpointInfo::RunProgress& p)
@@ -805,7 +797,8 @@ void write_world(hid_t root, const W& w, const CheckpointInfo& info)
 {
     h5::write_attribute(root, "format", std::string(format_name));
     h5::write_attribute(root, "format_version", checkpoint_format_version);
-    h5::write_attribute(root, "adem_version", std::string(ADEM_VERSION));
+    h5::write_attribute(root, "adem_version", std::string(program_version()));
+    h5::write_attribute(root, "adem_commit", std::string(build_commit()));
     h5::write_attribute(root, "created", utc_now());
     h5::write_attribute(root, "scene", info.scene);
     h5::write_attribute(root, "seed", info.seed);

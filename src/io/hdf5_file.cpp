@@ -13,11 +13,10 @@ namespace {
 // The library prints its error stack to stderr by default; we throw instead.
 void quiet_library_errors()
 {
-    static const bool done = [] {
+    [[maybe_unused]] static const bool once = [] {   // once per process, thread-safe
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         return true;
     }();
-    (void)done;
 }
 
 herr_t collect_description(unsigned, const H5E_error2_t* e, void* out)

@@ -4,6 +4,7 @@
 #include "engine/step.hpp"
 
 #include "core/check.hpp"
+#include "core/provenance.hpp"
 #include "io/history.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/xdmf.hpp"
@@ -88,30 +89,6 @@ void put(hid_t group, const std::string& name, const std::vector<T>& v, const st
 void put3(hid_t group, const std::string& name, const std::vector<Vec3>& v, const std::string& units)
 {
     h5::write_dataset<double>(group, name, flat(v), {v.size(), 3}, units);
-}
-
-std::string utc_now()
-{
-    const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
-std::string build_description()
-{
-    std::string s;
-#if defined(__VERSION__)
-    s = "compiler " __VERSION__;
-#endif
-#if defined(NDEBUG)
-    s += ", NDEBUG";
-#else
-    s += ", assertions on";
-#endif
-    return s;
 }
 
 void check_snapshot(const Snapshot& s)
@@ -201,7 +178,9 @@ ResultWriter::ResultWriter(fs::path stem, const std::string& scene_text,
     h5::write_attribute(root, "scene", scene_text);
 
     std::map<std::string, std::string> prov = provenance;
-    prov.try_emplace("version", ADEM_VERSION);
+    prov.try_emplace("program", "asphalt-dem");
+    prov.try_emplace("version", program_version());
+    prov.try_emplace("commit", build_commit());
     prov.try_emplace("build", build_description());
     prov.try_emplace("created", utc_now());
     h5::Id group = h5::create_group(root, "provenance");

@@ -262,7 +262,7 @@ Study read_study(const std::string& path, bool quick)
                 const toml::value<std::int64_t> s(static_cast<std::int64_t>(seed));
                 if (!root_v.get("run")) root_v.insert("run", toml::table{});
                 root_v["run"].as_table()->insert_or_assign("seed", s);
-                // specimen.seed always: parse_scene does not read run.seed of a [specimen] scene (yet)
+                // specimen.seed always: parse_scene takes a [specimen] scene's packing seed from there
                 if (toml::table* sp = root_v["specimen"].as_table()) sp->insert_or_assign("seed", s);
             }
             for (const std::string& key : keys)

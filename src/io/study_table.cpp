@@ -1,6 +1,7 @@
 // io/study_table.cpp -- see study_table.hpp.
 #include "io/study_table.hpp"
 
+#include "core/provenance.hpp"
 #include "io/csv.hpp"
 #include "io/hdf5_file.hpp"
 
@@ -42,7 +43,8 @@ void write_study_h5(const fs::path& path, const Study& study, const std::vector<
     const std::vector<hsize_t> dims{rows.size()};
     h5::Id file = h5::create_file(partial);
     h5::write_attribute(file.get(), "program", std::string("asphalt-dem"));
-    h5::write_attribute(file.get(), "version", std::string(ADEM_VERSION));
+    h5::write_attribute(file.get(), "version", std::string(program_version()));
+    h5::write_attribute(file.get(), "commit", std::string(build_commit()));
     h5::write_attribute(file.get(), "study_path", study.path);
     h5::write_attribute(file.get(), "study_text", study.text);
     {

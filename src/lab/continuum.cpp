@@ -1,6 +1,8 @@
 // lab/continuum.cpp -- theory.md §9.3 (see continuum.hpp).
 #include "lab/continuum.hpp"
 
+#include "core/gsl_handle.hpp"
+
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_matrix.h>
@@ -53,12 +55,14 @@ PositiveFit fit_positive(const std::function<double(const std::vector<double>& p
     gsl_multifit_nlinear_parameters settings = gsl_multifit_nlinear_default_parameters();
     settings.trs = gsl_multifit_nlinear_trs_lm;
     settings.scale = gsl_multifit_nlinear_scale_more;
-    gsl_multifit_nlinear_workspace* work = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &settings, n, p);
-    gsl_vector* x = gsl_vector_alloc(p);
-    for (std::size_t k = 0; k < p; ++k) gsl_vector_set(x, k, std::log(initial[k]));
-    gsl_error_handler_t* old = gsl_set_error_handler_off();
+    const GslHandle<gsl_multifit_nlinear_workspace> owned_work =
+        gsl_owned(gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &settings, n, p), gsl_multifit_nlinear_free);
+    gsl_multifit_nlinear_workspace* work = owned_work.get();
+    const GslHandle<gsl_vector> x = gsl_owned(gsl_vector_alloc(p), gsl_vector_free);
+    for (std::size_t k = 0; k < p; ++k) gsl_vector_set(x.get(), k, std::log(initial[k]));
+    const GslErrorsAsStatus quiet;
     PositiveFit out;
-    int status = gsl_multifit_nlinear_init(x, &fdf, work);
+    int status = gsl_multifit_nlinear_init(x.get(), &fdf, work);
     int info = 0;
     if (status == GSL_SUCCESS)
         status = gsl_multifit_nlinear_driver(max_iterations, xtol, 1e-14, 0.0, nullptr, nullptr, &info, work);
@@ -71,20 +75,16 @@ PositiveFit fit_positive(const std::function<double(const std::vector<double>& p
     gsl_blas_ddot(f, f, &chi2);
     out.chi2 = chi2;
     out.rms_residual = std::sqrt(chi2 / static_cast<double>(n));
-    gsl_matrix* covar = gsl_matrix_alloc(p, p);
-    gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(work), 0.0, covar);
+    const GslHandle<gsl_matrix> covar = gsl_owned(gsl_matrix_alloc(p, p), gsl_matrix_free);
+    gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(work), 0.0, covar.get());
     const double s2 = chi2 / static_cast<double>(n - p);
     for (std::size_t k = 0; k < p; ++k) {
         const double value = std::exp(gsl_vector_get(best, k));
-        const double se_log = std::sqrt(s2 * gsl_matrix_get(covar, k, k));
+        const double se_log = std::sqrt(s2 * gsl_matrix_get(covar.get(), k, k));
         out.params.push_back(value);
         out.log_standard_errors.push_back(se_log);
         out.standard_errors.push_back(value * se_log);
     }
-    gsl_set_error_handler(old);
-    gsl_matrix_free(covar);
-    gsl_vector_free(x);
-    gsl_multifit_nlinear_free(work);
     return out;
 }
 

@@ -1,6 +1,8 @@
 // lab/lab_curves.cpp -- see lab_curves.hpp.
 #include "lab/lab_curves.hpp"
 
+#include "core/gsl_handle.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 #include <gsl/gsl_multifit_nlinear.h>
@@ -62,24 +64,6 @@ void check_curve(const std::vector<double>& x, const std::vector<double>& y, con
             throw std::invalid_argument(w + " curve: x is not strictly increasing at point " + std::to_string(i));
     }
 }
-
-struct InterpDeleter {
-    void operator()(gsl_interp* p) const { gsl_interp_free(p); }
-};
-struct AccelDeleter {
-    void operator()(gsl_interp_accel* p) const { gsl_interp_accel_free(p); }
-};
-
-// GSL's default handler aborts; here a failure is a status to look at.
-class GslErrorsAsStatus {
-public:
-    GslErrorsAsStatus() : old_(gsl_set_error_handler_off()) {}
-    ~GslErrorsAsStatus() { gsl_set_error_handler(old_); }
-    GslErrorsAsStatus(const GslErrorsAsStatus&) = delete;
-    GslErrorsAsStatus& operator=(const GslErrorsAsStatus&) = delete;
-private:
-    gsl_error_handler_t* old_;
-};
 
 // ---- the Burger's fit ----
 
@@ -207,8 +191,8 @@ CurveAlignment align_curves(const LabCurve& measured, const LabCurve& simulated,
     const gsl_interp_type* type = method == Interpolation::linear ? gsl_interp_linear : gsl_interp_steffen;
     if (simulated.x.size() < gsl_interp_type_min_size(type))
         throw std::invalid_argument("simulated curve: too few points for the interpolation");
-    const std::unique_ptr<gsl_interp, InterpDeleter> interp(gsl_interp_alloc(type, simulated.x.size()));
-    const std::unique_ptr<gsl_interp_accel, AccelDeleter> acc(gsl_interp_accel_alloc());
+    const GslHandle<gsl_interp> interp = gsl_owned(gsl_interp_alloc(type, simulated.x.size()), gsl_interp_free);
+    const GslHandle<gsl_interp_accel> acc = gsl_owned(gsl_interp_accel_alloc(), gsl_interp_accel_free);
     gsl_interp_init(interp.get(), simulated.x.data(), simulated.y.data(), simulated.x.size());
     auto y_sim = [&](double x) {
         return gsl_interp_eval(interp.get(), simulated.x.data(), simulated.y.data(), x, acc.get());
@@ -288,8 +272,8 @@ BurgersSweepFit fit_burgers_dynamic_modulus(const DynamicModulusSweep& sweep)
     gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
     params.trs = gsl_multifit_nlinear_trs_lm;
     params.scale = gsl_multifit_nlinear_scale_more;
-    const std::unique_ptr<gsl_multifit_nlinear_workspace, decltype(&gsl_multifit_nlinear_free)> work(
-        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, 2 * n, 4), gsl_multifit_nlinear_free);
+    const GslHandle<gsl_multifit_nlinear_workspace> work =
+        gsl_owned(gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, 2 * n, 4), gsl_multifit_nlinear_free);
     gsl_multifit_nlinear_fdf fdf{};
     fdf.f = residuals;
     fdf.df = jacobian;
@@ -301,7 +285,7 @@ BurgersSweepFit fit_burgers_dynamic_modulus(const DynamicModulusSweep& sweep)
     std::vector<double> costs;
     BurgersSweepFit best;
     best.cost = std::numeric_limits<double>::infinity();
-    const std::unique_ptr<gsl_vector, decltype(&gsl_vector_free)> q0(gsl_vector_alloc(4), gsl_vector_free);
+    const GslHandle<gsl_vector> q0 = gsl_owned(gsl_vector_alloc(4), gsl_vector_free);
     for (const auto& s : starts) {
         for (std::size_t m = 0; m < 4; ++m) gsl_vector_set(q0.get(), m, std::log(s[m]));
         ++best.starts;

@@ -1,5 +1,5 @@
 // lab/lab_tests.hpp -- the laboratory tests on a prepared cylindrical specimen
-// (issue 4; Cai et al. 2014 §4): uniaxial compression at a constant strain rate with
+// (after Cai et al. 2014 §4): uniaxial compression at a constant strain rate with
 // unloading, and creep under a servo-held axial stress.
 //
 // Uniaxial: both platens move towards each other at v = eps_dot H0 / 2 (the specimen

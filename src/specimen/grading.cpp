@@ -1,5 +1,7 @@
 #include "specimen/grading.hpp"
 
+#include "core/random.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <gsl/gsl_rng.h>
@@ -11,17 +13,7 @@ namespace adem {
 
 namespace {
 
-std::uint64_t splitmix(std::uint64_t x)
-{
-    x += 0x9E3779B97F4A7C15ull;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    return x ^ (x >> 31);
-}
 
-struct RngDeleter {
-    void operator()(gsl_rng* r) const { gsl_rng_free(r); }
-};
 
 std::string at(const std::string& prefix, const char* field, std::size_t i)
 {
@@ -180,8 +172,7 @@ std::vector<double> sample_diameters(const Grading& g, double solid_volume_m3, s
         problems.push_back({"solid_volume", format_number(solid_volume_m3), "must be > 0 and finite [m^3]"});
     if (!problems.empty()) throw InputError("sample_diameters", problems);
 
-    std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_mt19937));
-    gsl_rng_set(rng.get(), static_cast<unsigned long>(splitmix(seed)));
+    const GslHandle<gsl_rng> rng = seeded_rng(gsl_rng_mt19937, splitmix64(seed));
     std::vector<double> d;
     double carry = 0.0;   // target not yet filled (negative: overfilled) [m^3]
     for (const GradingInterval& iv : modelled_intervals(g)) {

@@ -1,5 +1,7 @@
 #include "specimen/packing.hpp"
 
+#include "core/random.hpp"
+
 #include "detect/neighbour_list.hpp"
 #include "engine/changes.hpp"
 #include "engine/step.hpp"
@@ -18,17 +20,7 @@ namespace adem {
 
 namespace {
 
-struct RngDeleter {
-    void operator()(gsl_rng* r) const { gsl_rng_free(r); }
-};
 
-std::uint64_t splitmix(std::uint64_t x)
-{
-    x += 0x9E3779B97F4A7C15ull;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    return x ^ (x >> 31);
-}
 
 double mould_volume(const PackingSpec& s)
 {
@@ -40,8 +32,7 @@ double mould_volume(const PackingSpec& s)
 // are all in its 27 cells.
 std::vector<Vec3> place(const std::vector<double>& radius, const PackingSpec& s)
 {
-    std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_mt19937));
-    gsl_rng_set(rng.get(), static_cast<unsigned long>(splitmix(splitmix(s.seed) ^ 0x706c616365ull)));
+    const GslHandle<gsl_rng> rng = seeded_rng(gsl_rng_mt19937, splitmix64(splitmix64(s.seed) ^ 0x706c616365ull));
     const double r_c = 0.5 * s.mould_diameter_m, h = s.mould_height_m;
     const double edge = 2.0 * radius.front();
     const Vec3 lo(-r_c, -r_c, 0.0);

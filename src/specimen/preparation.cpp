@@ -1,6 +1,7 @@
 // specimen/preparation.cpp -- pack, bond, remove the mould, settle (see preparation.hpp).
 #include "specimen/preparation.hpp"
 
+#include "core/random.hpp"
 #include "engine/changes.hpp"
 #include "engine/step.hpp"
 #include "lab/gauges.hpp"
@@ -64,8 +65,7 @@ std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int6
 std::size_t replace_with_clumps(World& w, double fraction, double aspect_ratio, std::uint64_t seed)
 {
     if (fraction <= 0.0) return 0;
-    std::unique_ptr<gsl_rng, decltype(&gsl_rng_free)> rng(gsl_rng_alloc(gsl_rng_mt19937), gsl_rng_free);
-    gsl_rng_set(rng.get(), static_cast<unsigned long>(seed ^ 0xC1A3F00Dull));
+    const GslHandle<gsl_rng> rng = seeded_rng(gsl_rng_mt19937, seed ^ 0xC1A3F00Dull);
     std::size_t made = 0;
     std::vector<Ball> old = std::move(w.balls);
     w.balls.clear();

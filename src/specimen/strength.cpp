@@ -1,5 +1,7 @@
 #include "specimen/strength.hpp"
 
+#include "core/random.hpp"
+
 #include <cmath>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_randist.h>
@@ -10,27 +12,13 @@
 
 namespace adem {
 
-namespace {
-// splitmix64: mixes (seed, pair, stream) into one well-spread 64-bit seed.
-std::uint64_t mix(std::uint64_t x)
-{
-    x += 0x9E3779B97F4A7C15ull;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    return x ^ (x >> 31);
-}
-struct RngDeleter {
-    void operator()(gsl_rng* r) const { gsl_rng_free(r); }
-};
-}  // namespace
-
 double draw_strength(const StrengthDistribution& d, std::uint64_t seed, std::int64_t a,
                      std::int64_t b, int stream)
 {
     if (d.kind == StrengthDistribution::Kind::constant) return d.value;
-    const std::uint64_t s = mix(mix(mix(seed) ^ std::uint64_t(a)) ^ std::uint64_t(b)) ^ std::uint64_t(stream);
-    std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_taus2));   // cheap to seed per bond
-    gsl_rng_set(rng.get(), static_cast<unsigned long>(mix(s)));
+    const std::uint64_t s =
+        splitmix64(splitmix64(splitmix64(seed) ^ std::uint64_t(a)) ^ std::uint64_t(b)) ^ std::uint64_t(stream);
+    const GslHandle<gsl_rng> rng = seeded_rng(gsl_rng_taus2, splitmix64(s));   // taus2: cheap to seed per bond
     if (d.kind == StrengthDistribution::Kind::normal) {
         double x;
         do x = d.mean + gsl_ran_gaussian(rng.get(), d.std);   // truncated to > 0 by redrawing

@@ -1,8 +1,9 @@
-// [specimen] scenes through the program (issue 4): a small specimen is made, tested in
+// [specimen] scenes through the program: a small specimen is made, tested in
 // loading/unloading and creep, its files written and its specimen reused by a second
 // run with the same numbers; bad grading, mould, solid fraction and test input are one
 // clear problem each, exit 2, nothing written.
 #include "io/scene.hpp"
+#include "io/csv.hpp"
 #include "support/cli.hpp"
 #include "support/scene_support.hpp"
 
@@ -61,20 +62,15 @@ record_every = 10
 directory = "out"
 )";
 
+// The summary table through the program's own CSV reader (io/csv.hpp): test.quantity -> value.
 std::map<std::string, double> read_summary(const std::filesystem::path& csv)
 {
-    std::ifstream in(csv);
-    std::string line;
-    std::getline(in, line);
-    EXPECT_EQ(line, "test,quantity,value,unit");
+    const CsvTable t = read_csv(csv);
+    EXPECT_EQ(t.header, (std::vector<std::string>{"test", "quantity", "value", "unit"}));
     std::map<std::string, double> out;
-    while (std::getline(in, line)) {
-        std::stringstream ss(line);
-        std::string test, quantity, value;
-        std::getline(ss, test, ',');
-        std::getline(ss, quantity, ',');
-        std::getline(ss, value, ',');
-        out[test + "." + quantity] = std::stod(value);
+    for (const auto& row : t.rows) {
+        EXPECT_EQ(row.size(), 4u);
+        out[row[0] + "." + row[1]] = std::stod(row[2]);
     }
     return out;
 }

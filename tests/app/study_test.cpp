@@ -3,6 +3,7 @@
 // rises with the bond radius multiplier, two runs give the same table, and bad study
 // input is refused (exit 2) before anything is written.
 #include "io/hdf5_file.hpp"
+#include "io/csv.hpp"
 #include "support/cli.hpp"
 
 #include <filesystem>
@@ -79,17 +80,12 @@ fs::path write_study(const fs::path& dir, const std::string& text)
 
 using Table = std::vector<std::vector<std::string>>;
 
-Table read_csv(const fs::path& p)
+// Header and rows of a CSV file, through the program's own reader (io/csv.hpp).
+Table read_table(const fs::path& p)
 {
-    std::ifstream in(p);
-    Table t;
-    for (std::string line; std::getline(in, line);) {
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-        if (!line.empty() && line.back() == ',') cells.push_back("");
-        t.push_back(cells);
-    }
+    const CsvTable c = read_csv(p);
+    Table t{c.header};
+    t.insert(t.end(), c.rows.begin(), c.rows.end());
     return t;
 }
 
@@ -108,13 +104,13 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
     write_study(dir, study_text("\"bonds.radius_multiplier\"", "[0.2, 0.5, 0.8, 1.0]", "seeds = [1, 2]\n"));
     const test::CliResult r = test::run_cli("study -q --quick lambda.toml", dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const Table t = read_csv(dir / "out" / "lambda_quick.csv");
+    const Table t = read_table(dir / "out" / "lambda_quick.csv");
     ASSERT_FALSE(t.empty());
     EXPECT_EQ(t[0], (std::vector<std::string>{"study", "parameter", "parameter_value", "parameter_number", "seed",
                                               "test", "quantity", "value", "unit"}));
     // The quantities of one variant, from its own lab summary minus the wall-clock rows.
     std::set<std::pair<std::string, std::string>> quantities;
-    for (const auto& row : read_csv(dir / "out" / "lambda_quick" / "value_0_seed_1" / "tiny_summary.csv"))
+    for (const auto& row : read_table(dir / "out" / "lambda_quick" / "value_0_seed_1" / "tiny_summary.csv"))
         if (row[0] != "test" && row[1] != "seconds" && row[1] != "packing_seconds" && row[1] != "prepare_seconds")
             quantities.insert({row[0], row[1]});
     EXPECT_GT(quantities.size(), 20u);   // 15 specimen rows + 10 of the uniaxial test
@@ -171,10 +167,10 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
     const fs::path again = test::scratch_dir("study_lambda_again");
     write_study(again, study_text("\"bonds.radius_multiplier\"", "[0.2, 0.5, 0.8, 1.0]", "seeds = [1, 2]\n"));
     ASSERT_EQ(test::run_cli("study -q --quick lambda.toml", again).exit_code, 0);
-    EXPECT_EQ(read_csv(again / "out" / "lambda_quick.csv"), t);
+    EXPECT_EQ(read_table(again / "out" / "lambda_quick.csv"), t);
     // And rerun in place: every specimen is reused (with its saved packing rows): same table.
     ASSERT_EQ(test::run_cli("study -q --quick lambda.toml", dir).exit_code, 0);
-    EXPECT_EQ(read_csv(dir / "out" / "lambda_quick.csv"), t);
+    EXPECT_EQ(read_table(dir / "out" / "lambda_quick.csv"), t);
     fs::remove_all(dir);
     fs::remove_all(again);
 }
@@ -224,7 +220,7 @@ TEST(StudyShipped, QuickStiffnessRatioStudyGivesFallingEAndRisingPoisson)
         test::run_cli("study -q --quick '" + test::source_path("paper/studies/stiffness_ratio.toml").string() + "' -o out", dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::map<double, double> youngs, poisson;
-    for (const auto& row : read_csv(dir / "out" / "stiffness_ratio_quick.csv")) {
+    for (const auto& row : read_table(dir / "out" / "stiffness_ratio_quick.csv")) {
         if (row[6] == "youngs_modulus") youngs[std::stod(row[3])] = std::stod(row[7]);
         if (row[6] == "poisson_ratio") poisson[std::stod(row[3])] = std::stod(row[7]);
     }
@@ -250,7 +246,7 @@ TEST(StudySeeds, EachSeedPacksItsOwnSpecimen)
                      "[output]\ndirectory = \"out\"\n");
     ASSERT_EQ(test::run_cli("study -q --quick lambda.toml", dir).exit_code, 0);
     std::map<std::string, std::string> youngs, seed;
-    for (const auto& row : read_csv(dir / "out" / "lambda_quick.csv"))
+    for (const auto& row : read_table(dir / "out" / "lambda_quick.csv"))
         if (row[6] == "youngs_modulus") youngs[row[2]] = row[7], seed[row[2]] = row[4];
     ASSERT_EQ(youngs.size(), 2u);
     EXPECT_EQ(seed.at("1"), "1");

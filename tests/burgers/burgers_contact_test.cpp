@@ -106,7 +106,7 @@ TEST(BurgersContactNormal, ConstantApproachRateFollowsVPhiAtOrderTwo)
     }
     const double order = test::observed_order(err[0], err[1]);
     std::printf("normal channel, constant approach: error %.2e, %.2e; order %.3f\n", err[0], err[1], order);
-    EXPECT_NEAR(order, 2.0, 0.2);                 // issue 3: measured order within +-0.2
+    EXPECT_NEAR(order, 2.0, 0.2);                 // the measured order within +-0.2 of 2
     EXPECT_LT(err[1], 0.6 * std::pow(2.0e-2 / 2 / 0.5, 2));   // ~0.6 (dt/tau)^2 of max|F| (benchmarks/README.md), tau = tau_k
 }
 

@@ -1,4 +1,4 @@
-// Laboratory curves (issue 5 item 3): units named in a CSV header converted to SI, every
+// Laboratory curves: units named in a CSV header converted to SI, every
 // bad input reported with file, line, column, value and what is allowed, the alignment of
 // a simulated curve with a measured one (numbers derived by hand), and the Burger's
 // complex-modulus fit recovering the constants of closed-form data (theory.md §5).
@@ -44,7 +44,7 @@ std::string error_of(const std::string& name, const std::string& text, CurveKind
 {
     const fs::path p = write_file(name, text);
     try {
-        (void)read_lab_curve(p, kind);
+        read_lab_curve(p, kind);
     } catch (const InputError& e) {
         return e.what();
     }
@@ -55,7 +55,7 @@ std::string dynamic_error_of(const std::string& name, const std::string& text)
 {
     const fs::path p = write_file(name, text);
     try {
-        (void)read_dynamic_modulus(p);
+        read_dynamic_modulus(p);
     } catch (const InputError& e) {
         return e.what();
     }

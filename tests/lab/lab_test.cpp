@@ -1,4 +1,4 @@
-// Laboratory tests on a prepared specimen (lab/, issue 4 item 7): the affine algebra
+// Laboratory tests on a prepared specimen (lab/): the affine algebra
 // (theory.md §8.1, C8.1), the Voigt trends of an elastic bonded specimen against
 // n = k_n/k_s (§8.2: E below the Voigt bound, E falling and nu rising with n), platen
 // balance at a quasi-static rate, faster loading stiffer with Burger's bonds, the creep
@@ -261,7 +261,7 @@ TEST(LabRestart, ASavedAndLoadedSpecimenGivesTheSameNumbers)
 
 TEST(LabClumps, SpheresReplacedByRigidTwoBallClumpsOfTheSameMass)
 {
-    // Issue 4 item 2: every sphere replaced by a two-ball clump of the same volume (aspect
+    // Clumps: every sphere replaced by a two-ball clump of the same volume (aspect
     // ratio 1.5, bodies/clump.hpp): one clump per sphere, two pebbles each, the true solid
     // mass kept (density scaled, theory.md §7.2 choice) to round-off; the clumps stay rigid
     // through a test (pebble distance to 1e-12 of itself: the exact rotation of §7.2).

@@ -2,6 +2,8 @@
 // that do not use them: operator roots, interconversion, limit models, Fourier integrals.
 #include "oracles/burgers_closed_form.hpp"
 
+#include "core/gsl_handle.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gtest/gtest.h>
@@ -34,13 +36,13 @@ std::vector<double> linspace(double a, double b, int n)
 // int_a^b f with GSL QAG (61-point Gauss-Kronrod), relative target 1e-13.
 double integrate(const std::function<double(double)>& f, double a, double b, double* abserr = nullptr)
 {
-    gsl_set_error_handler_off();
-    gsl_integration_workspace* ws = gsl_integration_workspace_alloc(2000);
+    const GslErrorsAsStatus quiet;
+    const GslHandle<gsl_integration_workspace> ws =
+        gsl_owned(gsl_integration_workspace_alloc(2000), gsl_integration_workspace_free);
     auto call = [](double x, void* p) { return (*static_cast<const std::function<double(double)>*>(p))(x); };
     gsl_function fn{call, const_cast<std::function<double(double)>*>(&f)};
     double result = 0.0, err = 0.0;
-    const int status = gsl_integration_qag(&fn, a, b, 0.0, 1e-13, 2000, GSL_INTEG_GAUSS61, ws, &result, &err);
-    gsl_integration_workspace_free(ws);
+    const int status = gsl_integration_qag(&fn, a, b, 0.0, 1e-13, 2000, GSL_INTEG_GAUSS61, ws.get(), &result, &err);
     EXPECT_TRUE(status == GSL_SUCCESS || status == GSL_EROUND) << gsl_strerror(status);
     if (abserr) *abserr = err;
     return result;
@@ -49,18 +51,16 @@ double integrate(const std::function<double(double)>& f, double a, double b, dou
 // omega int_0^inf G(s) {sin, cos}(omega s) ds by GSL QAWF (Fourier integral on [0, inf)).
 double fourier(const BurgersConstants& c, double omega, gsl_integration_qawo_enum kind)
 {
-    gsl_set_error_handler_off();
+    const GslErrorsAsStatus quiet;
     const RelaxationSpectrum s = relaxation_spectrum(c);
     auto g = [](double t, void* p) { return relaxation_modulus(*static_cast<const RelaxationSpectrum*>(p), t); };
     gsl_function fn{g, const_cast<RelaxationSpectrum*>(&s)};
-    gsl_integration_workspace* ws = gsl_integration_workspace_alloc(2000);
-    gsl_integration_workspace* cycles = gsl_integration_workspace_alloc(2000);
-    gsl_integration_qawo_table* table = gsl_integration_qawo_table_alloc(omega, 1.0, kind, 25);
+    const auto ws = gsl_owned(gsl_integration_workspace_alloc(2000), gsl_integration_workspace_free);
+    const auto cycles = gsl_owned(gsl_integration_workspace_alloc(2000), gsl_integration_workspace_free);
+    const auto table = gsl_owned(gsl_integration_qawo_table_alloc(omega, 1.0, kind, 25), gsl_integration_qawo_table_free);
     double result = 0.0, err = 0.0;
-    const int status = gsl_integration_qawf(&fn, 0.0, 1e-12 * c.k_maxwell / omega, 2000, ws, cycles, table, &result, &err);
-    gsl_integration_qawo_table_free(table);
-    gsl_integration_workspace_free(cycles);
-    gsl_integration_workspace_free(ws);
+    const int status = gsl_integration_qawf(&fn, 0.0, 1e-12 * c.k_maxwell / omega, 2000, ws.get(), cycles.get(),
+                                            table.get(), &result, &err);
     EXPECT_TRUE(status == GSL_SUCCESS || status == GSL_EROUND) << gsl_strerror(status);
     return omega * result;
 }

@@ -3,6 +3,8 @@
 #include "oracles/burgers_closed_form.hpp"
 #include "oracles/cvode_reference.hpp"
 
+#include "core/gsl_handle.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 #include <gtest/gtest.h>
@@ -58,9 +60,10 @@ std::vector<double> forces(const std::vector<ChannelState>& s)
 template <class F>
 double brent(F f, double lo, double hi)
 {
-    gsl_set_error_handler_off();
+    const GslErrorsAsStatus quiet;
     gsl_function fn{[](double x, void* p) { return (*static_cast<F*>(p))(x); }, &f};
-    gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    const GslHandle<gsl_root_fsolver> owned = gsl_owned(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), gsl_root_fsolver_free);
+    gsl_root_fsolver* s = owned.get();
     EXPECT_EQ(gsl_root_fsolver_set(s, &fn, lo, hi), GSL_SUCCESS);
     double root = 0.5 * (lo + hi);
     for (int i = 0; i < 200; ++i) {
@@ -69,7 +72,6 @@ double brent(F f, double lo, double hi)
         if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 1e-12, 0.0) == GSL_SUCCESS)
             break;
     }
-    gsl_root_fsolver_free(s);
     return root;
 }
 

@@ -67,23 +67,5 @@ PairKinematics two_ball_kinematics(const TwoBalls& balls, double total_stretch, 
     return out;
 }
 
-std::vector<DiskPoint> disk_points(double radius, const Vec3& normal, int radial, int angular)
-{
-    gsl_integration_glfixed_table* table = gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(radial));
-    Vec3 e1, e2;
-    plane_basis(normal, e1, e2);
-    std::vector<DiskPoint> out;
-    const double d_angle = 2.0 * std::numbers::pi / angular;
-    for (int i = 0; i < radial; ++i) {
-        double r, w;
-        gsl_integration_glfixed_point(0.0, radius, static_cast<std::size_t>(i), &r, &w, table);
-        for (int j = 0; j < angular; ++j) {
-            const double angle = (j + 0.5) * d_angle;
-            out.push_back({r * (std::cos(angle) * e1 + std::sin(angle) * e2), w * r * d_angle});
-        }
-    }
-    gsl_integration_glfixed_table_free(table);
-    return out;
-}
 
 }  // namespace adem::test

@@ -79,13 +79,4 @@ inline double observed_order(double e_coarse, double e_fine) { return std::log2(
 PairKinematics two_ball_kinematics(const TwoBalls& balls, double total_stretch, const TwoBallIncrements& inc,
                                    double dt);
 
-// Quadrature points of the disk |p| <= radius normal to `normal` (Gauss-Legendre in r,
-// midpoint trapezoid in angle, as disk_integral): weights sum to the area; exact for
-// polynomials of degree <= 2 radial - 2 in p and angular/2 - 1 in the angle.
-struct DiskPoint {
-    Vec3 p;          // in-plane position from the disk centre [m]
-    double weight;   // area element [m^2]
-};
-std::vector<DiskPoint> disk_points(double radius, const Vec3& normal, int radial, int angular);
-
 }  // namespace adem::test

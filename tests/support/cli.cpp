@@ -1,5 +1,7 @@
 #include "support/cli.hpp"
 
+#include "io/history.hpp"
+
 #include <array>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -42,19 +44,9 @@ std::filesystem::path source_path(const std::string& relative) { return std::fil
 
 Columns read_history(const std::filesystem::path& csv)
 {
-    std::ifstream in(csv);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::stringstream header(line);
-    for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell.substr(0, cell.find(" [")));
+    const History h = read_history_csv(csv);
     Columns out;
-    while (std::getline(in, line)) {
-        std::stringstream row(line);
-        std::size_t k = 0;
-        for (std::string cell; std::getline(row, cell, ',') && k < names.size(); ++k)
-            out[names[k]].push_back(std::stod(cell));
-    }
+    for (const HistoryColumn& c : h.columns) out[c.name] = h.values(c.name);
     return out;
 }
 

@@ -1,5 +1,7 @@
 #include "support/law_support.hpp"
 
+#include "core/gsl_handle.hpp"
+
 #include <gsl/gsl_integration.h>
 #include <memory>
 #include <numbers>
@@ -44,29 +46,31 @@ void plane_basis(const Vec3& n, Vec3& e1, Vec3& e2)
     e2 = n.cross(e1);
 }
 
-namespace {
-struct TableDeleter {
-    void operator()(gsl_integration_glfixed_table* t) const { gsl_integration_glfixed_table_free(t); }
-};
+std::vector<DiskPoint> disk_points(double radius, const Vec3& normal, int radial, int angular)
+{
+    const GslHandle<gsl_integration_glfixed_table> table =
+        gsl_owned(gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(radial)), gsl_integration_glfixed_table_free);
+    Vec3 e1, e2;
+    plane_basis(normal, e1, e2);
+    std::vector<DiskPoint> out;
+    const double d_angle = 2.0 * std::numbers::pi / angular;
+    for (int i = 0; i < radial; ++i) {
+        double r, w;
+        gsl_integration_glfixed_point(0.0, radius, static_cast<std::size_t>(i), &r, &w, table.get());
+        for (int j = 0; j < angular; ++j) {
+            const double angle = (j + 0.5) * d_angle;
+            out.push_back({r * (std::cos(angle) * e1 + std::sin(angle) * e2), w * r * d_angle});   // dA = r dr dangle
+        }
+    }
+    return out;
+}
 
+namespace {
 template <class T, class F>
 T disk_quadrature(double radius, const Vec3& normal, const F& f, int radial_points, int angular_points, T zero)
 {
-    std::unique_ptr<gsl_integration_glfixed_table, TableDeleter> table(
-        gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(radial_points)));
-    Vec3 e1, e2;
-    plane_basis(normal, e1, e2);
     T sum = zero;
-    const double d_angle = 2.0 * std::numbers::pi / angular_points;
-    for (int i = 0; i < radial_points; ++i) {
-        double r, w;
-        gsl_integration_glfixed_point(0.0, radius, static_cast<std::size_t>(i), &r, &w, table.get());
-        for (int j = 0; j < angular_points; ++j) {
-            const double angle = (j + 0.5) * d_angle;
-            const Vec3 p = r * (std::cos(angle) * e1 + std::sin(angle) * e2);
-            sum += (w * r * d_angle) * f(p);   // dA = r dr dangle
-        }
-    }
+    for (const DiskPoint& q : disk_points(radius, normal, radial_points, angular_points)) sum += q.weight * f(q.p);
     return sum;
 }
 }  // namespace

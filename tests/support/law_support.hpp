@@ -95,6 +95,15 @@ inline BallLoads loads_on_balls(const ContactGeometry& g, const Vec3& force_on_a
             g.branch_b.cross(-force_on_a) - couple_on_a};
 }
 
+// Quadrature points of the disk |p| <= radius normal to `normal` (Gauss-Legendre in r,
+// midpoint trapezoid in angle, as disk_integral): weights sum to the area; exact for
+// polynomials of degree <= 2 radial - 2 in p and angular/2 - 1 in the angle.
+struct DiskPoint {
+    Vec3 p;          // in-plane position from the disk centre [m]
+    double weight;   // area element [m^2]
+};
+std::vector<DiskPoint> disk_points(double radius, const Vec3& normal, int radial, int angular);
+
 // Integral of f(p) over the disk |p| <= radius in the plane normal to `normal`
 // (Gauss-Legendre in r, trapezoid in angle): exact to round-off for polynomials of
 // degree <= 2 * radial_points - 2 in p and angular_points/2 - 1 in the angle.
