@@ -47,3 +47,15 @@ add_subdirectory(verification)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)
+
+# `cmake --install build [--prefix DIR]`: the program, and what `verify` and `paper` read
+# (scenes, studies, teaching pages, the theory and the format documents) under
+# share/asphalt-dem, where the installed program finds them (src/app/main.cpp).
+include(GNUInstallDirs)
+install(TARGETS asphalt-dem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(ADEM_SHARE ${CMAKE_INSTALL_DATADIR}/asphalt-dem)
+install(DIRECTORY verification/scenes verification/pages DESTINATION ${ADEM_SHARE}/verification)
+install(DIRECTORY paper/scenes paper/studies DESTINATION ${ADEM_SHARE}/paper)
+install(FILES paper/theory.md paper/equations.md paper/output-format.md paper/README.md
+        DESTINATION ${ADEM_SHARE}/paper)
+install(FILES README.md DESTINATION ${ADEM_SHARE})

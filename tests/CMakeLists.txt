@@ -8,7 +8,8 @@ add_library(adem_test_support STATIC ${ADEM_TEST_SUPPORT})
 target_include_directories(adem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adem_test_support PUBLIC adem adem_oracles GTest::gtest)
 target_compile_definitions(adem_test_support PUBLIC
-  ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ADEM_CLI="$<TARGET_FILE:asphalt-dem>")
+  ADEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ADEM_CLI="$<TARGET_FILE:asphalt-dem>"
+  ADEM_BUILD_DIR="${PROJECT_BINARY_DIR}" ADEM_CMAKE="${CMAKE_COMMAND}")
 foreach(src ${ADEM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -20,6 +20,19 @@ namespace {
 // Progress only on a terminal, never in CI.
 bool interactive() { return isatty(fileno(stderr)) && std::getenv("CI") == nullptr; }
 
+// Where the scenes, studies and pages are: beside an installed program (PREFIX/bin/asphalt-dem
+// reads PREFIX/share/asphalt-dem, `cmake --install`), else the source tree it was built from.
+std::filesystem::path data_root()
+{
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+        const std::filesystem::path share = exe.parent_path().parent_path() / "share" / "asphalt-dem";
+        if (std::filesystem::is_directory(share / "verification" / "scenes", ec)) return share;
+    }
+    return adem::verify::default_source_dir();
+}
+
 int run_command(const std::string& path, const std::string& output_dir, bool quiet, std::int64_t checkpoint_every,
                 const std::string& restart)
 {
@@ -118,7 +131,7 @@ int verify_command(bool full, const std::string& only, const std::string& output
     namespace verify = adem::verify;
     verify::SuiteOptions options;
     if (!output_dir.empty()) options.output_dir = output_dir;
-    options.source_dir = source_dir.empty() ? verify::default_source_dir() : std::filesystem::path(source_dir);
+    options.source_dir = source_dir.empty() ? data_root() : std::filesystem::path(source_dir);
     options.data_dir = data_dir.empty() ? verify::default_data_dir(options.source_dir) : std::filesystem::path(data_dir);
     options.full = full;
     options.only = only;
@@ -184,22 +197,24 @@ int main(int argc, char** argv)
     verify->add_option("-o,--output-dir", verify_dir, "directory for the report (default: results/verification)");
     verify->add_option("--data", verify_data, "laboratory data folder (default: SOURCE/../shared/data if present; "
                                               "cases needing it are skipped without it)");
-    verify->add_option("--source", verify_source, "the source tree whose scenes and pages the cases use "
-                                                  "(default: the tree this program was built from)");
+    verify->add_option("--source", verify_source, "the tree whose scenes and pages the cases use (default: "
+                                                  "PREFIX/share/asphalt-dem of an installed program, else the "
+                                                  "source tree this program was built from)");
     verify->add_flag("-q,--quiet", quiet, "no line per case, only the totals and the file paths");
     bool verify_pages = false;
     verify->add_flag("--update-pages", verify_pages, "rewrite the results region of each run case's teaching page "
                                                      "(SOURCE/verification/pages/NAME.md) from this run");
 
     adem::PaperOptions paper_options;
-    paper_options.studies_dir = adem::verify::default_source_dir() / "paper" / "studies";
+    paper_options.studies_dir = data_root() / "paper" / "studies";
     std::string paper_studies, paper_dir = "results/paper";
     CLI::App* paper = app.add_subcommand("paper", "Run every study of paper/studies (sorted by name) and collect the "
                                                   "paper-comparison figures and DIR/figures.md into one folder.");
     paper->add_flag("--quick", paper_options.quick, "run each study's quick version (about 2 min in all)");
     paper->add_option("-o,--output-dir", paper_dir, "directory for the figures (default: results/paper); the study "
                                                     "runs go to DIR/studies");
-    paper->add_option("--studies", paper_studies, "folder of study files (default: paper/studies of the source tree)");
+    paper->add_option("--studies", paper_studies, "folder of study files (default: paper/studies of the installed "
+                                                          "share/asphalt-dem, else of the source tree)");
     paper->add_flag("-q,--quiet", paper_options.quiet, "print only the figure list");
 
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");

@@ -18,9 +18,19 @@ namespace fs = std::filesystem;
 History lab_history(const std::vector<LabRecord>& records)
 {
     History h;
-    h.columns = {{"time", "s"},         {"axial_strain", "-"},  {"radial_strain", "-"}, {"axial_stress", "Pa"},
-                 {"stress_top", "Pa"},  {"stress_bottom", "Pa"}, {"target_stress", "Pa"}, {"kinetic_energy", "J"},
-                 {"work_in", "J"},      {"bonds_intact", "-"},   {"bonds_broken", "-"},   {"phase", "-"}};
+    h.columns = {
+        {"time", "s", "time; creep: from the end of the stress ramp (negative during it)"},
+        {"axial_strain", "-", "(H0 - H) / H0 from the platen gap, compression positive (theory.md §11.1)"},
+        {"radial_strain", "-", "lateral gauge over the shell balls, expansion positive (theory.md §11.2)"},
+        {"axial_stress", "Pa", "mean of the two platens' forces over the initial area, compression positive"},
+        {"stress_top", "Pa", "top platen's force over the initial area, compression positive"},
+        {"stress_bottom", "Pa", "bottom platen's force over the initial area, compression positive"},
+        {"target_stress", "Pa", "creep: the servo's target stress; uniaxial: 0"},
+        {"kinetic_energy", "J", "kinetic energy of the specimen"},
+        {"work_in", "J", "net work done on the specimen by the platens and loads since the start"},
+        {"bonds_intact", "-", "bonds still intact"},
+        {"bonds_broken", "-", "bonds broken so far"},
+        {"phase", "-", "uniaxial: 0 loading, 1 unloading; creep: 0 stress ramp, 1 hold"}};
     for (const LabRecord& r : records)
         h.rows.push_back({r.time, r.axial_strain, r.radial_strain, r.stress, r.stress_top, r.stress_bottom,
                           r.target_stress, r.kinetic, r.work, r.bonds_intact, r.bonds_broken,

@@ -16,9 +16,10 @@ namespace adem {
 
 namespace {
 
-void add_vector(std::vector<HistoryColumn>& c, const std::string& name, const std::string& unit)
+void add_vector(std::vector<HistoryColumn>& c, const std::string& name, const std::string& unit,
+                const std::string& meaning)
 {
-    for (const char* axis : {"_x", "_y", "_z"}) c.push_back({name + axis, unit});
+    for (const char* axis : {"_x", "_y", "_z"}) c.push_back({name + axis, unit, meaning + ", global " + (axis + 1)});
 }
 void put(std::vector<double>& row, const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); }
 
@@ -45,31 +46,41 @@ std::string bond_name(BallId a, BallId b) { return "bond." + std::to_string(a) +
 
 std::vector<HistoryColumn> history_columns(const Scene& s)
 {
-    std::vector<HistoryColumn> c = {{"time", "s"},           {"step", "-"},          {"kinetic_energy", "J"},
-                                    {"stored_energy", "J"},  {"work_in", "J"},        {"damping_work", "J"},
-                                    {"contacts_active", "-"}, {"bonds_intact", "-"},  {"bonds_broken", "-"}};
+    std::vector<HistoryColumn> c = {
+        {"time", "s", "simulated time t^n"},
+        {"step", "-", "step n"},
+        {"kinetic_energy", "J", "kinetic energy of the free balls and clumps at t^n (theory.md §17.1)"},
+        {"stored_energy", "J", "energy stored in the contact and bond springs (theory.md §17.1)"},
+        {"work_in", "J", "net work done on the balls by walls, prescribed balls, applied loads and gravity since "
+                         "the start (theory.md §17.2)"},
+        {"damping_work", "J", "work removed by local damping since the start (theory.md §7.4)"},
+        {"contacts_active", "-", "contacts whose bodies touch"},
+        {"bonds_intact", "-", "bonds still intact"},
+        {"bonds_broken", "-", "bonds broken so far"}};
     for (const Wall& wall : s.world.walls) {
-        add_vector(c, "wall." + wall.name + ".force", "N");
-        add_vector(c, "wall." + wall.name + ".position", "m");
+        add_vector(c, "wall." + wall.name + ".force", "N", "force the balls exert on wall " + wall.name);
+        add_vector(c, "wall." + wall.name + ".position", "m", "reference point of wall " + wall.name);
     }
     for (BallId i : s.output.track_balls) {
         const std::string b = "ball." + std::to_string(i);
-        add_vector(c, b + ".position", "m");
-        add_vector(c, b + ".velocity", "m/s");
-        add_vector(c, b + ".spin", "rad/s");
-        add_vector(c, b + ".rotation", "rad");
-        add_vector(c, b + ".force", "N");
-        add_vector(c, b + ".moment", "N m");
+        add_vector(c, b + ".position", "m", "centre of ball " + std::to_string(i));
+        add_vector(c, b + ".velocity", "m/s", "velocity v^n of ball " + std::to_string(i));
+        add_vector(c, b + ".spin", "rad/s", "angular velocity omega^n of ball " + std::to_string(i));
+        add_vector(c, b + ".rotation", "rad", "rotation vector (angle times axis) of ball " + std::to_string(i) +
+                                                  "'s orientation, body to global frame");
+        add_vector(c, b + ".force", "N", "contact and bond force on ball " + std::to_string(i));
+        add_vector(c, b + ".moment", "N m", "contact and bond moment on ball " + std::to_string(i) + " about its centre");
     }
     for (auto [a, b] : s.output.track_bonds) {
         const std::string n = bond_name(a, b);
-        c.push_back({n + ".force_n", "N"});
-        add_vector(c, n + ".force_s", "N");
-        c.push_back({n + ".moment_n", "N m"});
-        add_vector(c, n + ".moment_s", "N m");
-        c.push_back({n + ".sigma_max", "Pa"});
-        c.push_back({n + ".tau_max", "Pa"});
-        c.push_back({n + ".intact", "-"});
+        const std::string on_a = " on ball " + std::to_string(a);
+        c.push_back({n + ".force_n", "N", "normal force" + on_a + ", compression positive; 0 once broken"});
+        add_vector(c, n + ".force_s", "N", "shear force" + on_a);
+        c.push_back({n + ".moment_n", "N m", "twisting moment" + on_a + " about the normal (a to b)"});
+        add_vector(c, n + ".moment_s", "N m", "bending moment" + on_a);
+        c.push_back({n + ".sigma_max", "Pa", "largest tensile rim stress (seed Eq. 6), tension positive"});
+        c.push_back({n + ".tau_max", "Pa", "largest shear rim stress (seed Eq. 7)"});
+        c.push_back({n + ".intact", "-", "1 intact, 0 broken"});
     }
     return c;
 }

@@ -248,6 +248,14 @@ void write_strings(hid_t parent, const std::string& name, const std::vector<std:
     set.close("H5Dclose", where);
 }
 
+void write_meaning(hid_t parent, const std::string& name, const std::string& meaning)
+{
+    const std::string where = child_path(parent, name);
+    Id object(check_id(H5Oopen(parent, name.c_str(), H5P_DEFAULT), "H5Oopen", where), H5Oclose);
+    write_attribute(object.get(), "meaning", meaning);
+    object.close("H5Oclose", where);
+}
+
 Id open_group(hid_t parent, const std::string& name)
 {
     const std::string where = child_path(parent, name);

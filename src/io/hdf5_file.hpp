@@ -105,6 +105,10 @@ void write_attribute(hid_t object, const std::string& name, const std::string& v
 
 void write_attribute(hid_t object, const std::string& name, std::uint64_t value);
 
+// A string attribute "meaning" on the object (dataset or group) at `name` below parent: what
+// it holds in words, its sign convention, its codes.
+void write_meaning(hid_t parent, const std::string& name, const std::string& meaning);
+
 // A scalar (rank-0) dataset holding one value; `units` as for write_dataset.
 void write_scalar(hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
                   const void* value, const std::optional<std::string>& units);

@@ -80,15 +80,21 @@ std::vector<double> flat(const std::vector<Quat>& v)
     return out;
 }
 
+// Every dataset carries its unit ("units") and what it holds, in words ("meaning"): the
+// same text as paper/output-format.md.
 template <class T>
-void put(hid_t group, const std::string& name, const std::vector<T>& v, const std::string& units)
+void put(hid_t group, const std::string& name, const std::vector<T>& v, const std::string& units,
+         const std::string& meaning)
 {
     h5::write_dataset<T>(group, name, v, {v.size()}, units);
+    h5::write_meaning(group, name, meaning);
 }
 
-void put3(hid_t group, const std::string& name, const std::vector<Vec3>& v, const std::string& units)
+void put3(hid_t group, const std::string& name, const std::vector<Vec3>& v, const std::string& units,
+          const std::string& meaning)
 {
     h5::write_dataset<double>(group, name, flat(v), {v.size(), 3}, units);
+    h5::write_meaning(group, name, meaning);
 }
 
 void check_snapshot(const Snapshot& s)
@@ -209,16 +215,18 @@ void ResultWriter::add_snapshot(const Snapshot& s)
 
     h5::Id balls = h5::create_group(snap.get(), "balls");
     const hid_t b = balls.get();
-    put3(b, "position", s.position, "m");
-    put3(b, "velocity", s.velocity, "m/s");
-    put3(b, "spin", s.spin, "rad/s");
+    put3(b, "position", s.position, "m", "centre x^n of each ball, global frame");
+    put3(b, "velocity", s.velocity, "m/s", "velocity v^n at the time of the positions (a pebble: its clump's rigid motion)");
+    put3(b, "spin", s.spin, "rad/s", "angular velocity omega^n, global frame");
     h5::write_dataset<double>(b, "orientation", flat(s.orientation), {n, 4}, "-");
-    put(b, "radius", s.radius, "m");
-    put3(b, "force", s.force, "N");
+    h5::write_meaning(b, "orientation", "unit quaternion rotating the ball's body frame into the global frame, "
+                                        "columns w x y z (scalar first)");
+    put(b, "radius", s.radius, "m", "radius");
+    put3(b, "force", s.force, "N", "sum of the contact and bond forces on the ball (no gravity, no applied load)");
     std::vector<std::int32_t> fixed(s.fixed.begin(), s.fixed.end()), id(n);
     for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int32_t>(i);
-    put(b, "fixed", fixed, "-");
-    put(b, "id", id, "-");
+    put(b, "fixed", fixed, "-", "1: motion prescribed, 0: free");
+    put(b, "id", id, "-", "ball id 0..N-1 (the ball's row; the XDMF vertex connectivity)");
     balls.close("H5Gclose", "/snapshots/" + name + "/balls");
 
     h5::Id bonds = h5::create_group(snap.get(), "bonds");
@@ -227,12 +235,13 @@ void ResultWriter::add_snapshot(const Snapshot& s)
     pair.reserve(2 * m);
     for (const auto& [a, bb] : s.bond_pair) pair.insert(pair.end(), {a, bb});
     h5::write_dataset<std::int32_t>(d, "pair", pair, {m, 2}, "-");
-    put(d, "force_n", s.bond_force_n, "N");
-    put3(d, "force_s", s.bond_force_s, "N");
-    put(d, "moment_n", s.bond_moment_n, "N m");
-    put3(d, "moment_s", s.bond_moment_s, "N m");
-    put(d, "sigma_max", s.bond_sigma_max, "Pa");
-    put(d, "tau_max", s.bond_tau_max, "Pa");
+    h5::write_meaning(d, "pair", "ball ids (a, b) of each intact bond, a < b; its normal n points from a to b");
+    put(d, "force_n", s.bond_force_n, "N", "normal force on ball a, compression positive (tension negative)");
+    put3(d, "force_s", s.bond_force_s, "N", "shear force on ball a, in the bond plane");
+    put(d, "moment_n", s.bond_moment_n, "N m", "twisting moment on ball a about n");
+    put3(d, "moment_s", s.bond_moment_s, "N m", "bending moment on ball a, in the bond plane");
+    put(d, "sigma_max", s.bond_sigma_max, "Pa", "largest tensile stress on the bond rim (seed Eq. 6), tension positive");
+    put(d, "tau_max", s.bond_tau_max, "Pa", "largest shear stress on the bond rim (seed Eq. 7)");
     bonds.close("H5Gclose", "/snapshots/" + name + "/bonds");
 
     snap.close("H5Gclose", "/snapshots/" + name);
@@ -251,8 +260,9 @@ void ResultWriter::finish(const History& history, const std::vector<Breakage>& b
         std::vector<double> column;
         column.reserve(history.rows.size());
         for (const auto& row : history.rows) column.push_back(row[j]);
-        h5::write_dataset<double>(hist.get(), history.columns[j].name, column, {column.size()},
-                                  history.columns[j].unit);
+        const HistoryColumn& c = history.columns[j];
+        h5::write_dataset<double>(hist.get(), c.name, column, {column.size()}, c.unit);
+        if (!c.meaning.empty()) h5::write_meaning(hist.get(), c.name, c.meaning);
     }
     hist.close("H5Gclose", "/history");
 
@@ -274,19 +284,15 @@ void ResultWriter::finish(const History& history, const std::vector<Breakage>& b
     }
     h5::Id brk = h5::create_group(root, "breakages");
     const hid_t g = brk.get();
-    put(g, "step", step, "-");
-    put(g, "time", time, "s");
-    put(g, "a", a, "-");
-    put(g, "b", b, "-");
+    put(g, "step", step, "-", "step n in which the bond broke");
+    put(g, "time", time, "s", "time t^n of the breakage");
+    put(g, "a", a, "-", "ball id a of the bond (a < b)");
+    put(g, "b", b, "-", "ball id b of the bond");
     h5::write_dataset<double>(g, "point", flat(point), {k, 3}, "m");
-    put(g, "mode", mode, "-");
-    {
-        h5::Id set(h5::check_id(H5Dopen2(g, "mode", H5P_DEFAULT), "H5Dopen2", "/breakages/mode"), H5Dclose);
-        h5::write_attribute(set.get(), "meaning", "0 none, 1 tension, 2 shear, 3 both");
-        set.close("H5Dclose", "/breakages/mode");
-    }
-    put(g, "sigma_max", sigma, "Pa");
-    put(g, "tau_max", tau, "Pa");
+    h5::write_meaning(g, "point", "contact point of the bond at breakage, global frame");
+    put(g, "mode", mode, "-", "0 none, 1 tension, 2 shear, 3 both");
+    put(g, "sigma_max", sigma, "Pa", "largest tensile rim stress at breakage, tension positive");
+    put(g, "tau_max", tau, "Pa", "largest shear rim stress at breakage");
     brk.close("H5Gclose", "/breakages");
 
     impl_->snapshots.close("H5Gclose", "/snapshots");

@@ -98,11 +98,12 @@ TEST(LabScene, MakesTestsAndReusesTheSpecimen)
     for (double e : u.at("axial_strain")) max_strain = std::max(max_strain, e);
     EXPECT_NEAR(max_strain, 2.0e-4, 2.0e-6);   // turns at the target, within one step's 1e-6 s x 1/s
 
-    // Python reads the results as a user's script would (h5py, csv): the HDF5 history equals
-    // the CSV's numbers and units, snapshots and the breakage log have their shapes.
+    // Python reads the results as a user's script would (h5py, csv, pandas): the HDF5 history
+    // equals the CSV's numbers and units, snapshots and the breakage log have their shapes,
+    // every dataset says what it holds, and the example of paper/output-format.md runs.
     for (const char* t : {"small_uniaxial", "small_creep"}) {
         const std::string cmd = "/usr/bin/python3 '" + test::source_path("tests/io/python_read_check.py").string()
-                                + "' out/" + t + ".h5 out/" + t + ".csv";
+                                + "' out/" + t + ".h5 out/" + t + ".csv out/small_summary.csv";
         const test::CliResult py = test::run_shell(cmd, dir);
         EXPECT_EQ(py.exit_code, 0) << py.output;
     }

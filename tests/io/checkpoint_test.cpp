@@ -12,6 +12,8 @@
 #include "specimen/lattice.hpp"
 #include "support/world_support.hpp"
 
+#include "support/cli.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -377,9 +379,9 @@ World prepared_block(Case c)
 
 fs::path scratch(const std::string& name)
 {
-    // One directory per process: ctest -j runs the cases of this file side by side.
-    const fs::path dir = fs::temp_directory_path() / ("adem_checkpoint_test_" + std::to_string(getpid()));
-    fs::create_directories(dir);
+    // One directory per process (ctest -j runs the cases of this file side by side), removed
+    // when every test passed.
+    static const fs::path dir = test::scratch_dir("checkpoint_test");
     const fs::path p = dir / name;
     std::error_code ec;
     fs::remove_all(p, ec);

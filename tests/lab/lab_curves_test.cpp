@@ -7,6 +7,8 @@
 #include "core/check.hpp"
 #include "oracles/burgers_closed_form.hpp"
 
+#include "support/cli.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,11 +26,7 @@ constexpr double pi = std::numbers::pi;
 
 fs::path scratch()
 {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("adem_lab_curves_" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path dir = test::scratch_dir("lab_curves");   // removed when every test passed
     return dir;
 }
 

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <sstream>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,11 +34,36 @@ CliResult run_shell(const std::string& command, const std::filesystem::path& dir
     return r;
 }
 
+namespace {
+
+// The scratch directories this test program made; removed when it ends with every test
+// passed (kept for inspection after a failure, or with ADEM_KEEP_SCRATCH set).
+std::vector<std::filesystem::path>& scratch_dirs()
+{
+    static std::vector<std::filesystem::path> dirs;
+    return dirs;
+}
+
+void remove_scratch_dirs()
+{
+    const ::testing::UnitTest* t = ::testing::UnitTest::GetInstance();
+    const bool keep = std::getenv("ADEM_KEEP_SCRATCH") != nullptr || !t->Passed();
+    for (const auto& dir : scratch_dirs()) {
+        std::error_code ec;
+        if (keep) std::fprintf(stderr, "scratch directory kept: %s\n", dir.c_str());
+        else std::filesystem::remove_all(dir, ec);
+    }
+}
+
+}  // namespace
+
 std::filesystem::path scratch_dir(const std::string& name)
 {
     const auto dir = std::filesystem::temp_directory_path() / ("adem_test_" + name + "_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
+    if (scratch_dirs().empty()) std::atexit(remove_scratch_dirs);
+    scratch_dirs().push_back(dir);
     return dir;
 }
 

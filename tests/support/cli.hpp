@@ -18,7 +18,8 @@ CliResult run_cli(const std::string& args, const std::filesystem::path& dir);
 // Runs a shell command line with the working directory `dir` (stdout and stderr together).
 CliResult run_shell(const std::string& command, const std::filesystem::path& dir);
 
-// A fresh empty directory under the system temp dir, unique to this test.
+// A fresh empty directory under the system temp dir, unique to this test; removed when the
+// test program ends with every test passed (kept after a failure, or with ADEM_KEEP_SCRATCH).
 std::filesystem::path scratch_dir(const std::string& name);
 
 // Path of a shipped file, e.g. source_path("verification/scenes/cantilever.toml").
