@@ -1,8 +1,9 @@
-// The elastic verification cases (verification/cases/elastic.cpp): every quick case passes
-// against its closed form (theory.md §1-4, §7; the tolerances are the cases' own, each
-// justified in the case and its page), writes the figures it lists; and every case of the
-// whole table has a unique name and a teaching page with the four sections.
-#include "cases/elastic.hpp"
+// The elastic verification cases (verification/cases/elastic/, one file per case): every
+// quick case passes against its closed form (theory.md §1-4, §7, §21-22; the tolerances are
+// the cases' own, each justified in the case and its page), writes the figures it lists and
+// has a teaching page; and every case of the whole table has a unique name and a
+// teaching page with the four sections.
+#include "cases/elastic/elastic_cases.hpp"
 #include "suite/suite.hpp"
 #include "support/cli.hpp"
 
@@ -25,7 +26,7 @@ TEST_P(ElasticCase, PassesItsChecks)
         if (c.name != GetParam()) continue;
         ASSERT_TRUE(c.quick) << "every elastic case is in the quick set";
         CaseContext ctx;
-        ctx.output_dir = test::scratch_dir("elastic_case_" + c.name);
+        ctx.output_dir = adem::test::scratch_dir("elastic_case_" + c.name);
         ctx.source_dir = default_source_dir();
         const CaseResult r = c.run(ctx);
         EXPECT_FALSE(r.skipped) << *r.skipped;

@@ -6,7 +6,7 @@
 
 #include "cases/burgers.hpp"
 #include "cases/continuum.hpp"
-#include "cases/elastic.hpp"
+#include "cases/elastic/elastic_cases.hpp"
 #include "cases/laboratory.hpp"
 
 namespace adem::verify {
