@@ -59,7 +59,7 @@ CaseResult elastic_cantilever(const CaseContext& ctx)
     //
     // Tip deflection, tip rotation and root moment to relative 1e-3 (C4.8): the run stops
     // after a finite relaxation, and 1e-3 is what 30000 damped steps reliably reach (the
-    // observed error is ~1e-6). Every ball's deflection to 1e-3 of the tip value.
+    // observed error is ~3e-7). Every ball's deflection to 1e-3 of the tip value.
     r.checks.push_back(relative_check("tip deflection [m]", tip, w.balls[m].position.y(), 1e-3));
     r.checks.push_back(relative_check("tip rotation [rad]", p * radius * mm * mm / (k_nb * inertia),
                                       run["ball." + std::to_string(m) + ".rotation_z"].back(), 1e-3));

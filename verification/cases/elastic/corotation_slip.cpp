@@ -79,8 +79,10 @@ CaseResult elastic_corotation_slip(const CaseContext& ctx)
             //
             // The deviation is measured against the larger of |F_s| and one increment
             // K_s d dphi, so that the f = 0 run (zero force throughout) is compared on a
-            // meaningful scale. 6000 added increments accumulate a round-off of about
-            // 6000 eps ~ 1e-12; the tolerance 1e-10 is the matrix's (theory.md §10).
+            // meaningful scale. The force is a sum of up to 6000 increments; where the
+            // back-off crosses zero, the round-off of that sum (~1e-13 N) is compared with
+            // one increment (2 mN), so the error there reaches a few 1e-11 (measured 4e-11
+            // at f = 0.5). The tolerance 1e-10 is the matrix's (theory.md §10).
             const double got = res.force_on_a.y();
             const double scale = std::max(k_s * d * (omega * dt), std::abs(expected));
             worst = std::max(worst, std::abs(got - expected) / scale);
@@ -97,7 +99,8 @@ CaseResult elastic_corotation_slip(const CaseContext& ctx)
     }
     figure(ctx, r, "shear_slip.png",
            {"Co-rotation: shear force on A, load 2000 steps then reverse", "step", "F_s,y on A [N]", curves, 1.0, 1.0});
-    r.summary = "Overlap 1 um, K_n = 2e6, K_s = 1e6 N/m, d phi = 1e-6 rad per step: 2000 steps forward, 4000 back.";
+    r.summary = "Overlap 1 um, K_n = 2e6, K_s = 1e6 N/m, d phi = " + fmt(omega * dt) +
+                " rad per step: 2000 steps forward, 4000 back.";
     return r;
 }
 

@@ -108,7 +108,8 @@ CaseResult elastic_local_damping(const CaseContext& ctx)
     }
     figure(ctx, r, "damped_oscillation.png",
            {"Local damping of one spring", "time / damped period T", "x omega / v0", curves, 1.0, 1.0});
-    r.summary = "Oscillator of elastic_central_difference at omega dt = 1e-3, alpha_d = 0.1, 0.3, 0.7; one falling ball.";
+    r.summary = "Oscillator of elastic_central_difference at omega dt = " + fmt(omega_dt) +
+                ", alpha_d = 0.1, 0.3, 0.7; one falling ball.";
     return r;
 }
 

@@ -76,7 +76,8 @@ CaseResult elastic_normal_overlap(const CaseContext& ctx)
            {"Linear contact, oblique normal: F_n against overlap", "overlap delta [um]", "F_n [N]",
             {series("LinearContact::update", computed, "points pt 7"), series("K_n delta (theory.md §1.2)", reference)},
             1e6, 1.0});
-    r.summary = "Normal n = (1, 2, -2)/3, radii 1 and 2 mm, K_n = 2e6 N/m, overlaps 10-200 um.";
+    r.summary = "Normal n = (1, 2, -2)/3, radii 1 and 2 mm, K_n = 2e6 N/m, overlaps " + fmt(overlap_step * 1e6) + "-" +
+                fmt(overlaps * overlap_step * 1e6) + " um.";
     return r;
 }
 

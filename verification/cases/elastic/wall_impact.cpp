@@ -72,7 +72,8 @@ CaseResult elastic_wall_impact(const CaseContext& ctx)
            {"Ball on a rigid wall: contact force", "time [us]", "F_z on the ball [N]",
             {series("engine", comp, "points pt 7 ps 0.5"), series("closed form k_n (v/omega) sin(omega t)", ref)}, 1e6,
             1.0});
-    r.summary = "verification/scenes/wall_impact.toml: drop at " + fmt(v_in) + " m/s on a rigid plane, k_n = 4 R E_c.";
+    r.summary = "verification/scenes/wall_impact.toml: drop at " + fmt(v_in) + " m/s on a plane, K_n = " + fmt(k_n) +
+                " N/m (4 R E_c against a rigid wall).";
     return r;
 }
 
