@@ -1,11 +1,12 @@
 // The elastic verification cases (verification/cases/elastic/, one file per case): every
 // quick case passes against its closed form (theory.md §1-4, §7, §21-22; the tolerances are
 // the cases' own, each justified in the case and its page), writes the figures it lists and
-// has a teaching page; and every case of the whole table has a unique name and a
+// is shown by its teaching page; and every case of the whole table has a unique name and a
 // teaching page with the four sections.
 #include "cases/elastic/elastic_cases.hpp"
 #include "suite/suite.hpp"
 #include "support/cli.hpp"
+#include "verify/page_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,6 +38,7 @@ TEST_P(ElasticCase, PassesItsChecks)
             EXPECT_TRUE(fs::exists(f)) << f;
             EXPECT_GT(fs::file_size(f), 1000u) << f;   // a drawn PNG, not an empty file
         }
+        test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
         return;
     }
     FAIL() << "no case " << GetParam();
