@@ -48,11 +48,11 @@ CaseResult elastic_normal_impact(const CaseContext& ctx)
 
     // ## Comparison
     //
-    // Energy and restitution to 2 (omega dt)^2: twice the bound (omega dt)^2 / 4 of the two
-    // switches of theory.md §21.1, with room to spare. The duration is counted between
-    // history rows, so it is known only to about two steps: 2 dt / T_c on top of that.
-    // Momentum to 1e-12 m/s: the contact forces are equal and opposite, so only round-off
-    // remains.
+    // Energy and restitution to 2 (omega dt)^2, eight times the bound (omega dt)^2 / 4 that
+    // theory.md §21.1 puts on the two switches, yet far below a first-order error ~omega dt.
+    // The duration is counted between history rows, so it is known only to about two steps:
+    // 2 dt / T_c on top of that. Momentum to 1e-12 m/s: the contact forces are equal and
+    // opposite, so only round-off remains.
     const double omega = std::sqrt(k_n / m_star), tol = 2.0 * std::pow(omega * dt, 2);
     const auto& ke = run["kinetic_energy"];
     r.checks.push_back(relative_check("kinetic energy after / before [J]", ke.front(), ke.back(), tol));

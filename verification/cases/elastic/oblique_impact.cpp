@@ -42,10 +42,10 @@ CaseResult elastic_oblique_impact(const CaseContext& ctx)
 
     // ## Comparison
     //
-    // The velocities after: v_z within 2 (omega dt)^2, the bound of the force switches
-    // (theory.md §21.1); v_x within mu times that, since the tangential impulse is mu times
-    // the normal one, plus 1e-12 m/s of round-off (which alone remains at mu = 0). The spin
-    // within 1.2 U_max / (2 R) = 1.2 v_n / (2 R omega) relative: the shortfall of the
+    // The velocities after: v_z within 2 (omega dt)^2, eight times the bound of the force
+    // switches (theory.md §21.1); v_x within mu times that, since the tangential impulse is mu
+    // times the normal one, plus 1e-12 m/s of round-off (which alone remains at mu = 0). The
+    // spin within 1.2 U_max / (2 R) = 1.2 v_n / (2 R omega) relative: the shortfall of the
     // torque arm, with 20 % room for its shape over the contact.
     r.checks.push_back(absolute_check("v_x after [m/s]", v_t - 2 * mu * v_n, run["ball.0.velocity_x"].back(),
                                       mu * tol + 1e-12, "m/s"));

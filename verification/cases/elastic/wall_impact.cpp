@@ -43,8 +43,9 @@ CaseResult elastic_wall_impact(const CaseContext& ctx)
 
     // ## Comparison
     //
-    // Energy and rebound speed to 2 (omega dt)^2, twice the bound of the two force switches
-    // of theory.md §21.1; the duration, counted between history rows, to 2 dt / T_c on top.
+    // Energy and rebound speed to 2 (omega dt)^2, eight times the bound (omega dt)^2 / 4 of the
+    // two force switches of theory.md §21.1; the duration, counted between history rows, to
+    // 2 dt / T_c on top.
     const double tol = 2.0 * std::pow(omega * dt, 2);
     const auto& ke = run["kinetic_energy"];
     r.checks.push_back(relative_check("kinetic energy after / before [J]", ke.front(), ke.back(), tol));
