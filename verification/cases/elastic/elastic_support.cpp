@@ -111,6 +111,21 @@ double contact_duration(const SceneRun& run, const std::string& force_column)
     return first < 0 ? 0.0 : last - first;
 }
 
+std::vector<PlotSeries> through_contact(const SceneRun& run, const std::string& column, double t_contact,
+                                        double omega, const std::function<double(double)>& closed_form,
+                                        const std::string& closed_form_title)
+{
+    const auto& t = run["time"];
+    const auto& y = run[column];
+    Points comp, ref;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        if (t[k] < t_contact - 0.3 * pi / omega || t[k] > t_contact + 1.3 * pi / omega) continue;
+        comp.emplace_back(t[k], y[k]);
+        ref.emplace_back(t[k], closed_form(t[k] - t_contact));
+    }
+    return {series("engine", comp, "points pt 7 ps 0.5"), series(closed_form_title, ref)};
+}
+
 BallOnWall ball_on_wall(const World& read)
 {
     BallOnWall s;

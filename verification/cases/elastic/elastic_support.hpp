@@ -81,6 +81,13 @@ ImpactBall impact_ball(const World& read, BallId i);
 // Time between the first and the last history row with a non-zero force in the column [s].
 double contact_duration(const SceneRun& run, const std::string& force_column);
 
+// The two series of an impact figure: the history column against the closed form f(s) of
+// the time s = t - t_contact since first touch, from 0.3 to 1.3 half periods pi / omega
+// around it.
+std::vector<PlotSeries> through_contact(const SceneRun& run, const std::string& column, double t_contact,
+                                        double omega, const std::function<double(double)>& closed_form,
+                                        const std::string& closed_form_title);
+
 // A ball dropped on the first wall of a shipped impact scene: the ball's own spring in series
 // with the wall's (theory.md §1.1) and the half oscillation it makes while they overlap
 // (theory.md §21.1).

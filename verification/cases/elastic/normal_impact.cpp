@@ -69,21 +69,14 @@ CaseResult elastic_normal_impact(const CaseContext& ctx)
     //
     // The contact begins when the gap between the balls is closed at the relative speed
     // v_before; from then on v_0 = (v_before / 2) cos(omega s) for half a period.
-    const auto& t = run["time"];
-    const auto& v = run["ball.0.velocity_x"];
     const double gap = (b.position - a.position).norm() - a.radius - b.radius;
-    const double t_contact = gap / v_before;
-    Points comp, ref;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-        if (t[k] < t_contact - 0.3 * pi / omega || t[k] > t_contact + 1.3 * pi / omega) continue;
-        comp.emplace_back(t[k], v[k]);
-        const double s = t[k] - t_contact;
-        ref.emplace_back(t[k], 0.5 * v_before * (s < 0 ? 1.0 : s > pi / omega ? -1.0 : std::cos(omega * s)));
-    }
+    const auto half_cosine = [&](double s) {
+        return 0.5 * v_before * (s < 0 ? 1.0 : s > pi / omega ? -1.0 : std::cos(omega * s));
+    };
     figure(ctx, r, "velocity_history.png",
            {"Head-on impact: velocity of ball 0", "time [us]", "v_x [m/s]",
-            {series("engine", comp, "points pt 7 ps 0.5"),
-             series("closed form cos(omega t), omega = sqrt(K_n/m*)", ref)},
+            through_contact(run, "ball.0.velocity_x", gap / v_before, omega, half_cosine,
+                            "closed form cos(omega t), omega = sqrt(K_n/m*)"),
             1e6, 1.0});
     r.summary = "verification/scenes/normal_impact.toml: equal balls meet at " + fmt(0.5 * v_before) +
                 " m/s each; tolerances 2 (omega dt)^2.";

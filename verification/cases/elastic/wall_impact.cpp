@@ -58,21 +58,15 @@ CaseResult elastic_wall_impact(const CaseContext& ctx)
     // ## The figure: the contact force against the half sine
     //
     // Contact begins when the gap between ball and wall is closed at v_in.
-    const auto& t = run["time"];
-    const auto& f = run["ball.0.force_z"];
     const double gap = (ball.position - c.wall.point).dot(c.wall.direction) - ball.radius;
-    const double t_contact = gap / v_in;
-    Points comp, ref;
-    for (std::size_t k = 0; k < t.size(); ++k) {
-        if (t[k] < t_contact - 0.3 * pi / omega || t[k] > t_contact + 1.3 * pi / omega) continue;
-        comp.emplace_back(t[k], f[k]);
-        const double s = t[k] - t_contact;
-        ref.emplace_back(t[k], s < 0 || s > pi / omega ? 0.0 : k_n * v_in * std::sin(omega * s) / omega);
-    }
+    const auto half_sine = [&](double s) {
+        return s < 0 || s > pi / omega ? 0.0 : k_n * v_in * std::sin(omega * s) / omega;
+    };
     figure(ctx, r, "force_history.png",
            {"Ball on a rigid wall: contact force", "time [us]", "F_z on the ball [N]",
-            {series("engine", comp, "points pt 7 ps 0.5"), series("closed form k_n (v/omega) sin(omega t)", ref)}, 1e6,
-            1.0});
+            through_contact(run, "ball.0.force_z", gap / v_in, omega, half_sine,
+                            "closed form k_n (v/omega) sin(omega t)"),
+            1e6, 1.0});
     r.summary = "verification/scenes/wall_impact.toml: drop at " + fmt(v_in) + " m/s on a plane, K_n = " + fmt(k_n) +
                 " N/m (4 R E_c against a rigid wall).";
     return r;
