@@ -1,7 +1,7 @@
 // The Burger's verification cases with --full (CaseContext::full): the wide sweeps
 // (the whole C7.4 grid of dt, tau_m/dt, tau_k/dt and K_k/K_m; C6.3 at alpha_d 0, 0.3, 0.7
 // and tau_m = 50, 100, 200 T_n) pass every check, as `asphalt-dem verify --full` runs them.
-#include "cases/burgers.hpp"
+#include "cases/burgers/burgers_cases.hpp"
 
 #include <gtest/gtest.h>
 

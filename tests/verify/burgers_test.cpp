@@ -1,8 +1,8 @@
-// The Burger's verification cases (verification/cases/burgers.cpp) run as unit tests:
+// The Burger's verification cases (verification/cases/burgers/) run as unit tests:
 // every quick case passes every check, writes the figures it lists, and names its page.
 // Each case compares the engine with a closed form, CVODE, an order or a bound
 // (theory.md §5-§7, matrix §10); the tolerances are reasoned in the case's code.
-#include "cases/burgers.hpp"
+#include "cases/burgers/burgers_cases.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // Each group lives in verification/cases/GROUP.cpp and returns its cases in order.
 #include "suite/case.hpp"
 
-#include "cases/burgers.hpp"
+#include "cases/burgers/burgers_cases.hpp"
 #include "cases/continuum.hpp"
 #include "cases/elastic.hpp"
 #include "cases/laboratory.hpp"
