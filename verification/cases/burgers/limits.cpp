@@ -63,7 +63,8 @@ CaseResult burgers_limits(const CaseContext& ctx)
         {"C_m -> inf, C_k -> 0: spring K_m K_k/(K_m+K_k)", {km, ratio * cm, kk, ck / ratio}, oracle::elastic_spectrum(ks)},
     };
     const int n = static_cast<int>(std::lround(t_end / dt));
-    PlotSpec plot{"C5.4 limits: ramp force of channels with one constant pushed 1e9 to its limit", "t [s]",
+    const std::string pushed = "1e" + std::to_string(std::lround(std::log10(ratio)));   // the ratio as text
+    PlotSpec plot{"C5.4 limits: ramp force of channels with one constant pushed " + pushed + " to its limit", "t [s]",
                   "F / max F of the limit model [-]", {}};
     double worst_all = 0.0;
 
@@ -120,7 +121,7 @@ CaseResult burgers_limits(const CaseContext& ctx)
     // it: the two springs are straight lines, the Maxwell curves saturate, the standard linear
     // solid relaxes towards its long-time stiffness.
     figure(ctx, res, "limits.png", plot);
-    res.summary = "7 limits at ratio 1e9: worst DEM error " + fmt(worst_all) + " of the limit model's max (tolerance 1e-6)";
+    res.summary = "7 limits at ratio " + pushed + ": worst DEM error " + fmt(worst_all) + " of the limit model's max (tolerance 1e-6)";
     return res;
 }
 
