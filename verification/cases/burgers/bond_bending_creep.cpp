@@ -65,7 +65,8 @@ struct CreepRun {
 // whose slow mode is the rolling mode of theory.md §6.4.
 //
 // The time step: a whole number N of steps per discrete slow period, omega dt = 2 sin(pi/N)
-// (theory.md §7.3), the smallest N that keeps dt within 0.9 of the engine's stable estimate.
+// (theory.md §7.3), the smallest N from 8 up that keeps dt within 0.9 of the engine's stable
+// estimate.
 // Then a mean over 5 whole periods cancels the undamped ringing exactly.
 //
 // The lag: from 3 tau_m = 12 tau_k on, when the Kelvin element has forgotten the transient,

@@ -54,9 +54,9 @@ struct BreakRun {
 
 // ## One run through the engine
 //
-// Both balls are prescribed. For stretch ball a moves away at v; for bending the two spin at
-// -+rate/(2 R_bar) about z, so the relative rotation rate is rate/R_bar and the rim moves at
-// `rate`. The unequal radii make the bending also shear the contact point, which loads only
+// Both balls are prescribed. For stretch ball a moves away at v; for bending ball a spins at
+// +rate/(2 R_bar) and ball b at -rate/(2 R_bar) about z, so the relative rotation rate is
+// rate/R_bar and the rim moves at `rate`. The unequal radii make the bending also shear the contact point, which loads only
 // tau_max, and its strength is out of reach. After each step we compare the bond's sigma_max
 // with rate Phi_a(t) and stop at the first breakage.
 BreakRun rate_break(const BurgersFibre& f, double rate, bool bending, int steps)

@@ -30,8 +30,9 @@ namespace {
 
 // ## Parameters
 //
-// The comparison starts after the first 100 periods or so, once the start of the ring (the
-// Kelvin element's response to the jump) is over; the run is about 2272 periods long.
+// The comparison leaves out the first 0.01 s, about 100 of the run's 2272 periods. What a
+// period mean keeps of the ring is proportional to its amplitude, which is largest at the
+// start: counted from t = 0 the worst mean error would be 5.9e-4 F0/K_m instead of 4.7e-4.
 constexpr double settle = 0.01;   // compare the period means from this time on [s]
 
 }  // namespace
