@@ -1,8 +1,9 @@
 // The Burger's verification cases (verification/cases/burgers/) run as unit tests:
-// every quick case passes every check, writes the figures it lists, and names its page.
+// every quick case passes every check, writes the figures it lists, and its page shows a run.
 // Each case compares the engine with a closed form, CVODE, an order or a bound
 // (theory.md §5-§7, matrix §10); the tolerances are reasoned in the case's code.
 #include "cases/burgers/burgers_cases.hpp"
+#include "verify/page_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +62,7 @@ TEST(BurgersVerification, EveryQuickCasePasses)
                                   << k.tolerance;
             if (k.tolerance > 0.0) worst = std::max(worst, k.error / k.tolerance);
         }
+        test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
         EXPECT_FALSE(r.figures.empty()) << c.name;
         for (const auto& f : r.figures) EXPECT_TRUE(std::filesystem::exists(f)) << f;
         std::printf("[ %s ] %.2f s, %zu checks, worst error/tolerance %.3g: %s\n", c.name.c_str(), seconds, r.checks.size(),
