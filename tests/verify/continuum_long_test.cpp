@@ -1,7 +1,7 @@
 // tests/verify/continuum_long_test.cpp -- the --full cases of the continuum group
-// (verification/cases/continuum.cpp): wider Voigt sweep, taller network with finer steps,
+// (verification/cases/continuum/): wider Voigt sweep, taller network with finer steps,
 // the refined coupled check (40 mm specimen, half the time step). Label `long`.
-#include "cases/continuum.hpp"
+#include "cases/continuum/continuum_cases.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,9 @@
 // tests/verify/continuum_test.cpp -- the continuum group of the verification suite
-// (verification/cases/continuum.cpp): the GSL fit recovers known Burger's constants from a
+// (verification/cases/continuum/): the GSL fit recovers known Burger's constants from a
 // closed-form curve, the affine Burger's extension is §8.1 applied per constant (theory.md
 // §9.3), and each quick case passes.
-#include "cases/continuum.hpp"
+#include "cases/continuum/continuum_cases.hpp"
+#include "cases/continuum/continuum_support.hpp"
 
 #include "specimen/bonding.hpp"
 #include "specimen/lattice.hpp"

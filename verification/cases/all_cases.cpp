@@ -5,7 +5,7 @@
 #include "suite/case.hpp"
 
 #include "cases/burgers.hpp"
-#include "cases/continuum.hpp"
+#include "cases/continuum/continuum_cases.hpp"
 #include "cases/elastic.hpp"
 #include "cases/laboratory.hpp"
 
