@@ -1,7 +1,7 @@
-// The laboratory cases of the verification suite (verification/cases/laboratory.cpp):
+// The laboratory cases of the verification suite (verification/cases/laboratory/):
 // each quick case passes, the real-data case is skipped with a reason when the data folder
 // is not given or holds no such file, and passes when ../shared/data is present.
-#include "cases/laboratory.hpp"
+#include "cases/laboratory/laboratory_cases.hpp"
 
 #include <gtest/gtest.h>
 

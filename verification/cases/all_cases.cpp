@@ -7,7 +7,7 @@
 #include "cases/burgers.hpp"
 #include "cases/continuum/continuum_cases.hpp"
 #include "cases/elastic.hpp"
-#include "cases/laboratory.hpp"
+#include "cases/laboratory/laboratory_cases.hpp"
 
 namespace adem::verify {
 
