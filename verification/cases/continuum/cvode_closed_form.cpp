@@ -30,7 +30,7 @@ namespace {
 //
 // The binder of theory.md §9.2's example, whose zero-stress time the theory quotes
 // (tau_m = 2 s, tau_k = 0.5 s). Loading at a constant strain rate to t1 = 1.5 tau_m bends the
-// stress over well before the turn; the creep runs 5 tau_m (20 s), long enough for the Kelvin
+// stress over well before the turn; the creep runs 10 tau_m (20 s), long enough for the Kelvin
 // transient to die out and the steady Maxwell flow to show.
 constexpr oracle::BurgersMaterial binder{.e1 = 2e9, .eta1 = 4e9, .e2 = 1e9, .eta2 = 0.5e9};   // [Pa], [Pa s]
 constexpr double eps_dot = 1e-5;   // strain rate [1/s]

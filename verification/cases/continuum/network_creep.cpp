@@ -90,7 +90,7 @@ constexpr std::size_t records = 400;        // about this many records per run [
 struct NetworkRun {
     std::vector<double> t, u, shape;   // time, mean top displacement (down +), reference shape
     double dt = 0.0, error = 0.0, scale = 0.0, growth = 0.0, growth_ref = 0.0;
-    std::size_t balls = 0, bonds = 0, steps = 0;
+    std::size_t balls = 0, bonds = 0;
 };
 
 NetworkRun run_network(double steps_per_tau_k, double elastic_fraction, int cells_z, double hold_end)
@@ -199,7 +199,6 @@ NetworkRun run_network(double steps_per_tau_k, double elastic_fraction, int cell
             out.u.push_back(u / static_cast<double>(top.size()));
         }
     }
-    out.steps = n_steps;
 
     // ## The reference shape g(t) = int_0^min(t, t_r) J_n(t - s) S'(s) ds
     //

@@ -43,6 +43,12 @@ const char* dsr_source =
     "TFHRC-ABML/Pub_TRB_PolymerModified_PTF, file Data.xlsx, sheet \"Binder Frequency Sweep\" (GPL-3.0 licence "
     "file): lane 1 recovered binder, 0 months, replicate 1 (as extracted in ../shared/data, see its README.md)";
 
+// The file prints |G*|, G' and G'' to 3 significant figures, so each is rounded by at most
+// half a unit of the third digit (5e-3 relative, for a leading digit 1), and delta to one
+// decimal of a degree, rounded by at most 0.05 deg.
+constexpr double printed_rounding = 5e-3;           // of a modulus, relative [-]
+constexpr double printed_phase_rounding = 0.05;     // of delta [deg]
+
 // The binder is taken as incompressible when its shear constants are turned into the uniaxial
 // ones a contact needs (theory.md §14.1: a factor 2 (1 + nu) = 3).
 constexpr double binder_poisson = 0.5;   // nu [-]
@@ -66,9 +72,9 @@ CaseResult laboratory_binder_dsr_burgers(const CaseContext& ctx)
 
     // ## The columns agree with each other: G' = |G*| cos delta and G'' = |G*| sin delta
     //
-    // Each printed value is rounded to 3 significant figures (half a unit of the third digit: up
-    // to 5e-3 relative) and delta to 0.05 deg, so per row
-    // |G' - |G*| cos delta| <= 5e-3 |G'| + 5e-3 |G*| cos delta + |G*| sin delta 0.05 deg.
+    // With the rounding of the printed digits (above), per row
+    // |G' - |G*| cos delta| <= 5e-3 |G'| + 5e-3 |G*| cos delta + |G*| sin delta 0.05 deg,
+    // and the same for G'' with sine and cosine exchanged.
     // The largest ratio of a row's difference to its bound must be at most 1; degrees read as
     // radians, or kPa as Pa, would miss by orders of magnitude.
     const LabTable table = read_lab_table(path, options);
@@ -81,13 +87,13 @@ CaseResult laboratory_binder_dsr_burgers(const CaseContext& ctx)
     }
     if (g_abs && g_store && g_loss && phase) {
         double worst = 0.0;
-        const double dd = 0.05 * deg;
+        const double dd = printed_phase_rounding * deg, rel = printed_rounding;
         for (std::size_t i = 0; i < table.lines.size(); ++i) {
             const double g = g_abs->values[i], d = phase->values[i];
             const double e1 = std::abs(g_store->values[i] - g * std::cos(d))
-                              / (5e-3 * g_store->values[i] + 5e-3 * g * std::cos(d) + g * std::sin(d) * dd);
+                              / (rel * g_store->values[i] + rel * g * std::cos(d) + g * std::sin(d) * dd);
             const double e2 = std::abs(g_loss->values[i] - g * std::sin(d))
-                              / (5e-3 * g_loss->values[i] + 5e-3 * g * std::sin(d) + g * std::cos(d) * dd);
+                              / (rel * g_loss->values[i] + rel * g * std::sin(d) + g * std::cos(d) * dd);
             worst = std::max({worst, e1, e2});
         }
         r.checks.push_back(at_most_check("largest |G' - |G*| cos delta|, |G'' - |G*| sin delta| over its rounding "

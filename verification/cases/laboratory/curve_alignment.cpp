@@ -22,6 +22,7 @@
 
 #include "io/lab_tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -76,7 +77,8 @@ CaseResult laboratory_curve_alignment(const CaseContext& ctx)
     double ms = 0.0;
     for (double y : measured.y) ms += y * y;
     const double rmse_a = (s - 1.0) * std::sqrt(ms / static_cast<double>(measured.y.size()));
-    r.checks.push_back(relative_check("A: RMSE, scaled by 1.05 [Pa]", rmse_a, al_a.rmse, 1e-12));
+    const std::string scaled = "scaled by " + format("%.2f", s), delayed = "delayed by " + format("%.2f", a) + " s";
+    r.checks.push_back(relative_check("A: RMSE, " + scaled + " [Pa]", rmse_a, al_a.rmse, 1e-12));
     r.checks.push_back(relative_check("A: relative peak error [-]", s - 1.0, al_a.peak_error_relative, 1e-12));
     r.checks.push_back(absolute_check("A: time-at-peak error [s]", 0.0, al_a.x_at_peak_error, 1e-12, "s"));
 
@@ -87,7 +89,8 @@ CaseResult laboratory_curve_alignment(const CaseContext& ctx)
     // times; the difference is the interpolation error, at most s |sigma''| h^2 / 8 at each
     // point (theory.md §15.3). Here |sigma''| <= 3 eps_dot |G'(0)| (G of §5 decreasing and
     // convex; the unloading branch adds -2 G'(t - t1)), with G'(0) = -(a1 r1 + a2 r2) from the
-    // relaxation spectrum. The peak and its time are samples of B, hence round-off again.
+    // relaxation spectrum. The common range holds the measured times from a on, counted here
+    // from the measured grid. The peak and its time are samples of B, hence round-off again.
     LabCurve sim_b = measured;
     sim_b.x.clear(), sim_b.y.clear();
     for (int j = 0; j <= 1200; ++j) {
@@ -105,9 +108,10 @@ CaseResult laboratory_curve_alignment(const CaseContext& ctx)
     const oracle::RelaxationSpectrum sp = oracle::relaxation_spectrum(oracle::as_constants(binder));
     const double h = t1 / 800.0;
     const double interp_bound = s * 3.0 * eps_dot * (sp.a1 * sp.r1 + sp.a2 * sp.r2) * h * h / 8.0;
-    r.checks.push_back(relative_check("B: measured points in the common range [-]", 58.0,
+    const double inside = static_cast<double>(std::count_if(tm.begin(), tm.end(), [](double t) { return t >= a; }));
+    r.checks.push_back(relative_check("B: measured points in the common range [-]", inside,
                                       static_cast<double>(al_b.points), 0.0));
-    r.checks.push_back(absolute_check("B: RMSE, scaled by 1.05 and delayed by 0.16 s [Pa] (tolerance: linear "
+    r.checks.push_back(absolute_check("B: RMSE, " + scaled + " and " + delayed + " [Pa] (tolerance: linear "
                                       "interpolation bound)",
                                       rmse_b, al_b.rmse, interp_bound, "Pa"));
     r.checks.push_back(relative_check("B: peak error [Pa]", (s - 1.0) * peak, al_b.peak_error, 1e-12));
@@ -118,8 +122,9 @@ CaseResult laboratory_curve_alignment(const CaseContext& ctx)
     plot_alignment(ctx.output_dir / "alignment_scaled_delayed.png", measured, sim_b, al_b);
     r.figures = {ctx.output_dir / "alignment_scaled.png", ctx.output_dir / "alignment_scaled_delayed.png"};
     r.summary = "RMSE " + format("%.4g", al_b.rmse) + " Pa (" + format("%.2f", 100 * al_b.rmse_relative)
-                + " % of the peak) for 1.05x and 0.16 s; peak +" + format("%.2f", 100 * al_b.peak_error_relative)
-                + " %, time at peak +" + format("%.3f", al_b.x_at_peak_error) + " s, as constructed";
+                + " % of the peak) for " + format("%.2f", s) + "x and " + format("%.2f", a) + " s; peak +"
+                + format("%.2f", 100 * al_b.peak_error_relative) + " %, time at peak +"
+                + format("%.3f", al_b.x_at_peak_error) + " s, as constructed";
     return r;
 }
 
