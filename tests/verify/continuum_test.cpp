@@ -1,9 +1,10 @@
 // tests/verify/continuum_test.cpp -- the continuum group of the verification suite
 // (verification/cases/continuum/): the GSL fit recovers known Burger's constants from a
 // closed-form curve, the affine Burger's extension is §8.1 applied per constant (theory.md
-// §9.3), and each quick case passes.
+// §9.3), and each quick case passes and its teaching page shows a run of it.
 #include "cases/continuum/continuum_cases.hpp"
 #include "cases/continuum/continuum_support.hpp"
+#include "verify/page_check.hpp"
 
 #include "specimen/bonding.hpp"
 #include "specimen/lattice.hpp"
@@ -51,6 +52,7 @@ void expect_passes(const std::string& name)
         EXPECT_TRUE(k.passed) << k.quantity;
     }
     for (const auto& f : r.figures) EXPECT_TRUE(fs::exists(f)) << f;
+    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
 }
 
 }  // namespace
@@ -59,7 +61,7 @@ TEST(ContinuumFit, RecoversBurgersConstantsFromTheClosedForm)
 {
     // A loading branch sigma = eps_dot Phi(t) (theory.md §9.2) of the §9.2 binder over
     // 0..t1 = 3 s (1.5 tau_m, 6 tau_k): noise-free, so the fit must return the constants
-    // to the driver's tolerance; asserted 1e-6 (the brief), measured ~1e-10.
+    // to the driver's tolerance; asserted 1e-6 with margin, measured ~1e-10.
     const oracle::BurgersMaterial truth{2e9, 4e9, 1e9, 0.5e9};
     const double eps_dot = 1e-5;
     std::vector<double> t, s;

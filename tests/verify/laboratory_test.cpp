@@ -1,7 +1,9 @@
 // The laboratory cases of the verification suite (verification/cases/laboratory/):
-// each quick case passes, the real-data case is skipped with a reason when the data folder
-// is not given or holds no such file, and passes when ../shared/data is present.
+// each quick case passes and its teaching page shows a run of it, the real-data case is
+// skipped with a reason when the data folder is not given or holds no such file, and passes
+// when ../shared/data is present.
 #include "cases/laboratory/laboratory_cases.hpp"
+#include "verify/page_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -55,14 +57,18 @@ TEST(LaboratoryCases, ImportFitPasses)
 {
     const std::vector<Case> cases = laboratory_cases();
     const Case& c = find_case(cases, "laboratory_curve_import_fit");
-    expect_passed(c.run(context(c.name, {})));
+    const CaseResult r = c.run(context(c.name, {}));
+    expect_passed(r);
+    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
 }
 
 TEST(LaboratoryCases, AlignmentPasses)
 {
     const std::vector<Case> cases = laboratory_cases();
     const Case& c = find_case(cases, "laboratory_curve_alignment");
-    expect_passed(c.run(context(c.name, {})));
+    const CaseResult r = c.run(context(c.name, {}));
+    expect_passed(r);
+    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
 }
 
 TEST(LaboratoryCases, BinderSkippedWithoutData)
@@ -88,6 +94,7 @@ TEST(LaboratoryCases, BinderPassesWithTheSharedData)
     const CaseResult r = c.run(context(c.name, data));
     expect_passed(r);
     EXPECT_EQ(r.checks.size(), 8u);   // the column consistency and one per temperature (7)
+    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
     std::cout << r.summary << "\n";
 }
 
