@@ -1,13 +1,14 @@
 // verification/cases/all_cases.cpp -- the table of cases, in reading order: the laws
 // (seed Eqs. 1-8), two balls, chains, impacts and time steps, the Burger's model,
 // the elastic micromechanics and the continuum check, then laboratory data.
-// Each group lives in verification/cases/GROUP.cpp and returns its cases in order.
+// Each group lives in verification/cases/GROUP/ (one file per case, the group's table in
+// GROUP_cases.cpp) and returns its cases in order.
 #include "suite/case.hpp"
 
 #include "cases/burgers/burgers_cases.hpp"
-#include "cases/continuum.hpp"
+#include "cases/continuum/continuum_cases.hpp"
 #include "cases/elastic/elastic_cases.hpp"
-#include "cases/laboratory.hpp"
+#include "cases/laboratory/laboratory_cases.hpp"
 
 namespace adem::verify {
 
