@@ -62,7 +62,7 @@ TEST(BurgersVerification, EveryQuickCasePasses)
                                   << k.tolerance;
             if (k.tolerance > 0.0) worst = std::max(worst, k.error / k.tolerance);
         }
-        test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
+        expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
         EXPECT_FALSE(r.figures.empty()) << c.name;
         for (const auto& f : r.figures) EXPECT_TRUE(std::filesystem::exists(f)) << f;
         std::printf("[ %s ] %.2f s, %zu checks, worst error/tolerance %.3g: %s\n", c.name.c_str(), seconds, r.checks.size(),

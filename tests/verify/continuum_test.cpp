@@ -52,7 +52,7 @@ void expect_passes(const std::string& name)
         EXPECT_TRUE(k.passed) << k.quantity;
     }
     for (const auto& f : r.figures) EXPECT_TRUE(fs::exists(f)) << f;
-    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
+    expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ TEST_P(ElasticCase, PassesItsChecks)
         if (c.name != GetParam()) continue;
         ASSERT_TRUE(c.quick) << "every elastic case is in the quick set";
         CaseContext ctx;
-        ctx.output_dir = adem::test::scratch_dir("elastic_case_" + c.name);
+        ctx.output_dir = test::scratch_dir("elastic_case_" + c.name);
         ctx.source_dir = default_source_dir();
         const CaseResult r = c.run(ctx);
         EXPECT_FALSE(r.skipped) << *r.skipped;
@@ -38,7 +38,7 @@ TEST_P(ElasticCase, PassesItsChecks)
             EXPECT_TRUE(fs::exists(f)) << f;
             EXPECT_GT(fs::file_size(f), 1000u) << f;   // a drawn PNG, not an empty file
         }
-        test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
+        expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
         return;
     }
     FAIL() << "no case " << GetParam();
@@ -83,7 +83,8 @@ TEST(VerifyTable, NamesUniqueAndEveryCaseHasItsPage)
         s << in.rdbuf();
         const std::string text = s.str();
         EXPECT_EQ(text.rfind("# ", 0), 0u) << c.name << ": the page starts with its title";
-        for (const char* h : {"\n## Theory", "\n## The scene", "\n## Expected result", "\n## What the plot shows"})
+        for (const char* h : {"\n## Theory", "\n## The scene", "\n## Expected result", "\n## What the plot shows",
+                              "\n## Results of a run", "\n## Try this"})
             EXPECT_NE(text.find(h), std::string::npos) << c.name << ".md lacks " << h + 1;
         if (c.name.rfind("elastic_", 0) == 0) {
             EXPECT_NE(index.str().find("(" + c.name + ".md)"), std::string::npos) << c.name << " not in pages/README.md";

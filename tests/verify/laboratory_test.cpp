@@ -59,7 +59,7 @@ TEST(LaboratoryCases, ImportFitPasses)
     const Case& c = find_case(cases, "laboratory_curve_import_fit");
     const CaseResult r = c.run(context(c.name, {}));
     expect_passed(r);
-    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
+    expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
 }
 
 TEST(LaboratoryCases, AlignmentPasses)
@@ -68,7 +68,7 @@ TEST(LaboratoryCases, AlignmentPasses)
     const Case& c = find_case(cases, "laboratory_curve_alignment");
     const CaseResult r = c.run(context(c.name, {}));
     expect_passed(r);
-    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
+    expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
 }
 
 TEST(LaboratoryCases, BinderSkippedWithoutData)
@@ -94,7 +94,7 @@ TEST(LaboratoryCases, BinderPassesWithTheSharedData)
     const CaseResult r = c.run(context(c.name, data));
     expect_passed(r);
     EXPECT_EQ(r.checks.size(), 8u);   // the column consistency and one per temperature (7)
-    test::expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
+    expect_page_shows(default_source_dir() / "verification" / "pages", c.name, r);
     std::cout << r.summary << "\n";
 }
 

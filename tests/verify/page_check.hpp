@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace adem::verify::test {
+namespace adem::verify {
 
 // The cells of one Markdown table row ("| a | b\| c |" -> {"a", "b| c"}).
 inline std::vector<std::string> table_cells(const std::string& row)
@@ -60,10 +60,11 @@ inline void expect_page_shows(const std::filesystem::path& pages, const std::str
         EXPECT_EQ(rows[k][0], c.quantity) << name << ".md row " << k << hint;
         EXPECT_EQ(rows[k][6] == "yes", c.passed) << name << ".md row " << k << hint;
         const double shown = std::strtod(rows[k][1].c_str(), nullptr);
-        if (std::isfinite(c.reference))
+        if (std::isfinite(c.reference)) {
             EXPECT_LE(std::abs(shown - c.reference), 1e-3 * std::abs(c.reference) + 1e-300)
                 << name << ".md row " << k << ": reference " << rows[k][1] << " vs the run's " << c.reference << hint;
+        }
     }
 }
 
-}  // namespace adem::verify::test
+}  // namespace adem::verify

@@ -28,7 +28,6 @@
 #include "lab/lab_tests.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace adem::verify {
@@ -70,7 +69,6 @@ double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b)
 // What the case measures, checked or reported.
 struct CoupledNumbers {
     std::size_t balls = 0, bonds = 0;
-    double seconds = 0.0;
     BurgersFit fit;
     BurgersMaterial affine;
     double e_v_inst = 0.0;   // affine axial modulus of all the instantaneous springs (bonds K_m + contacts)
@@ -89,7 +87,6 @@ CaseResult continuum_coupled(const CaseContext& ctx) { return coupled_at(ctx, qu
 CaseResult coupled_at(const CaseContext& ctx, const CoupledSize& size)
 {
     CaseResult r;
-    const auto start = std::chrono::steady_clock::now();
     // ## The DEM runs
     Scene scene;
     SpecimenSpec spec = scene_specimen(ctx, "dense_graded.toml", &scene, size.mould, size.solid_fraction);
@@ -233,7 +230,6 @@ CaseResult coupled_at(const CaseContext& ctx, const CoupledSize& size)
     const double se_rel = k.fit.standard_error.e1 / m.e1;
     r.checks.push_back(at_most_check("fitted E1 <= E_V,inst (1 + 3 s.e.) [Pa]", k.e_v_inst * (1.0 + 3.0 * se_rel), m.e1));
     r.checks.push_back(at_least_check("E1 / E_V,inst >= 0.2 (§8.2 calibrated band) [-]", 0.2, m.e1 / k.e_v_inst));
-    k.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     auto constants = [](const BurgersFit& f) {
         const BurgersMaterial& x = f.material;
@@ -243,12 +239,12 @@ CaseResult coupled_at(const CaseContext& ctx, const CoupledSize& size)
                       x.e1, e.e1, x.eta1, e.eta1, x.e2, e.e2, x.eta2, e.eta2, 1e3 * x.eta1 / x.e1, 1e3 * x.eta2 / x.e2);
     };
     r.summary = format(
-        "%zu balls, %zu bonds, %.0f s. Fit to loading and unloading: %s; RMS residual %.3f of peak, creep prediction %.3f "
+        "%zu balls, %zu bonds. Fit to loading and unloading: %s; RMS residual %.3f of peak, creep prediction %.3f "
         "of final strain, t0 %.3f ms (the DEM left the platen at %.3f ms); best of 9 starts (the affine start alone: "
         "chi^2 %.3g times the best). Fit to loading alone: %s; RMS %.3f, unloading prediction to its t0 %.3f, creep "
         "prediction %.3f. Affine: E1 = %.3g, eta1 = %.3g, E2 = %.3g, eta2 = %.3g (tau_m %.3g ms, tau_k %.3g ms), loading "
         "%.3f (one scale: RMS %.3f), unloading %.3f, creep %.3f; E_V,inst = %.3g Pa, E1/E_V,inst = %.3f, E1/E1_V = %.3f",
-        k.balls, k.bonds, k.seconds, constants(k.fit).c_str(), k.fit_rms, k.creep_max, 1e3 * k.t0_fit, 1e3 * k.t0_dem,
+        k.balls, k.bonds, constants(k.fit).c_str(), k.fit_rms, k.creep_max, 1e3 * k.t0_fit, 1e3 * k.t0_dem,
         k.first_start_chi2_ratio, constants(k.fit_loading).c_str(), k.loading_rms, k.loading_unload, k.loading_creep,
         k.affine.e1, k.affine.eta1, k.affine.e2, k.affine.eta2, 1e3 * k.affine.eta1 / k.affine.e1,
         1e3 * k.affine.eta2 / k.affine.e2, k.affine_load, k.affine_scaled_load, k.affine_unload, k.affine_creep, k.e_v_inst,
