@@ -112,4 +112,24 @@ inline ContactGeometry ball_surface_geometry(const BodyMotion& a, double r_a, co
     return g;
 }
 
+// The relative motion of a with respect to b over one step dt, split on the normal (theory.md
+// §0.3): approach du_n (> 0 closes the pair), shear displacement du_s (in the plane), twist
+// dtheta_n about n and bending dtheta_s (in the plane). What every bond law integrates.
+struct StepIncrements {
+    double du_n = 0.0;                // [m]
+    Vec3 du_s = Vec3::Zero();         // [m]
+    double dtheta_n = 0.0;            // [rad]
+    Vec3 dtheta_s = Vec3::Zero();     // [rad]
+};
+inline StepIncrements step_increments(const ContactGeometry& g, double dt)
+{
+    StepIncrements d;
+    d.du_n = g.normal_velocity() * dt;
+    d.du_s = g.shear_velocity() * dt;
+    const Vec3 dtheta = g.relative_spin * dt;
+    d.dtheta_n = dtheta.dot(g.normal);
+    d.dtheta_s = dtheta - d.dtheta_n * g.normal;
+    return d;
+}
+
 }  // namespace adem

@@ -10,7 +10,7 @@ namespace adem {
 struct HistoryColumn {
     std::string name;      // e.g. "time", "wall.top.force_z"
     std::string unit;      // e.g. "s", "N", "-"
-    std::string meaning;   // in words, with its sign convention or codes (HDF5 attribute "meaning")
+    std::string meaning{}; // in words, with its sign convention or codes (HDF5 attribute "meaning")
 };
 
 struct History {

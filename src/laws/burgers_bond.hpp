@@ -117,16 +117,12 @@ BurgersBond::update(const Params& p, const State& s, const ContactGeometry& g, d
         next.bending.u_kelvin = carried_into_plane(s.bending.u_kelvin, s.normal_dir, n, psi);
     }
     next.normal_dir = n;
-    const double du_n = g.normal_velocity() * dt;             // theory.md §0.3, approach > 0
-    const Vec3 du_s = g.shear_velocity() * dt;
-    const Vec3 dtheta = g.relative_spin * dt;
-    const double dtheta_n = dtheta.dot(n);
-    const Vec3 dtheta_s = dtheta - dtheta_n * n;
+    const StepIncrements d = step_increments(g, dt);          // theory.md §0.3, approach > 0
 
-    next.normal = BurgersChannel::update(p.normal, next.normal, du_n, dt);        // theory.md §6.1
-    next.shear = BurgersChannel::update<Vec3>(p.shear, next.shear, Vec3(-du_s), dt);
-    next.twist = BurgersChannel::update(p.twist, next.twist, -dtheta_n, dt);
-    next.bending = BurgersChannel::update<Vec3>(p.bending, next.bending, Vec3(-dtheta_s), dt);
+    next.normal = BurgersChannel::update(p.normal, next.normal, d.du_n, dt);      // theory.md §6.1
+    next.shear = BurgersChannel::update<Vec3>(p.shear, next.shear, Vec3(-d.du_s), dt);
+    next.twist = BurgersChannel::update(p.twist, next.twist, -d.dtheta_n, dt);
+    next.bending = BurgersChannel::update<Vec3>(p.bending, next.bending, Vec3(-d.dtheta_s), dt);
 
     r.sigma_max = rim_sigma_max(p.area, p.inertia, p.radius, next.normal.force, next.bending.force);   // seed Eq. 6
     r.tau_max = rim_tau_max(p.area, p.polar, p.radius, next.shear.force, next.twist.force);            // seed Eq. 7

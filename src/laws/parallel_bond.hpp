@@ -99,16 +99,12 @@ ParallelBond::update(const Params& p, const State& s, const ContactGeometry& g, 
         next.moment_s = carried_into_plane(s.moment_s, s.normal, n, psi);
     }
     next.normal = n;
-    const double du_n = g.normal_velocity() * dt;           // theory.md §0.3, approach > 0
-    const Vec3 du_s = g.shear_velocity() * dt;
-    const Vec3 dtheta = g.relative_spin * dt;
-    const double dtheta_n = dtheta.dot(n);
-    const Vec3 dtheta_s = dtheta - dtheta_n * n;
+    const StepIncrements d = step_increments(g, dt);        // theory.md §0.3, approach > 0
 
-    next.force_n += p.k_n * p.area * du_n;                  // seed Eq. 5: K = K_nb A
-    next.force_s -= p.k_s * p.area * du_s;                  // theory.md §2.2 (shear, K_sb A)
-    next.moment_n -= p.k_s * p.polar * dtheta_n;            // twisting on J
-    next.moment_s -= p.k_n * p.inertia * dtheta_s;          // bending on I
+    next.force_n += p.k_n * p.area * d.du_n;                // seed Eq. 5: K = K_nb A
+    next.force_s -= p.k_s * p.area * d.du_s;                // theory.md §2.2 (shear, K_sb A)
+    next.moment_n -= p.k_s * p.polar * d.dtheta_n;          // twisting on J
+    next.moment_s -= p.k_n * p.inertia * d.dtheta_s;        // bending on I
 
     r.sigma_max = sigma_max(p, next.force_n, next.moment_s);
     r.tau_max = tau_max(p, next.force_s, next.moment_n);

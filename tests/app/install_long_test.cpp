@@ -16,17 +16,11 @@ TEST(InstallLong, TheInstalledProgramMakesThePaperFigures)
 {
     const fs::path root = test::scratch_dir("install_paper");
     const fs::path prefix = root / "prefix";
-    const auto quoted = [](const fs::path& p) {
-        std::string s = "'";
-        s += p.string();
-        s += '\'';
-        return s;
-    };
     const test::CliResult i =
-        test::run_shell(quoted(ADEM_CMAKE) + " --install " + quoted(ADEM_BUILD_DIR) + " --prefix " + quoted(prefix), root);
+        test::run_shell(test::quoted(ADEM_CMAKE) + " --install " + test::quoted(ADEM_BUILD_DIR) + " --prefix " + test::quoted(prefix), root);
     ASSERT_EQ(i.exit_code, 0) << i.output;
     const test::CliResult r =
-        test::run_shell(std::string("CI=true ") + quoted(prefix / "bin" / "asphalt-dem") + " paper -q --quick -o out", root);
+        test::run_shell(std::string("CI=true ") + test::quoted(prefix / "bin" / "asphalt-dem") + " paper -q --quick -o out", root);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(fs::exists(root / "out" / "figures.md"));
     EXPECT_TRUE(fs::exists(root / "out" / "stress_strain_speeds.png"));

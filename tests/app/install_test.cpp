@@ -14,20 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A path in single quotes for the shell.
-std::string quoted(const fs::path& p)
-{
-    std::string s = "'";
-    s += p.string();
-    s += '\'';
-    return s;
-}
-
 fs::path install_into(const std::string& name)
 {
     const fs::path prefix = test::scratch_dir(name) / "prefix";
     const test::CliResult r = test::run_shell(
-        quoted(ADEM_CMAKE) + " --install " + quoted(ADEM_BUILD_DIR) + " --prefix " + quoted(prefix), prefix.parent_path());
+        test::quoted(ADEM_CMAKE) + " --install " + test::quoted(ADEM_BUILD_DIR) + " --prefix " + test::quoted(prefix), prefix.parent_path());
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return prefix;
 }
@@ -49,7 +40,7 @@ TEST(Install, ProgramScenesStudiesAndPagesLandUnderThePrefix)
                               share / "paper" / "studies" / "friction.toml", share / "paper" / "theory.md",
                               share / "paper" / "output-format.md", share / "README.md"})
         EXPECT_TRUE(fs::exists(f)) << f;
-    const test::CliResult v = test::run_shell(quoted(prefix / "bin" / "asphalt-dem") + " --version", prefix);
+    const test::CliResult v = test::run_shell(test::quoted(prefix / "bin" / "asphalt-dem") + " --version", prefix);
     EXPECT_EQ(v.exit_code, 0) << v.output;
     EXPECT_EQ(v.output.rfind("asphalt-dem " ADEM_VERSION " (commit ", 0), 0u) << v.output;
 }
@@ -62,14 +53,14 @@ TEST(Install, TheInstalledProgramVerifiesAndChecksFromItsOwnCopy)
     const fs::path work = prefix.parent_path() / "work";
     fs::create_directories(work);
     const test::CliResult r =
-        test::run_shell(std::string("CI=true ") + quoted(exe) + " verify -q --only elastic_two_ball_stretch -o out", work);
+        test::run_shell(std::string("CI=true ") + test::quoted(exe) + " verify -q --only elastic_two_ball_stretch -o out", work);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     // The report links the teaching page of the installed copy, not of the source tree.
     const std::string report = text_of(work / "out" / "report.md");
     EXPECT_NE(report.find("elastic_two_ball_stretch.md"), std::string::npos);
     EXPECT_EQ(report.find(ADEM_SOURCE_DIR), std::string::npos) << "the installed program read the source tree";
     const test::CliResult c =
-        test::run_shell(quoted(exe) + " check " + quoted(share / "verification" / "scenes" / "cantilever.toml"), work);
+        test::run_shell(test::quoted(exe) + " check " + test::quoted(share / "verification" / "scenes" / "cantilever.toml"), work);
     EXPECT_EQ(c.exit_code, 0) << c.output;
 }
 

@@ -98,8 +98,9 @@ TEST(IncludeLayers, EveryFolderIsInALayer)
     for (const char* top : {"src", "verification", "benchmarks"})
         for (const auto& e : fs::recursive_directory_iterator(root / top)) {
             const std::string ext = e.path().extension().string();
-            if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp"))
+            if (e.is_regular_file() && (ext == ".cpp" || ext == ".hpp")) {
                 EXPECT_GE(layer_of(fs::relative(e.path(), root).string()), 0) << e.path();
+            }
         }
 }
 

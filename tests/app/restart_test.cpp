@@ -48,7 +48,7 @@ struct Pair {
 Pair run_both(const std::string& tag, const fs::path& scene, const std::string& stem, int every)
 {
     const fs::path dir = test::scratch_dir("restart_" + tag);
-    const std::string s = "'" + scene.string() + "'";
+    const std::string s = test::quoted(scene);
     const test::CliResult full = test::run_cli("run -q " + s + " -o full", dir);
     EXPECT_EQ(full.exit_code, 0) << full.output;
     const test::CliResult saved = test::run_cli("run -q " + s + " -o part --checkpoint-every " + std::to_string(every), dir);
@@ -106,8 +106,8 @@ TEST(RestartIdentity, BurgersBondAcrossAScheduledReversal)
 TEST(RestartInput, ForeignCheckpointIsRefused)
 {
     const fs::path dir = test::scratch_dir("restart_refused");
-    const std::string rate = "'" + test::source_path("verification/scenes/two_ball_burgers_rate.toml").string() + "'";
-    const std::string stretch = "'" + test::source_path("verification/scenes/two_ball_stretch.toml").string() + "'";
+    const std::string rate = test::quoted(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    const std::string stretch = test::quoted(test::source_path("verification/scenes/two_ball_stretch.toml"));
     ASSERT_EQ(test::run_cli("run -q " + rate + " -o a --checkpoint-every 1000", dir).exit_code, 0);
     const test::CliResult r =
         test::run_cli("run -q " + stretch + " -o b --restart a/two_ball_burgers_rate_checkpoint.h5", dir);
@@ -118,7 +118,7 @@ TEST(RestartInput, ForeignCheckpointIsRefused)
     EXPECT_FALSE(fs::exists(dir / "b" / "two_ball_stretch.csv"));
 
     // A [specimen] scene's tests start from its saved specimen; --restart is refused there.
-    const std::string lab = "'" + test::source_path("paper/scenes/dense_graded.toml").string() + "'";
+    const std::string lab = test::quoted(test::source_path("paper/scenes/dense_graded.toml"));
     const test::CliResult s = test::run_cli("run -q " + lab + " -o c --restart a/two_ball_burgers_rate_checkpoint.h5", dir);
     EXPECT_EQ(s.exit_code, 2) << s.output;
     EXPECT_NE(s.output.find("--restart"), std::string::npos) << s.output;

@@ -67,6 +67,14 @@ std::filesystem::path scratch_dir(const std::string& name)
     return dir;
 }
 
+std::string quoted(const std::filesystem::path& p)
+{
+    std::string s = "'";   // built up: GCC 12 warns (-Wrestrict, a false alarm) on "'" + std::string&&
+    s += p.string();
+    s += '\'';
+    return s;
+}
+
 std::filesystem::path source_path(const std::string& relative) { return std::filesystem::path(ADEM_SOURCE_DIR) / relative; }
 
 Columns read_history(const std::filesystem::path& csv)

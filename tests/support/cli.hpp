@@ -22,6 +22,9 @@ CliResult run_shell(const std::string& command, const std::filesystem::path& dir
 // test program ends with every test passed (kept after a failure, or with ADEM_KEEP_SCRATCH).
 std::filesystem::path scratch_dir(const std::string& name);
 
+// The path in single quotes, for a shell command line.
+std::string quoted(const std::filesystem::path& p);
+
 // Path of a shipped file, e.g. source_path("verification/scenes/cantilever.toml").
 std::filesystem::path source_path(const std::string& relative);
 

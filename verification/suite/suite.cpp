@@ -203,7 +203,10 @@ void update_page(const fs::path& page, const CaseRecord& c)
         throw std::runtime_error(page.string() + " has no results region: add the lines \"" + page_results_begin +
                                  "\" and \"" + page_results_end + "\"");
     const std::size_t from = begin + std::string(page_results_begin).size();
-    s.replace(from, end - from, "\n" + page_results_text(c) + "\n");
+    std::string region = "\n";   // built up: GCC 12 warns (-Wrestrict, a false alarm) on "\n" + std::string&&
+    region += page_results_text(c);
+    region += '\n';
+    s.replace(from, end - from, region);
     write_file_atomically(page, s);
 }
 

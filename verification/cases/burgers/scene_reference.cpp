@@ -13,7 +13,9 @@ namespace {
 
 std::string vector_text(const Vec3& v)
 {
-    return "[" + format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+    std::string s = "[";   // built up: GCC 12 warns (-Wrestrict, a false alarm) on "[" + std::string&&
+    s += format_number(v.x()) + ", " + format_number(v.y()) + ", " + format_number(v.z()) + "]";
+    return s;
 }
 
 std::string entry_path(const ScheduledChange& c) { return "schedule[" + std::to_string(c.entry) + "]"; }
