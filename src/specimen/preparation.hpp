@@ -16,9 +16,10 @@
 // 3. The mould (wall "mould") is removed when remove_mould; the specimen relaxes the
 //    radial contact forces the mould held: it is cycled with local damping until
 //    unbalanced_force_ratio() < settle_ratio.
-// 4. The World is reset to a start: time 0, step 0, energy ledger zero, velocities
-//    and spins zero, not prepared; dt = dt_safety x the estimate with the bonds, and
-//    Settings::auto_dt_safety = dt_safety: the tests follow the estimate at every
+// 4. The World is reset to a start (engine/changes.hpp restart_at_rest): time 0, step 0,
+//    energy ledger zero, velocities and spins zero, not prepared. Its time-step rule is
+//    Settings::dt_safety = dt_safety with dt_follows_estimate: prepare() takes dt =
+//    dt_safety x the estimate with the bonds, and the tests follow the estimate at every
 //    neighbour-list rebuild, as new contacts form under load.
 #pragma once
 #include "specimen/bonding.hpp"
