@@ -474,7 +474,7 @@ int run(const Options& o)
         return *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.trick == trick && r.x == x; });
     };
     // Leapfrog is second order: halving dt from 0.8 to 0.4 of the limit leaves 3/4 of the
-    // 0.8 error in the difference; 1 % is the brief's first tier (measured 0.13 %).
+    // 0.8 error in the difference; 1 % is the tighter of the two accuracy tiers (measured 0.13 %).
     check("dt fraction 0.8 vs 0.4: worst error", worst(find("dt fraction", def.dt_safety)), 0.0, 0.01);
     // Dimensional analysis: Burger's time x 3 leaves the quasi-static response unchanged; what
     // differs is inertia, O(E_kin/W = 5e-3 at x 3), plus the 0.8 dt error (0.13 %): 1 % bound (measured 0.28 %).

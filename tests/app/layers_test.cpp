@@ -114,12 +114,14 @@ TEST(IncludeLayers, TheReadmeShowsTheSameOrder)
     EXPECT_NE(text.str().find(line), std::string::npos) << "README.md should show the layers as\n" << line;
 }
 
-// No two source files share a name in different folders (README.md and CMakeLists.txt are
-// the conventional names of a folder's index and build file).
+// No two files share a name in different folders (README.md and CMakeLists.txt are the
+// conventional names of a folder's index and build file), and no two C++ sources share a
+// stem in different folders (a .hpp and its .cpp sit in one folder; a case's .cpp and the
+// scene .toml it runs may share one).
 TEST(IncludeLayers, NoTwoFilesShareAName)
 {
     const fs::path root = test::source_path("");
-    std::map<std::string, std::string> seen;
+    std::map<std::string, std::string> seen, stems;
     for (const char* top : {"src", "verification", "benchmarks", "tests", "paper"})
         for (const auto& e : fs::recursive_directory_iterator(root / top)) {
             if (!e.is_regular_file()) continue;
@@ -128,6 +130,13 @@ TEST(IncludeLayers, NoTwoFilesShareAName)
             const std::string where = fs::relative(e.path(), root).string();
             const auto [it, fresh] = seen.emplace(name, where);
             EXPECT_TRUE(fresh) << where << " and " << it->second << " share a name";
+            const std::string ext = e.path().extension().string();
+            if (ext == ".cpp" || ext == ".hpp") {
+                const std::string folder = e.path().parent_path().string();
+                const auto [s, first] = stems.emplace(e.path().stem().string(), folder);
+                EXPECT_TRUE(first || s->second == folder)
+                    << where << " shares its stem with a source in " << fs::relative(s->second, root).string();
+            }
         }
 }
 
