@@ -2,6 +2,7 @@
 // every quick case passes every check, writes the figures it lists, and its page shows a run.
 // Each case compares the engine with a closed form, CVODE, an order or a bound
 // (theory.md §5-§7, matrix §10); the tolerances are reasoned in the case's code.
+#include "support/cli.hpp"
 #include "cases/burgers/burgers_cases.hpp"
 #include "verify/page_check.hpp"
 
@@ -18,9 +19,7 @@ namespace {
 CaseContext context_for(const Case& c)
 {
     CaseContext ctx;
-    ctx.output_dir = std::filesystem::temp_directory_path() / "adem_verify_burgers_test" / c.name;
-    std::filesystem::remove_all(ctx.output_dir);
-    std::filesystem::create_directories(ctx.output_dir);
+    ctx.output_dir = test::scratch_dir("verify_burgers_" + c.name);   // removed when every test passed
     ctx.source_dir = ADEM_SOURCE_DIR;
     return ctx;
 }

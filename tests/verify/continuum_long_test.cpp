@@ -1,6 +1,7 @@
 // tests/verify/continuum_long_test.cpp -- the --full cases of the continuum group
 // (verification/cases/continuum/): wider Voigt sweep, taller network with finer steps,
 // the refined coupled check (40 mm specimen, half the time step). Label `long`.
+#include "support/cli.hpp"
 #include "cases/continuum/continuum_cases.hpp"
 
 #include <gtest/gtest.h>
@@ -19,8 +20,7 @@ void expect_passes(const std::string& name)
     for (const Case& c : continuum_cases()) {
         if (c.name != name) continue;
         CaseContext ctx;
-        ctx.output_dir = fs::temp_directory_path() / ("adem_continuum_long_" + std::to_string(::getpid())) / name;
-        fs::create_directories(ctx.output_dir);
+        ctx.output_dir = test::scratch_dir("continuum_long_" + name);   // removed when every test passed
         ctx.source_dir = ADEM_SOURCE_DIR;
         ctx.full = true;
         const CaseResult r = c.run(ctx);

@@ -2,6 +2,7 @@
 // (verification/cases/continuum/): the GSL fit recovers known Burger's constants from a
 // closed-form curve, the affine Burger's extension is §8.1 applied per constant (theory.md
 // §9.3), and each quick case passes and its teaching page shows a run of it.
+#include "support/cli.hpp"
 #include "cases/continuum/continuum_cases.hpp"
 #include "cases/continuum/continuum_support.hpp"
 #include "verify/page_check.hpp"
@@ -25,8 +26,7 @@ namespace fs = std::filesystem;
 CaseContext context(const std::string& name)
 {
     CaseContext c;
-    c.output_dir = fs::temp_directory_path() / ("adem_continuum_test_" + std::to_string(::getpid())) / name;
-    fs::create_directories(c.output_dir);
+    c.output_dir = test::scratch_dir("continuum_" + name);   // removed when every test passed
     c.source_dir = ADEM_SOURCE_DIR;
     return c;
 }

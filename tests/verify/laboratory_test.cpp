@@ -2,6 +2,7 @@
 // each quick case passes and its teaching page shows a run of it, the real-data case is
 // skipped with a reason when the data folder is not given or holds no such file, and passes
 // when ../shared/data is present.
+#include "support/cli.hpp"
 #include "cases/laboratory/laboratory_cases.hpp"
 #include "verify/page_check.hpp"
 
@@ -25,8 +26,7 @@ const Case& find_case(const std::vector<Case>& cases, const std::string& name)
 CaseContext context(const std::string& name, fs::path data_dir)
 {
     CaseContext ctx;
-    ctx.output_dir = fs::temp_directory_path() / ("adem_laboratory_" + std::to_string(::getpid())) / name;
-    fs::create_directories(ctx.output_dir);
+    ctx.output_dir = test::scratch_dir("laboratory_" + name);   // removed when every test passed
     ctx.source_dir = ADEM_SOURCE_DIR;
     ctx.data_dir = std::move(data_dir);
     return ctx;
