@@ -10,6 +10,7 @@
 #include "suite/suite.hpp"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -33,10 +34,10 @@ std::filesystem::path data_root()
     return adem::verify::default_source_dir();
 }
 
-int run_command(const std::string& path, const std::string& output_dir, bool quiet, std::int64_t checkpoint_every,
-                const std::string& restart)
+int run_command(const std::string& path, const std::vector<std::string>& sets, const std::string& output_dir, bool quiet,
+                std::int64_t checkpoint_every, const std::string& restart)
 {
-    adem::Scene scene = adem::read_scene(path);
+    adem::Scene scene = adem::read_scene(path, sets);
     adem::RunOptions options;
     options.output_directory = output_dir;
     options.checkpoint_every = checkpoint_every;
@@ -73,9 +74,9 @@ int run_command(const std::string& path, const std::string& output_dir, bool qui
     return 0;
 }
 
-int check_command(const std::string& path)
+int check_command(const std::string& path, const std::vector<std::string>& sets)
 {
-    adem::Scene scene = adem::read_scene(path);
+    adem::Scene scene = adem::read_scene(path, sets);
     if (scene.specimen) {
         const auto& p = scene.specimen->packing;
         std::cout << "scene " << scene.name << " is valid: specimen " << p.mould_diameter_m << " m x "
@@ -87,7 +88,7 @@ int check_command(const std::string& path)
     adem::prepare_scene(scene);
     const adem::TimeStepEstimate est = adem::estimate_critical_time_step(scene.world);
     std::cout << "scene " << scene.name << " is valid: " << scene.world.balls.size() << " balls, "
-              << scene.world.bonds.size() << " bonds, " << scene.world.walls.size() << " walls, "
+              << scene.world.bond_count() << " bonds, " << scene.world.walls.size() << " walls, "
               << scene.world.contact_candidates() << " candidate contacts\n"
               << "  dt = " << scene.world.settings.dt << " s, estimated stable limit " << est.dt << " s ("
               << est.describe() << "), " << scene.steps << " steps\n";
@@ -144,6 +145,19 @@ int verify_command(bool full, const std::string& only, const std::string& output
     return r.failed == 0 ? 0 : 4;
 }
 
+// A whole number of steps >= 1, for CLI11 (its own range check prints the range of a double).
+std::string positive_steps(std::string& text)
+{
+    std::int64_t n = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (ec != std::errc() || end != text.data() + text.size() || n < 1)
+        return "must be a whole number of steps >= 1, not \"" + text + "\"";
+    return "";
+}
+
+// The first line of a command-line error, for the one line `main` prints.
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -161,11 +175,16 @@ int main(int argc, char** argv)
     run->add_option("scene", scene_path, "scene file, e.g. verification/scenes/two_ball_stretch.toml")->required();
     run->add_option("-o,--output-dir", output_dir, "directory for the results (default: the scene's output.directory)");
     run->add_flag("-q,--quiet", quiet, "print nothing but errors");
+    std::vector<std::string> sets;
+    const std::string set_help = "change one scene key, KEY=VALUE: KEY a key path as in error messages "
+                                 "(bonds.kelvin_modulus, test[0].strain_rate), VALUE a TOML value (5e7, true, "
+                                 "'\"burgers\"'); repeatable; recorded in the output's /provenance and scene text";
+    run->add_option("--set", sets, set_help)->expected(1)->take_all();
     std::int64_t checkpoint_every = 0;
     std::string restart;
     run->add_option("--checkpoint-every", checkpoint_every,
                     "save DIR/NAME_checkpoint.h5 every N steps (the World, the schedule and the history so far)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(positive_steps, "N >= 1"));
     run->add_option("--restart", restart,
                     "continue the run saved in this checkpoint (made from the same scene file): the same numbers "
                     "as the run that was never stopped")
@@ -175,6 +194,7 @@ int main(int argc, char** argv)
     CLI::App* check = app.add_subcommand("check", "Validate a scene file and print what it builds and its time step "
                                                   "against the estimated stable limit; writes nothing.");
     check->add_option("scene", check_path, "scene file")->required();
+    check->add_option("--set", sets, set_help)->expected(1)->take_all();
 
     std::string study_path, study_dir;
     bool quick = false;
@@ -219,10 +239,18 @@ int main(int argc, char** argv)
 
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
 
-    CLI11_PARSE(app, argc, argv);
+    // Command-line misuse: one line, exit 2 (as bad input); --help and --version exit 0.
     try {
-        if (*run) return run_command(scene_path, output_dir, quiet, checkpoint_every, restart);
-        if (*check) return check_command(check_path);
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "usage error: " << first_line(e.what()) << " (asphalt-dem --help lists the commands)\n";
+        return 2;
+    }
+    try {
+        if (*run) return run_command(scene_path, sets, output_dir, quiet, checkpoint_every, restart);
+        if (*check) return check_command(check_path, sets);
         if (*study) return study_command(study_path, study_dir, quick, quiet);
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);

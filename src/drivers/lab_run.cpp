@@ -136,9 +136,10 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
     const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose);
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
 
-    const std::map<std::string, std::string> provenance = {
+    std::map<std::string, std::string> provenance = {
         {"scene_path", s.path}, {"scene_name", s.name}, {"seed", std::to_string(s.seed)},
         {"specimen", summary.specimen.string()}};
+    if (!s.overrides.empty()) provenance["overrides"] = join_overrides(s.overrides);
     for (const LabTest& test : s.tests) {
         if (test.kind == LabTest::Kind::none) continue;
         World w = specimen;

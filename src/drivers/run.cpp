@@ -168,7 +168,13 @@ CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& f
 
 std::int64_t steps_of(const Scene& s, double dt)
 {
-    return s.duration ? static_cast<std::int64_t>(std::ceil(*s.duration / dt - 1e-9)) : s.steps;
+    if (!s.duration) return s.steps;
+    const double n = std::ceil(*s.duration / dt - 1e-9);   // compared as a double: no narrowing before the check
+    if (!(n <= static_cast<double>(max_run_steps)))
+        throw InputError(s.path, {{"run.duration", format_number(*s.duration),
+                                   "at dt = " + format_number(dt) + " s makes " + format_number(n) + " steps; at most "
+                                       + format_number(static_cast<double>(max_run_steps)) + " (run.steps or run.duration / dt) [s]"}});
+    return static_cast<std::int64_t>(n);
 }
 
 bool records_history(const Scene& s, std::int64_t k) { return k % s.output.history_every == 0 || k == s.steps; }
@@ -201,7 +207,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     World& w = s.world;
     if (!resumed) prepare_scene(s);
     if (options.verbose)
-        std::cout << "scene " << s.name << ": " << w.balls.size() << " balls, " << w.bonds.size() << " bonds, "
+        std::cout << "scene " << s.name << ": " << w.balls.size() << " balls, " << w.bond_count() << " bonds, "
                   << w.walls.size() << " walls, " << s.steps << " steps of dt = " << w.settings.dt << " s\n";
     RunSummary summary;
     summary.dt = w.settings.dt;
@@ -210,6 +216,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     const std::filesystem::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
     std::map<std::string, std::string> provenance = {
         {"scene_path", s.path}, {"scene_name", s.name}, {"seed", std::to_string(s.seed)}};
+    if (!s.overrides.empty()) provenance["overrides"] = join_overrides(s.overrides);
     if (resumed) {
         provenance["restarted_from"] = options.restart.string();
         provenance["restart_step"] = std::to_string(resumed->step);

@@ -5,14 +5,17 @@
 #include "io/toml_reader.hpp"
 
 #include "specimen/bonding.hpp"
+#include "specimen/grading.hpp"
 #include "specimen/lattice.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
 #include <optional>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -52,6 +55,7 @@ std::string index_path(const char* key, std::size_t i) { return std::string(key)
 struct RunInput {
     std::optional<double> dt, dt_safety, duration;
     std::optional<std::int64_t> steps;
+    bool allow_initial_overlap = false;
 };
 
 RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
@@ -60,9 +64,9 @@ RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
     const toml::table* t = r.table(root, "", "run", !lab);
     if (!t) return in;
     r.known_keys(*t, "run", {"steps", "duration", "dt", "dt_safety", "seed", "local_damping", "gravity",
-                             "allow_unstable_dt", "threads", "skin", "energy_check_every"});
+                             "allow_unstable_dt", "threads", "skin", "energy_check_every", "allow_initial_overlap"});
     Settings& st = s.world.settings;
-    in.steps = r.integer(*t, "run", "steps", false, 1);
+    in.steps = r.integer(*t, "run", "steps", false, 1, max_run_steps);
     in.duration = r.number(*t, "run", "duration", false, "s", positive);
     in.dt = r.number(*t, "run", "dt", false, "s", positive);
     in.dt_safety = r.number(*t, "run", "dt_safety", false, "-", positive);
@@ -70,6 +74,8 @@ RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
         if (t->get("steps") || t->get("duration"))
             r.problem(t->get("steps") ? "run.steps" : "run.duration", "", "not used with [specimen]: each [[test]] sets its own length");
         if (t->get("dt")) r.problem("run.dt", "", "not used with [specimen]: give run.dt_safety (default 0.8)");
+        if (t->get("allow_initial_overlap"))
+            r.problem("run.allow_initial_overlap", "", "not used with [specimen]: the packing makes the balls");
     } else {
         if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
             r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
@@ -80,7 +86,8 @@ RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
         if (in.dt) st.dt_fixed = *in.dt;
         if (in.dt_safety) st.dt_safety = *in.dt_safety;
     }
-    if (auto v = r.integer(*t, "run", "seed", false, 0)) s.seed = static_cast<std::uint64_t>(*v);
+    if (auto v = r.boolean(*t, "run", "allow_initial_overlap")) in.allow_initial_overlap = *v;
+    if (auto v = r.integer(*t, "run", "seed", false, 0, std::numeric_limits<std::int64_t>::max())) s.seed = static_cast<std::uint64_t>(*v);
     if (auto v = r.number(*t, "run", "local_damping", false, "-", [](double a) {
             return a >= 0.0 && a < 1.0 ? std::string() : std::string("must be in [0, 1)");
         }))
@@ -138,9 +145,46 @@ void add_ball(World& w, const Vec3& x, double radius, int material)
     w.balls.push_back(make_ball(x, radius, w.materials[material].density, material));
 }
 
-// ---- [[balls]] and [[generate]] ---------------------------------------------------------
-void read_balls(TomlReader& r, const toml::table& root, World& w, const std::map<std::string, int>& materials)
+// Where ball `id` came from: "balls[i]" or "generate[k]" (the first ball of each entry, in order).
+using BallSources = std::vector<std::pair<BallId, std::string>>;
+
+// ---- the size of what a scene builds ------------------------------------------------------
+// Balls a generator or a mould would make, counted before anything is made, so a length typed
+// in the wrong unit is refused rather than exhausting memory.
+double hcp_count(double r, const Vec3& lo, const Vec3& hi)
 {
+    const Vec3 span = hi - lo - Vec3::Constant(2.0 * r);   // room for the centres [m]
+    return (span.x() / (2.0 * r) + 1.0) * (span.y() / (std::sqrt(3.0) * r) + 1.0)
+         * (span.z() / (2.0 * std::sqrt(2.0 / 3.0) * r) + 1.0);   // spacings of specimen/lattice.cpp
+}
+
+// An upper bound of the particles packing makes: each grading interval's volume filled with its
+// smallest size (specimen/grading.hpp sample_diameters).
+double specimen_count(const PackingSpec& p)
+{
+    const double solid = p.solid_fraction * std::numbers::pi * p.mould_diameter_m * p.mould_diameter_m / 4.0
+                       * p.mould_height_m;   // [m^3]
+    double n = 0.0;
+    for (const GradingInterval& iv : modelled_intervals(p.grading)) n += iv.mass_fraction * solid / sphere_volume(iv.d_lo);
+    return n;
+}
+
+// False (and a problem naming `field`) when `more` balls on top of `have` exceed max_balls.
+bool room_for(TomlReader& r, const std::string& field, const std::string& value, double more, std::size_t have)
+{
+    if (more + static_cast<double>(have) <= static_cast<double>(max_balls)) return true;
+    std::ostringstream why;
+    why << "makes about " << format_number(std::round(more)) << " balls; a scene may have at most "
+        << format_number(static_cast<double>(max_balls)) << " (about " << max_balls * bytes_per_ball / 1000000000
+        << " GB)";
+    r.problem(field, value, why.str());
+    return false;
+}
+
+// ---- [[balls]] and [[generate]] ---------------------------------------------------------
+BallSources read_balls(TomlReader& r, const toml::table& root, World& w, const std::map<std::string, int>& materials)
+{
+    BallSources sources;
     const auto balls = r.tables(root, "", "balls");
     for (std::size_t i = 0; i < balls.size(); ++i) {
         const toml::table& t = *balls[i];
@@ -150,6 +194,8 @@ void read_balls(TomlReader& r, const toml::table& root, World& w, const std::map
         auto radius = r.number(t, path, "radius", true, "m", positive);
         auto mat = material_ref(r, t, path, materials);
         if (!x || !radius || !mat) continue;
+        if (!room_for(r, path, "", 1.0, w.balls.size())) break;
+        sources.emplace_back(static_cast<BallId>(w.balls.size()), path);
         add_ball(w, *x, *radius, *mat);
         Ball& b = w.balls.back();
         if (auto v = r.vector3(t, path, "velocity", false, "m/s")) b.velocity = *v;
@@ -165,6 +211,7 @@ void read_balls(TomlReader& r, const toml::table& root, World& w, const std::map
         const std::string path = index_path("generate", i);
         auto kind = r.choice(t, path, "kind", true, {"hcp", "fcc", "chain"});
         if (!kind) continue;
+        sources.emplace_back(static_cast<BallId>(w.balls.size()), path);
         if (*kind == "hcp") {
             r.known_keys(t, path, {"kind", "material", "radius", "box_min", "box_max"});
             auto mat = material_ref(r, t, path, materials);
@@ -176,6 +223,9 @@ void read_balls(TomlReader& r, const toml::table& root, World& w, const std::map
                 r.problem(path + ".box_max", "", "box must be at least one diameter wide on every axis [m]");
                 continue;
             }
+            if (!room_for(r, path + ".radius", format_number(*radius) + " in the box", hcp_count(*radius, *lo, *hi),
+                          w.balls.size()))
+                continue;
             for (const Vec3& x : hcp_lattice(*radius, *lo, *hi)) add_ball(w, x, *radius, *mat);
         } else if (*kind == "fcc") {
             r.known_keys(t, path, {"kind", "material", "radius", "lattice_constant", "cells", "origin"});
@@ -186,23 +236,114 @@ void read_balls(TomlReader& r, const toml::table& root, World& w, const std::map
             auto origin = r.vector3(t, path, "origin", false, "m");
             if (!mat || !radius || !a || !cells) continue;
             if ((cells->array() < 1.0).any() || (cells->array() != cells->array().round()).any()) {
-                r.problem(path + ".cells", "", "must be three integers >= 1");
+                r.problem(path + ".cells", node_text(*t.get("cells")), "must be three integers >= 1");
                 continue;
             }
+            if (!room_for(r, path + ".cells", node_text(*t.get("cells")), 4.0 * cells->prod(), w.balls.size())) continue;
             const Eigen::Vector3i n = cells->cast<int>();
             for (const Vec3& x : fcc_lattice(*a, n, origin.value_or(Vec3::Zero()))) add_ball(w, x, *radius, *mat);
         } else {
             r.known_keys(t, path, {"kind", "material", "radius", "count", "origin"});
             auto mat = material_ref(r, t, path, materials);
             auto radius = r.number(t, path, "radius", true, "m", positive);
-            auto count = r.integer(t, path, "count", true, 2);
+            auto count = r.integer(t, path, "count", true, 2, max_balls);
             auto origin = r.vector3(t, path, "origin", false, "m");
             if (!mat || !radius || !count) continue;
+            if (!room_for(r, path + ".count", std::to_string(*count), static_cast<double>(*count), w.balls.size())) continue;
             for (const Vec3& x : chain_positions(static_cast<int>(*count), *radius, origin.value_or(Vec3::Zero())))
                 add_ball(w, x, *radius, *mat);
         }
     }
-    if (w.balls.empty() && r.ok()) r.problem("balls", "", "the scene has no balls: add [[balls]] or [[generate]]");
+    if (balls.empty() && gens.empty()) r.problem("balls", "", "the scene has no balls: add [[balls]] or [[generate]]");
+    return sources;
+}
+
+// ---- initial overlaps ------------------------------------------------------------------------
+
+std::string source_of(const BallSources& sources, BallId id)
+{
+    auto it = std::upper_bound(sources.begin(), sources.end(), id,
+                               [](BallId x, const auto& s) { return x < s.first; });
+    return it == sources.begin() ? "balls" : std::prev(it)->second;
+}
+
+// Ball pairs and balls and walls that start overlapped by more than initial_overlap_fraction of
+// the smaller radius are refused, one line for the ball pairs and one per wall, unless the scene
+// says so (run.allow_initial_overlap): a radius typed in the wrong unit would otherwise start
+// with stored energy nobody asked for. A cell grid of side 2 max radius finds the pairs.
+void check_initial_overlaps(TomlReader& r, const World& w, const BallSources& sources)
+{
+    const std::string allowed = "at most " + format_number(100.0 * initial_overlap_fraction)
+                              + " % of the smaller radius at the start (set run.allow_initial_overlap = true if intended)";
+    double r_max = 0.0;
+    for (const Ball& b : w.balls) r_max = std::max(r_max, b.radius);
+    const double cell = 2.0 * r_max;   // [m]
+    using Key = std::array<std::int64_t, 3>;
+    const auto key_of = [&](const Vec3& x) {
+        return Key{static_cast<std::int64_t>(std::floor(x.x() / cell)), static_cast<std::int64_t>(std::floor(x.y() / cell)),
+                   static_cast<std::int64_t>(std::floor(x.z() / cell))};
+    };
+    // Positions beyond this many cells from the origin cannot be hashed: a position typed in the
+    // wrong unit is then found by the pair test against every ball (there are few such scenes).
+    constexpr double max_cells = 1e15;
+    std::map<Key, std::vector<BallId>> grid;
+    std::vector<BallId> far;
+    for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
+        if ((w.balls[i].position.array().abs() / cell < max_cells).all()) grid[key_of(w.balls[i].position)].push_back(i);
+        else far.push_back(i);
+    }
+    std::size_t pairs = 0;
+    std::string first;
+    BallId first_a = 0, first_b = 0;
+    const auto test_pair = [&](BallId a, BallId b) {
+        const Ball &x = w.balls[a], &y = w.balls[b];
+        const double overlap = x.radius + y.radius - (y.position - x.position).norm();   // [m]
+        if (!(overlap > initial_overlap_fraction * std::min(x.radius, y.radius))) return;
+        ++pairs;
+        if (!first.empty() && std::pair(std::min(a, b), std::max(a, b)) > std::pair(first_a, first_b)) return;
+        first_a = std::min(a, b);
+        first_b = std::max(a, b);
+        std::ostringstream v;
+        v << "ball " << first_a << " (r = " << format_number(w.balls[first_a].radius) << " m) and ball " << first_b
+          << " (r = " << format_number(w.balls[first_b].radius) << " m) overlap by " << format_number(overlap) << " m";
+        first = v.str();
+    };
+    for (const auto& [k, ids] : grid)
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy)
+                for (std::int64_t dz = -1; dz <= 1; ++dz) {
+                    auto other = grid.find(Key{k[0] + dx, k[1] + dy, k[2] + dz});
+                    if (other == grid.end()) continue;
+                    for (BallId a : ids)
+                        for (BallId b : other->second)
+                            if (a < b) test_pair(a, b);
+                }
+    for (BallId a : far)
+        for (BallId b = 0; b < static_cast<BallId>(w.balls.size()); ++b)
+            if (b != a && (b > a || std::find(far.begin(), far.end(), b) == far.end())) test_pair(a, b);
+    if (pairs > 0)
+        r.problem(source_of(sources, first_a) == source_of(sources, first_b)
+                      ? source_of(sources, first_a)
+                      : source_of(sources, first_a) + ", " + source_of(sources, first_b),
+                  first + (pairs > 1 ? " (" + std::to_string(pairs) + " pairs in all)" : ""), allowed);
+    for (std::size_t k = 0; k < w.walls.size(); ++k) {
+        const Wall& wall = w.walls[k];
+        std::size_t n = 0;
+        std::string one;
+        for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
+            const Ball& b = w.balls[i];
+            const Vec3 d = b.position - wall.point;
+            const double overlap = wall.kind == Wall::Kind::plane
+                                     ? b.radius - d.dot(wall.direction)
+                                     : (d - d.dot(wall.direction) * wall.direction).norm() + b.radius - wall.radius;
+            if (!(overlap > initial_overlap_fraction * b.radius)) continue;
+            if (n++ == 0)
+                one = source_of(sources, i) + ": ball " + std::to_string(i) + " (r = " + format_number(b.radius)
+                    + " m) overlaps wall " + wall.name + " by " + format_number(overlap) + " m";
+        }
+        if (n > 0)
+            r.problem(index_path("walls", k), one + (n > 1 ? " (" + std::to_string(n) + " balls in all)" : ""), allowed);
+    }
 }
 
 // ---- [[boundary]]: prescribe motion or loads on a selection -------------------------------
@@ -217,6 +358,9 @@ std::vector<std::vector<BallId>> read_boundaries(TomlReader& r, const toml::tabl
         r.known_keys(t, path, {"ids", "axis", "below", "above", "fixed", "velocity", "spin", "force", "moment"});
         std::vector<BallId>& chosen = selections.emplace_back();
         if (const toml::node* ids = t.get("ids")) {
+            for (const char* key : {"axis", "below", "above"})
+                if (const toml::node* n = t.get(key))
+                    r.problem(path + "." + key, node_text(*n), "ignored with ids (ids selects the balls): give ids or axis");
             const toml::array* a = ids->as_array();
             bool good = a != nullptr;
             for (std::size_t k = 0; good && k < a->size(); ++k) {
@@ -250,7 +394,7 @@ std::vector<std::vector<BallId>> read_boundaries(TomlReader& r, const toml::tabl
                 const bool in = (below && x < lo + *below) || (above && x > hi - *above);
                 if (in) chosen.push_back(k);
             }
-            if (chosen.empty() && r.ok())
+            if (chosen.empty() && (below || above))
                 r.problem(path, "", "selects no ball (below/above are measured from the lowest/highest centre)");
         }
         auto fixed = r.boolean(t, path, "fixed");
@@ -344,19 +488,23 @@ std::optional<StrengthDistribution> read_strength(TomlReader& r, const toml::tab
     return d;
 }
 
-void read_laws(TomlReader& r, const toml::table& root, Scene& s)
+// Bonds by pair or gap are made only when every ball was read (`balls_complete`): ids would
+// be off otherwise. Returns whether [bonds] was read without a problem.
+bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_complete)
 {
     World& w = s.world;
     if (const toml::table* t = r.table(root, "", "contacts", true)) {
         r.known_keys(*t, "contacts", {"ball_ball", "ball_wall", "burgers"});
-        if (auto v = r.choice(*t, "contacts", "ball_ball", true, {"linear", "burgers", "none"}))
-            w.ball_ball_law = *v == "linear" ? BallBallLaw::linear : *v == "burgers" ? BallBallLaw::burgers : BallBallLaw::none;
+        const auto ball_ball = r.choice(*t, "contacts", "ball_ball", true, {"linear", "burgers", "none"});
+        if (ball_ball)
+            w.ball_ball_law = *ball_ball == "linear" ? BallBallLaw::linear
+                            : *ball_ball == "burgers" ? BallBallLaw::burgers : BallBallLaw::none;
         const bool burgers = w.ball_ball_law == BallBallLaw::burgers;
         if (const toml::table* b = r.table(*t, "contacts", "burgers", burgers)) {
             // Per-contact constants of the point contact's normal channel (theory.md §5, §6.2).
             const std::string path = "contacts.burgers";
             r.known_keys(*b, path, {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"});
-            if (!burgers && r.ok())
+            if (!burgers && ball_ball)
                 r.problem(path, "", "is used only with contacts.ball_ball = \"burgers\"");
             BurgersContactSpec& c = w.burgers_contact;
             c.normal.k_maxwell = r.number(*b, path, "k_maxwell", true, "N/m", positive).value_or(0.0);
@@ -369,9 +517,14 @@ void read_laws(TomlReader& r, const toml::table& root, Scene& s)
         else if (!t->get("ball_wall")) w.ball_wall_law = !w.walls.empty();
     }
     const toml::table* t = r.table(root, "", "bonds", false);
-    if (!t) return;
+    if (!t) return true;
+    const std::size_t before = r.count();
     auto law = r.choice(*t, "bonds", "law", true, {"parallel_bond", "burgers_bond", "none"});
-    if (!law || *law == "none") return;
+    if (law && *law == "none")
+        for (auto&& [k, v] : *t)
+            if (k.str() != "law")
+                r.problem("bonds." + std::string(k.str()), node_text(v), "ignored: bonds.law = \"none\" makes no bonds");
+    if (!law || *law == "none") return r.count() == before;
     BondSpec spec;
     spec.seed = s.seed;
     if (*law == "parallel_bond") {
@@ -397,12 +550,14 @@ void read_laws(TomlReader& r, const toml::table& root, Scene& s)
     auto shear = read_strength(r, *t, "bonds", "shear_strength");
     auto gap = r.number(*t, "bonds", "gap_tolerance", false, "m", non_negative);
     const auto n_balls = static_cast<std::int64_t>(w.balls.size());
-    const auto pairs = ball_pairs(r, *t, "bonds", "pairs", n_balls,
-                                    "must be [[a, b], ...] with distinct ball ids in [0, " + std::to_string(n_balls) + ")")
-                           .value_or(std::vector<std::pair<BallId, BallId>>{});
+    const auto pairs = balls_complete
+                         ? ball_pairs(r, *t, "bonds", "pairs", n_balls,
+                                      "must be [[a, b], ...] with distinct ball ids in [0, " + std::to_string(n_balls) + ")")
+                               .value_or(std::vector<std::pair<BallId, BallId>>{})
+                         : std::vector<std::pair<BallId, BallId>>{};
     if (!gap && !t->get("pairs") && !t->get("gap_tolerance"))
         r.problem("bonds.gap_tolerance", "", "give bonds.gap_tolerance [m] (bond every pair closer) and/or bonds.pairs");
-    if (!r.ok() || !tensile || !shear) return;
+    if (r.count() != before || !balls_complete || !tensile || !shear) return false;
     spec.tensile = *tensile;
     spec.shear = *shear;
     if (s.specimen) {   // bonded after packing (specimen/preparation.hpp): by gap only
@@ -410,15 +565,17 @@ void read_laws(TomlReader& r, const toml::table& root, Scene& s)
         if (!gap) r.problem("bonds.gap_tolerance", "", "required with [specimen] [m]");
         s.specimen->bonds = spec;
         s.specimen->gap_tolerance = gap.value_or(0.0);
-        return;
+        return r.count() == before;
     }
     s.bonds = spec;
     if (!pairs.empty()) bond_pairs(w, spec, pairs);
     if (gap) bond_close_pairs(w, spec, *gap);
+    return true;
 }
 
 // ---- [output] ---------------------------------------------------------------------------
-void read_output(TomlReader& r, const toml::table& root, Scene& s)
+// Tracked balls and bonds are checked only against a complete set of balls and bonds.
+void read_output(TomlReader& r, const toml::table& root, Scene& s, bool balls_complete, bool bonds_complete)
 {
     const toml::table* t = r.table(root, "", "output", false);
     s.output.stem = s.name;
@@ -426,7 +583,10 @@ void read_output(TomlReader& r, const toml::table& root, Scene& s)
     r.known_keys(*t, "output",
                  {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds"});
     if (auto v = r.text(*t, "output", "directory", false)) s.output.directory = *v;
-    if (auto v = r.text(*t, "output", "stem", false)) s.output.stem = *v;
+    if (auto v = r.text(*t, "output", "stem", false)) {
+        if (const std::string why = file_name_rule(*v); why.empty()) s.output.stem = *v;
+        else r.problem("output.stem", quoted_text(*v), why);
+    }
     if (auto v = r.integer(*t, "output", "history_every", false, 1)) s.output.history_every = static_cast<int>(*v);
     if (auto v = r.integer(*t, "output", "snapshot_every", false, 0)) s.output.snapshot_every = static_cast<int>(*v);
     if (s.specimen) {
@@ -435,6 +595,7 @@ void read_output(TomlReader& r, const toml::table& root, Scene& s)
                 r.problem(std::string("output.") + key, "", "not used with [specimen] (each [[test]] has record_every)");
         return;
     }
+    if (!balls_complete) return;
     const auto n = static_cast<std::int64_t>(s.world.balls.size());
     if (const toml::node* p = t->get("track_balls")) {
         const toml::array* a = p->as_array();
@@ -452,6 +613,7 @@ void read_output(TomlReader& r, const toml::table& root, Scene& s)
             || std::any_of(s.world.burgers_bonds.begin(), s.world.burgers_bonds.end(), same);
     };
     const std::string not_bonds = "must be [[a, b], ...] naming bonds the scene creates";
+    if (!bonds_complete) return;
     if (auto pairs = ball_pairs(r, *t, "output", "track_bonds", n, not_bonds)) {
         for (auto [x, y] : *pairs) {
             const BallId a = std::min(x, y), b = std::max(x, y);
@@ -534,10 +696,11 @@ void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
 
 // ---- [specimen] and [[test]] (specimen/preparation.hpp, lab/lab_tests.hpp) ------------------------
 void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::map<std::string, int>& materials,
-                   const std::optional<double>& dt_safety, const std::string& fingerprint)
+                   const std::optional<double>& dt_safety, const std::string& fingerprint, bool materials_complete)
 {
     const toml::table* t = r.table(root, "", "specimen", true);
     if (!t) return;
+    const std::size_t before = r.count();
     r.known_keys(*t, "specimen", {"material", "diameter", "height", "solid_fraction", "seed", "equilibrium_ratio",
                                   "settle_ratio", "seating_stress", "remove_mould", "wall_friction", "friction_during_packing",
                                   "file", "grading", "clumps"});
@@ -574,11 +737,12 @@ void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::
         p.grading.passing = r.numbers(*g, path, "passing", true, "%").value_or(std::vector<double>{});
         p.grading.cutoff_m = r.number(*g, path, "cutoff", true, "m", positive).value_or(0.0);
         r.text(*g, path, "source", false);
-        if (p.grading.sieve_m.size() != p.grading.passing.size() && r.ok())
+        if (g->get("sieve") && g->get("passing") && !p.grading.sieve_m.empty() && !p.grading.passing.empty()
+            && p.grading.sieve_m.size() != p.grading.passing.size())
             r.problem(path + ".passing", std::to_string(p.grading.passing.size()) + " values",
                       "must have one value per sieve (" + std::to_string(p.grading.sieve_m.size()) + ")");
     }
-    if (r.ok())
+    if (r.count() == before && materials_complete) {
         for (const Problem& q : check(p, "specimen")) {
             // check() names PackingSpec fields; map them to the scene's keys
             std::string field = q.field;
@@ -587,6 +751,14 @@ void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::
                 if (auto at = field.find(from); at != std::string::npos) field.replace(at, std::string(from).size(), to);
             r.problem(field, q.value, q.allowed);
         }
+    }
+    if (r.count() == before && materials_complete) {
+        std::ostringstream mould;
+        mould << "diameter = " << format_number(p.mould_diameter_m) << " m, height = " << format_number(p.mould_height_m)
+              << " m, solid_fraction = " << format_number(p.solid_fraction) << ", grading.cutoff = "
+              << format_number(p.grading.cutoff_m) << " m";
+        room_for(r, "specimen", mould.str(), specimen_count(p), 0);
+    }
     s.specimen_fingerprint = fingerprint;
 }
 
@@ -602,7 +774,15 @@ void read_tests(TomlReader& r, const toml::table& root, Scene& s)
         if (!kind) continue;
         LabTest test;
         test.name = r.text(t, path, "name", false).value_or(*kind);
-        if (!names.insert(test.name).second) r.problem(path + ".name", "\"" + test.name + "\"", "must be unique among the tests");
+        if (!names.insert(test.name).second) r.problem(path + ".name", quoted_text(test.name), "must be unique among the tests");
+        // The test's files are STEM_NAME.*: the name and the joined stem are one file name each.
+        const std::string file = s.output.stem + "_" + test.name;
+        if (std::string why = file_name_rule(test.name); !why.empty())
+            r.problem(path + ".name", quoted_text(test.name), why);
+        else if (file.size() > max_file_name_bytes)
+            r.problem(path + ".name", quoted_text(test.name),
+                      "output.stem + \"_\" + name is " + std::to_string(file.size()) + " bytes: at most "
+                          + std::to_string(max_file_name_bytes) + " (it names the test's files)");
         if (*kind == "uniaxial") {
             r.known_keys(t, path, {"kind", "name", "strain_rate", "target_strain", "unload", "record_every", "fit_fraction"});
             test.kind = LabTest::Kind::uniaxial;
@@ -659,12 +839,13 @@ std::string specimen_fingerprint(const toml::table& root)
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& path)
+namespace {
+
+Scene scene_of(const toml::table& root, const std::string& text, const std::string& path)
 {
     Scene s;
     s.path = path;
     s.text = text;
-    const toml::table root = parse_toml(text, path);
     TomlReader r(path);
     r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
                             "bonds", "output", "schedule", "specimen", "test"});
@@ -681,15 +862,17 @@ Scene parse_scene(const std::string& text, const std::string& path)
         r.known_keys(*t, "scene", {"name", "description"});
         s.name = r.text(*t, "scene", "name", true).value_or("");
         s.description = r.text(*t, "scene", "description", false).value_or("");
-        if (s.name.empty() && t->get("name")) r.problem("scene.name", "\"\"", "must not be empty");
-        if (s.name.find('/') != std::string::npos) r.problem("scene.name", "\"" + s.name + "\"", "must not contain '/'");
+        if (const std::string why = file_name_rule(s.name); !why.empty() && t->get("name"))
+            r.problem("scene.name", quoted_text(s.name), why);
     }
     const RunInput run = read_run(r, root, s, lab);
+    const std::size_t before_materials = r.count();
     const auto materials = read_materials(r, root, s.world);
+    const bool materials_complete = r.count() == before_materials;
     if (lab) {
-        if (r.ok()) read_specimen(r, root, s, materials, run.dt_safety, specimen_fingerprint(root));
-        if (r.ok()) read_laws(r, root, s);
-        if (r.ok()) read_output(r, root, s);
+        read_specimen(r, root, s, materials, run.dt_safety, specimen_fingerprint(root), materials_complete);
+        read_laws(r, root, s, true);
+        read_output(r, root, s, true, true);
         read_tests(r, root, s);
         r.finish();
         s.key_units = r.units();
@@ -700,13 +883,20 @@ Scene parse_scene(const std::string& text, const std::string& path)
         }
         return s;
     }
-    if (r.ok()) read_balls(r, root, s.world, materials);
+    // Every table is read, so every problem is listed at once; what refers to balls by id is
+    // checked only when every ball was read (a failed entry would shift the ids after it).
+    const std::size_t before_balls = r.count();
+    const BallSources sources = read_balls(r, root, s.world, materials);
+    const bool balls_complete = r.count() == before_balls;
     std::vector<std::vector<BallId>> boundaries;
-    if (r.ok()) boundaries = read_boundaries(r, root, s.world);
+    if (balls_complete) boundaries = read_boundaries(r, root, s.world);
+    const std::size_t before_walls = r.count();
     read_walls(r, root, s.world);
-    if (r.ok()) read_laws(r, root, s);
-    if (r.ok()) read_output(r, root, s);
-    if (r.ok()) read_schedule(r, root, s, boundaries);
+    const bool walls_complete = r.count() == before_walls;
+    const bool bonds_complete = read_laws(r, root, s, balls_complete);
+    read_output(r, root, s, balls_complete, bonds_complete);
+    if (balls_complete) read_schedule(r, root, s, boundaries);
+    if (balls_complete && walls_complete && !run.allow_initial_overlap) check_initial_overlaps(r, s.world, sources);
     r.finish();
     s.key_units = r.units();
 
@@ -715,7 +905,68 @@ Scene parse_scene(const std::string& text, const std::string& path)
     return s;
 }
 
-Scene read_scene(const std::string& path) { return parse_scene(read_input_file(path), path); }
+// "KEY=VALUE" -> the key and the value as a TOML node; problems into `problems`.
+std::optional<std::pair<std::string, toml::table>> override_of(const std::string& arg, std::vector<Problem>& problems)
+{
+    const auto eq = arg.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        problems.push_back({"--set", quoted_text(arg), "must be KEY=VALUE (a key path as in messages, a TOML value)"});
+        return std::nullopt;
+    }
+    const std::string key = arg.substr(0, eq);
+    try {
+        return std::pair{key, toml::parse("value = " + arg.substr(eq + 1))};
+    } catch (const toml::parse_error&) {
+        problems.push_back({"--set " + key, quoted_text(arg.substr(eq + 1)),
+                            "must be one TOML value: a number, true/false, \"text\" in quotes, [a, b], { k = v }"});
+        return std::nullopt;
+    }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& path, const std::vector<std::string>& overrides)
+{
+    toml::table root = parse_toml(text, path);
+    if (overrides.empty()) return scene_of(root, text, path);
+    std::vector<Problem> problems;
+    std::string listed;
+    for (const std::string& arg : overrides) {
+        listed += (listed.empty() ? "" : " ") + arg;
+        auto o = override_of(arg, problems);
+        if (!o) continue;
+        const toml::node& value = *o->second.get("value");
+        if (std::string why = set_at(root, o->first, value, true); !why.empty())
+            problems.push_back({"--set " + o->first, node_text(value), why});
+    }
+    if (!problems.empty()) throw InputError(path, problems);
+    std::ostringstream applied;
+    applied << "# " << path << " with asphalt-dem --set " << listed << "\n" << root << "\n";
+    try {
+        Scene s = scene_of(root, applied.str(), path);
+        s.overrides = overrides;
+        return s;
+    } catch (const InputError& e) {   // a problem at an overridden key is the override's
+        std::vector<Problem> named = e.problems();
+        for (Problem& q : named)
+            for (const std::string& arg : overrides)
+                if (const std::string key = arg.substr(0, arg.find('=')); q.field == key)
+                    q.field = "--set " + key;
+        throw InputError(path, named);
+    }
+}
+
+std::string join_overrides(const std::vector<std::string>& overrides)
+{
+    std::string out;
+    for (const std::string& o : overrides) out += (out.empty() ? "" : "\n") + o;
+    return out;
+}
+
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides)
+{
+    return parse_scene(read_input_file(path), path, overrides);
+}
 
 }  // namespace adem
 

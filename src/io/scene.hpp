@@ -20,6 +20,19 @@
 
 namespace adem {
 
+// Limits of what a scene may ask for, checked before anything is built:
+// - max_balls: balls of [[balls]], [[generate]] and a [specimen]'s packing (an upper bound
+//   from the grading); bytes_per_ball is the measured peak memory of `asphalt-dem run` per
+//   ball of a bonded lattice (balls, contacts, bonds, neighbour list), so max_balls costs
+//   about max_balls x bytes_per_ball.
+// - max_run_steps: run.steps, or run.duration / dt.
+// - initial_overlap_fraction: two balls, or a ball and a wall, may start overlapped by at most
+//   this fraction of the smaller radius unless run.allow_initial_overlap = true.
+constexpr std::int64_t max_balls = 2'000'000;
+constexpr std::int64_t bytes_per_ball = 4'000;   // [B], measured: 108 000 bonded fcc balls, 400 MB
+constexpr std::int64_t max_run_steps = 10'000'000'000;
+constexpr double initial_overlap_fraction = 0.05;
+
 struct OutputSpec {
     std::filesystem::path directory = "out";   // created if missing
     std::string stem;                          // file name without extension; default scene.name
@@ -58,11 +71,24 @@ struct Scene {
     // The unit each number of the file was read in, by key path: "bonds.kelvin_modulus" -> "Pa",
     // "test[0].strain_rate" -> "1/s" (studies label their axes with it).
     std::map<std::string, std::string> key_units;
+    // `--set KEY=VALUE` overrides, as given; `text` is then the scene with them applied.
+    std::vector<std::string> overrides;
 };
 
 // Reads, validates and builds. Throws InputError listing every problem.
-Scene read_scene(const std::string& path);
-Scene parse_scene(const std::string& text, const std::string& path_for_messages);
+//
+// `overrides` are command-line changes "KEY=VALUE": KEY a key path as in messages
+// ("bonds.kelvin_modulus", "test[0].strain_rate"; a missing key of an existing entry is
+// added), VALUE a TOML value ("5e7", "true", '"burgers"', "[1, 2, 3]"). With overrides, the
+// scene is the file's tables with them applied, and Scene::text is that scene re-emitted by
+// toml++ after a comment line listing them (what is stored in the output); a problem they
+// cause names "--set KEY".
+Scene read_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene parse_scene(const std::string& text, const std::string& path_for_messages,
+                  const std::vector<std::string>& overrides = {});
+
+// The overrides as recorded in /provenance "overrides": one KEY=VALUE per line.
+std::string join_overrides(const std::vector<std::string>& overrides);
 
 // Text describing every table and key of a scene file (for --help).
 std::string scene_reference();

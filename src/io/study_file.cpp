@@ -13,86 +13,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One step of a key path: a key, then an optional array index.
-struct PathStep {
-    std::string key;
-    std::optional<std::size_t> index;
-};
-
-// "a.b[2].c" -> steps; empty on a malformed path.
-std::vector<PathStep> split_path(const std::string& path)
+// set_at() on an existing key only: a typo in a study is an error, not a new key.
+std::string set_existing(toml::table& root, const std::string& path, const toml::node& value)
 {
-    std::vector<PathStep> steps;
-    std::stringstream in(path);
-    std::string part;
-    while (std::getline(in, part, '.')) {
-        PathStep s;
-        const auto open = part.find('[');
-        s.key = part.substr(0, open);
-        if (s.key.empty()) return {};
-        if (open != std::string::npos) {
-            if (part.back() != ']' || part.size() < open + 3) return {};
-            const std::string digits = part.substr(open + 1, part.size() - open - 2);
-            if (digits.find_first_not_of("0123456789") != std::string::npos) return {};
-            s.index = std::stoul(digits);
-        }
-        steps.push_back(s);
-    }
-    if (path.empty() || path.back() == '.') return {};
-    return steps;
-}
-
-// A copy of `value` fitted to the type of the node it replaces (an integer for a float
-// key becomes a float; an integral float for an integer key becomes an integer).
-template <class Put>
-void put_fitted(const toml::node& old, const toml::node& value, Put&& put)
-{
-    if (old.is_floating_point() && value.is_integer()) put(toml::value<double>(static_cast<double>(value.as_integer()->get())));
-    else if (old.is_integer() && value.is_floating_point() && std::floor(value.as_floating_point()->get()) == value.as_floating_point()->get())
-        put(toml::value<std::int64_t>(static_cast<std::int64_t>(value.as_floating_point()->get())));
-    else value.visit([&](auto&& v) { put(v); });
-}
-
-// Sets the node at `path` (which must exist) to `value`; returns "" or what is wrong.
-std::string set_at(toml::table& root, const std::string& path, const toml::node& value)
-{
-    const std::vector<PathStep> steps = split_path(path);
-    if (steps.empty()) return "is not a key path: keys joined by '.', an array element as key[i]";
-    toml::table* table = &root;
-    std::string where;
-    for (std::size_t k = 0; k < steps.size(); ++k) {
-        const PathStep& s = steps[k];
-        const bool last = k + 1 == steps.size();
-        toml::node* n = table->get(s.key);
-        const std::string here = where.empty() ? s.key : where + "." + s.key;
-        if (!n) return "the scene has no " + here + (where.empty() ? "" : " (no key " + s.key + " in [" + where + "])") +
-                       ": a study sets only keys the scene has";
-        if (s.index) {
-            toml::array* a = n->as_array();
-            if (!a) return here + " is not an array: drop [" + std::to_string(*s.index) + "]";
-            if (*s.index >= a->size())
-                return here + " has " + std::to_string(a->size()) + " element(s): index " + std::to_string(*s.index) +
-                       " is out of range";
-            toml::node* e = a->get(*s.index);
-            if (last) {
-                const auto pos = a->cbegin() + static_cast<std::ptrdiff_t>(*s.index);
-                put_fitted(*e, value, [&](auto&& v) { a->replace(pos, v); });
-                return "";
-            }
-            table = e->as_table();
-            if (!table) return here + "[" + std::to_string(*s.index) + "] is not a table";
-            where = here + "[" + std::to_string(*s.index) + "]";
-            continue;
-        }
-        if (last) {
-            put_fitted(*n, value, [&](auto&& v) { table->insert_or_assign(s.key, v); });
-            return "";
-        }
-        table = n->as_table();
-        if (!table) return here + " is not a table";
-        where = here;
-    }
-    return "";
+    std::string why = set_at(root, path, value, false);
+    if (why.starts_with("the scene has no")) why += ": a study sets only keys the scene has";
+    return why;
 }
 
 std::string dquote(const std::string& s) { return "\"" + s + "\""; }
@@ -170,8 +96,10 @@ Study read_study(const std::string& path, bool quick)
     known(*t, "study", {"name", "description", "scene", "parameter", "values", "seeds", "set", "quick"});
     st.name = fs::path(path).stem().string();
     if (const toml::node* n = t->get("name")) {
-        if (auto s = n->value_exact<std::string>(); s && !s->empty() && s->find('/') == std::string::npos) st.name = *s;
-        else problems.push_back({"study.name", value_text(*n, true), "must be a non-empty string without '/'"});
+        const auto s = n->value_exact<std::string>();
+        const std::string why = s ? file_name_rule(*s) : "must be a string (it names the study's files)";
+        if (why.empty()) st.name = *s;
+        else problems.push_back({"study.name", value_text(*n, true), why});
     }
     if (const toml::node* n = t->get("description")) st.description = n->value_or(std::string());
     st.output_directory = "results/studies";
@@ -256,7 +184,7 @@ Study read_study(const std::string& path, bool quick)
         for (std::uint64_t seed : seeds) {
             toml::table root_v = base_root;
             for (const auto& o : overrides)
-                if (std::string why = set_at(root_v, o.key, *o.value); !why.empty())
+                if (std::string why = set_existing(root_v, o.key, *o.value); !why.empty())
                     problems.push_back({o.field + "." + o.key, value_text(*o.value, true), why});
             if (!seed_only) {
                 const toml::value<std::int64_t> s(static_cast<std::int64_t>(seed));
@@ -266,7 +194,7 @@ Study read_study(const std::string& path, bool quick)
                 if (toml::table* sp = root_v["specimen"].as_table()) sp->insert_or_assign("seed", s);
             }
             for (const std::string& key : keys)
-                if (std::string why = set_at(root_v, key, value); !why.empty())
+                if (std::string why = set_existing(root_v, key, value); !why.empty())
                     problems.push_back({"study.parameter", dquote(key), why});
             if (!problems.empty()) throw InputError(path, problems);
             if (seed_only) {

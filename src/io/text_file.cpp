@@ -20,6 +20,9 @@ bool read_file_text(const std::filesystem::path& path, std::string& text)
 std::string read_input_file(const std::filesystem::path& path)
 {
     std::string text;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(path.string(), {{"(file)", "", "is a directory: give a scene file"}});
     if (!read_file_text(path, text)) throw InputError(path.string(), {{"(file)", "", "cannot be opened for reading"}});
     return text;
 }

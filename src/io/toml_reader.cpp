@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace adem {
@@ -38,14 +39,42 @@ std::size_t edit_distance(const std::string& a, const std::string& b)
 
 }  // namespace
 
+// A string in double quotes, control characters as \xNN, so a message stays one line.
+std::string quoted_text(const std::string& s)
+{
+    std::string out = "\"";
+    for (const char c : s) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
+            out += hex;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
 std::string node_text(const toml::node& n)
 {
     std::ostringstream out;
-    if (auto s = n.as_string()) out << '"' << s->get() << '"';
+    if (auto s = n.as_string()) out << quoted_text(s->get());
     else if (auto d = n.as_floating_point()) out << format_number(d->get());
     else if (auto i = n.as_integer()) out << i->get();
     else if (auto b = n.as_boolean()) out << (b->get() ? "true" : "false");
-    else if (n.is_array()) out << toml::toml_formatter(*n.as_array(), toml::format_flags::none);
+    else if (n.is_array()) {   // toml++ breaks some arrays (one holding nan) over lines: one line here
+        std::ostringstream a;
+        a << toml::toml_formatter(*n.as_array(), toml::format_flags::none);
+        const std::string text = a.str();
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            if (text[i] != '\n') {
+                out << text[i];
+                continue;
+            }
+            out << ' ';
+            while (i + 1 < text.size() && (text[i + 1] == ' ' || text[i + 1] == '\t')) ++i;
+        }
+    }
     else if (n.is_table()) out << "{...}";
     return out.str();
 }
@@ -54,7 +83,7 @@ std::string node_text(const toml::node& n)
 std::string value_text(const toml::node& n, bool quote_strings)
 {
     std::ostringstream out;
-    if (auto s = n.as_string()) out << (quote_strings ? "\"" + s->get() + "\"" : s->get());
+    if (auto s = n.as_string()) out << (quote_strings ? quoted_text(s->get()) : s->get());
     else if (auto d = n.as_floating_point()) out << format_number(d->get());
     else if (auto i = n.as_integer()) out << i->get();
     else if (auto b = n.as_boolean()) out << (b->get() ? "true" : "false");
@@ -139,7 +168,7 @@ std::optional<double> TomlReader::number(const toml::table& t, const std::string
 }
 
 std::optional<std::int64_t> TomlReader::integer(const toml::table& t, const std::string& path, const char* key,
-                                    bool required, std::int64_t min_value)
+                                    bool required, std::int64_t min_value, std::int64_t max_value)
 {
     const toml::node* n = t.get(key);
     if (!n) {
@@ -151,8 +180,9 @@ std::optional<std::int64_t> TomlReader::integer(const toml::table& t, const std:
         problem(join(path, key), node_text(*n), "must be an integer");
         return std::nullopt;
     }
-    if (i->get() < min_value) {
-        problem(join(path, key), node_text(*n), "must be >= " + std::to_string(min_value));
+    if (i->get() < min_value || i->get() > max_value) {
+        problem(join(path, key), node_text(*n),
+                "must be an integer in [" + std::to_string(min_value) + ", " + std::to_string(max_value) + "]");
         return std::nullopt;
     }
     return i->get();
@@ -269,6 +299,112 @@ std::vector<const toml::table*> TomlReader::tables(const toml::table& t, const s
         else problem(join(path, key) + "[" + std::to_string(i) + "]", node_text(*a->get(i)), "must be a table");
     }
     return out;
+}
+
+std::string file_name_rule(const std::string& name)
+{
+    if (name.empty()) return "must not be empty (it names a file)";
+    if (name.size() > max_file_name_bytes)
+        return "must be at most " + std::to_string(max_file_name_bytes) + " bytes (it names a file)";
+    if (name == "." || name == "..") return "must not be \".\" or \"..\" (it names a file)";
+    for (const char c : name)
+        if (c == '/' || c == '\\' || c == ':' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+            return "must be one file name: no '/', '\\', ':', NUL or control characters";
+    return "";
+}
+
+namespace {
+
+// One step of a key path: a key, then an optional array index.
+struct PathStep {
+    std::string key;
+    std::optional<std::size_t> index;
+};
+
+// "a.b[2].c" -> steps; empty on a malformed path.
+std::vector<PathStep> split_path(const std::string& path)
+{
+    std::vector<PathStep> steps;
+    std::stringstream in(path);
+    std::string part;
+    while (std::getline(in, part, '.')) {
+        PathStep s;
+        const auto open = part.find('[');
+        s.key = part.substr(0, open);
+        if (s.key.empty()) return {};
+        if (open != std::string::npos) {
+            if (part.back() != ']' || part.size() < open + 3) return {};
+            const std::string digits = part.substr(open + 1, part.size() - open - 2);
+            if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return {};
+            s.index = std::stoul(digits);
+        }
+        steps.push_back(s);
+    }
+    if (path.empty() || path.back() == '.') return {};
+    return steps;
+}
+
+// A copy of `value` fitted to the type of the node it replaces (an integer for a float
+// key becomes a float; an integral float for an integer key becomes an integer).
+template <class Put>
+void put_fitted(const toml::node* old, const toml::node& value, Put&& put)
+{
+    constexpr double int64_range = 9.2e18;   // below 2^63: the cast is exact and defined
+    if (old && old->is_floating_point() && value.is_integer())
+        put(toml::value<double>(static_cast<double>(value.as_integer()->get())));
+    else if (const auto* d = value.as_floating_point(); old && old->is_integer() && d && std::floor(d->get()) == d->get()
+                                                         && std::abs(d->get()) < int64_range)
+        put(toml::value<std::int64_t>(static_cast<std::int64_t>(d->get())));
+    else value.visit([&](auto&& v) { put(v); });
+}
+
+}  // namespace
+
+std::string set_at(toml::table& root, const std::string& path, const toml::node& value, bool create)
+{
+    const std::vector<PathStep> steps = split_path(path);
+    if (steps.empty()) return "is not a key path: keys joined by '.', an array element as key[i]";
+    toml::table* table = &root;
+    std::string where;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+        const PathStep& s = steps[k];
+        const bool last = k + 1 == steps.size();
+        toml::node* n = table->get(s.key);
+        const std::string here = where.empty() ? s.key : where + "." + s.key;
+        if (!n && create && !s.index) {
+            if (last) {
+                put_fitted(nullptr, value, [&](auto&& v) { table->insert_or_assign(s.key, v); });
+                return "";
+            }
+            n = table->insert_or_assign(s.key, toml::table{}).first->second.as_table();
+        }
+        if (!n) return "the scene has no " + here + (where.empty() ? "" : " (no key " + s.key + " in [" + where + "])");
+        if (s.index) {
+            toml::array* a = n->as_array();
+            if (!a) return here + " is not an array: drop [" + std::to_string(*s.index) + "]";
+            if (*s.index >= a->size())
+                return here + " has " + std::to_string(a->size()) + " element(s): index " + std::to_string(*s.index) +
+                       " is out of range";
+            toml::node* e = a->get(*s.index);
+            if (last) {
+                const auto pos = a->cbegin() + static_cast<std::ptrdiff_t>(*s.index);
+                put_fitted(e, value, [&](auto&& v) { a->replace(pos, v); });
+                return "";
+            }
+            table = e->as_table();
+            if (!table) return here + "[" + std::to_string(*s.index) + "] is not a table";
+            where = here + "[" + std::to_string(*s.index) + "]";
+            continue;
+        }
+        if (last) {
+            put_fitted(n, value, [&](auto&& v) { table->insert_or_assign(s.key, v); });
+            return "";
+        }
+        table = n->as_table();
+        if (!table) return here + " is not a table";
+        where = here;
+    }
+    return "";
 }
 
 }  // namespace adem

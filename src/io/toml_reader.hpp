@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ namespace adem {
 
 // Parses TOML text; a syntax error is an InputError naming the line and column.
 toml::table parse_toml(const std::string& text, const std::string& path_for_messages);
+
+// A string in double quotes, control characters as \xNN (a message stays one line).
+std::string quoted_text(const std::string& s);
 
 // A node as it appears in a message: strings quoted, numbers shortest round-trip, arrays
 // inline, tables as {...}.
@@ -39,6 +43,7 @@ public:
     void problem(const std::string& field, const std::string& value, const std::string& allowed);
     void finish() const;
     bool ok() const { return problems_.empty(); }
+    std::size_t count() const { return problems_.size(); }   // problems so far
     // The unit of every number read so far, by key path ("bonds.kelvin_modulus" -> "Pa").
     const std::map<std::string, std::string>& units() const { return units_; }
 
@@ -52,8 +57,11 @@ public:
                                  bool required, const std::string& unit,
                                  const std::function<std::string(double)>& rule = {});
 
+    // An integer in [min_value, max_value]; the default maximum is what an `int` field holds, so
+    // no value is narrowed on its way into the World.
     std::optional<std::int64_t> integer(const toml::table& t, const std::string& path, const char* key,
-                                        bool required, std::int64_t min_value);
+                                        bool required, std::int64_t min_value,
+                                        std::int64_t max_value = std::numeric_limits<int>::max());
 
     std::optional<bool> boolean(const toml::table& t, const std::string& path, const char* key);
 
@@ -82,6 +90,17 @@ private:
     std::map<std::string, std::string> units_;
 };
 
+// Why `name` cannot be one component of a file path, or "" when it can: names that become
+// file names (scene.name, output.stem, [[test]] name, study.name) are non-empty, at most
+// max_file_name_bytes bytes, not "." or "..", without '/', '\\', ':', NUL or control
+// characters, so a result is always written inside the output directory.
+constexpr std::size_t max_file_name_bytes = 200;
+std::string file_name_rule(const std::string& name);
 
+// Sets the node at key path `path` ("a.b[2].c", as in messages) of `root` to `value`, fitted
+// to the type of the node it replaces (an integer for a float key becomes a float). With
+// `create`, a missing last key (and missing tables before it) is added; else every step must
+// exist. Returns "" or what is wrong.
+std::string set_at(toml::table& root, const std::string& path, const toml::node& value, bool create);
 
 }  // namespace adem
