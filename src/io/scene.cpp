@@ -94,6 +94,9 @@ RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
         st.local_damping = *v;
     if (auto v = r.vector3(*t, "run", "gravity", false, "m/s^2")) st.gravity = *v;
     if (auto v = r.boolean(*t, "run", "allow_unstable_dt")) st.allow_unstable_dt = *v;
+    if (in.dt_safety && *in.dt_safety > 1.0 && !st.allow_unstable_dt)   // above the limit by construction
+        r.problem("run.dt_safety", format_number(*in.dt_safety),
+                  "must be <= 1 (a fraction of the estimated stable limit) unless run.allow_unstable_dt = true");
     if (auto v = r.integer(*t, "run", "threads", false, 1)) st.threads = static_cast<int>(*v);
     if (auto v = r.number(*t, "run", "skin", false, "m", positive)) st.skin = *v;
     if (auto v = r.integer(*t, "run", "energy_check_every", false, 0)) st.energy_check_every = static_cast<int>(*v);
@@ -268,7 +271,7 @@ std::string source_of(const BallSources& sources, BallId id)
 }
 
 // Ball pairs and balls and walls that start overlapped by more than initial_overlap_fraction of
-// the smaller radius are refused, one line for the ball pairs and one per wall, unless the scene
+// the smaller radius are refused, in one line naming the first pair, unless the scene
 // says so (run.allow_initial_overlap): a radius typed in the wrong unit would otherwise start
 // with stored energy nobody asked for. A cell grid of side 2 max radius finds the pairs.
 void check_initial_overlaps(TomlReader& r, const World& w, const BallSources& sources)
@@ -321,15 +324,11 @@ void check_initial_overlaps(TomlReader& r, const World& w, const BallSources& so
     for (BallId a : far)
         for (BallId b = 0; b < static_cast<BallId>(w.balls.size()); ++b)
             if (b != a && (b > a || std::find(far.begin(), far.end(), b) == far.end())) test_pair(a, b);
-    if (pairs > 0)
-        r.problem(source_of(sources, first_a) == source_of(sources, first_b)
-                      ? source_of(sources, first_a)
-                      : source_of(sources, first_a) + ", " + source_of(sources, first_b),
-                  first + (pairs > 1 ? " (" + std::to_string(pairs) + " pairs in all)" : ""), allowed);
+    // The ball-wall overlaps, counted over every wall; the first one found is named.
+    std::size_t on_walls = 0;
+    std::string first_wall, wall_field;
     for (std::size_t k = 0; k < w.walls.size(); ++k) {
         const Wall& wall = w.walls[k];
-        std::size_t n = 0;
-        std::string one;
         for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
             const Ball& b = w.balls[i];
             const Vec3 d = b.position - wall.point;
@@ -337,12 +336,23 @@ void check_initial_overlaps(TomlReader& r, const World& w, const BallSources& so
                                      ? b.radius - d.dot(wall.direction)
                                      : (d - d.dot(wall.direction) * wall.direction).norm() + b.radius - wall.radius;
             if (!(overlap > initial_overlap_fraction * b.radius)) continue;
-            if (n++ == 0)
-                one = source_of(sources, i) + ": ball " + std::to_string(i) + " (r = " + format_number(b.radius)
-                    + " m) overlaps wall " + wall.name + " by " + format_number(overlap) + " m";
+            if (on_walls++ > 0) continue;
+            wall_field = source_of(sources, i) + ", " + index_path("walls", k);
+            first_wall = "ball " + std::to_string(i) + " (r = " + format_number(b.radius) + " m) overlaps wall " + wall.name
+                       + " by " + format_number(overlap) + " m";
         }
-        if (n > 0)
-            r.problem(index_path("walls", k), one + (n > 1 ? " (" + std::to_string(n) + " balls in all)" : ""), allowed);
+    }
+    // One line for all of them: a wrong radius overlaps everything near it.
+    std::string also;
+    if (pairs > 1 || (pairs > 0 && on_walls > 0))
+        also = " (" + std::to_string(pairs) + " ball pair(s), " + std::to_string(on_walls) + " ball-wall overlap(s) in all)";
+    else if (on_walls > 1)
+        also = " (" + std::to_string(on_walls) + " ball-wall overlaps in all)";
+    if (pairs > 0) {
+        const std::string a = source_of(sources, first_a), b = source_of(sources, first_b);
+        r.problem(a == b ? a : a + ", " + b, first + also, allowed);
+    } else if (on_walls > 0) {
+        r.problem(wall_field, first_wall + also, allowed);
     }
 }
 
@@ -860,9 +870,10 @@ Scene scene_of(const toml::table& root, const std::string& text, const std::stri
     }
     if (const toml::table* t = r.table(root, "", "scene", true)) {
         r.known_keys(*t, "scene", {"name", "description"});
-        s.name = r.text(*t, "scene", "name", true).value_or("");
+        const auto name = r.text(*t, "scene", "name", true);
+        s.name = name.value_or("");
         s.description = r.text(*t, "scene", "description", false).value_or("");
-        if (const std::string why = file_name_rule(s.name); !why.empty() && t->get("name"))
+        if (const std::string why = file_name_rule(s.name); name && !why.empty())
             r.problem("scene.name", quoted_text(s.name), why);
     }
     const RunInput run = read_run(r, root, s, lab);
@@ -974,16 +985,27 @@ namespace adem {
 
 std::string scene_reference()
 {
-    return R"(Scene file reference (TOML). SI units. Unknown keys are errors.
+    return R"(Scene file reference (TOML). SI units. Unknown keys are errors, and so are keys a table
+ignores in the mode it is in (axis/below/above beside ids, any key beside bonds.law = "none").
+Limits, checked before anything is built: an integer key holds at most 2147483647 (steps
+10000000000, seeds 2^63 - 1); a run at most 1e10 steps (run.steps, or run.duration / dt); a
+scene at most 2e6 balls (about 4 kB each, measured: about 8 GB), counted before they are made
+(a [specimen]: an upper bound, each grading interval filled with its smallest size). Names
+that become file names (scene.name, output.stem, [[test]] name) are one file name: non-empty,
+at most 200 bytes (output.stem + "_" + test name too), not "." or "..", without '/', '\',
+':', NUL or control characters. `run --set KEY=VALUE` changes any key (path as in messages).
 
 [scene]            name (string, required: output file stem), description
 [run]              steps (int >= 1) | duration [s]     -- exactly one
-                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (theory.md §7.3)
+                   dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (theory.md §7.3),
+                                                          <= 1 unless allow_unstable_dt
                    seed (int, strength draws), local_damping alpha_d in [0, 1) (default 0),
                    gravity [m/s^2] (default [0, 0, 0]), allow_unstable_dt (default false: refuse dt above
                    the estimated limit), threads (default 1; results do not depend on it), skin [m]
                    (neighbour list; default 0.1 x smallest radius), energy_check_every (steps, default 100;
-                   0 = off; a run stops when E_kin + E_stored exceeds 1e4 x (initial energy + all work done))
+                   0 = off; a run stops when E_kin + E_stored exceeds 1e4 x (initial energy + all work done)),
+                   allow_initial_overlap (default false: two balls, or a ball and a wall, overlapping by more
+                   than 5 % of the smaller radius at the start are refused)
 [materials.NAME]   density [kg/m^3], contact_modulus E_c [Pa] (k_n = 4 R E_c, seed Eq. 1),
                    stiffness_ratio n = k_n/k_s [-] (seed Eq. 3), friction f [-]
 [[balls]]          position [m], radius [m], material, velocity [m/s], spin [rad/s], fixed (motion
@@ -992,7 +1014,7 @@ std::string scene_reference()
                    kind = "fcc": material, radius, lattice_constant [m], cells [nx, ny, nz], origin [m]
                    kind = "chain": material, radius, count (>= 2), origin [m] (touching, along +x)
                    Balls are numbered in the order they are listed and generated, [[balls]] first.
-[[boundary]]       ids = [..] | axis = "x"|"y"|"z" with below / above [m] measured from the lowest /
+[[boundary]]       ids = [..] | axis = "x"|"y"|"z" (not both) with below / above [m] measured from the lowest /
                    highest centre; sets fixed, velocity, spin, force, moment on the selection
 [[walls]]          kind = "plane": name, point [m], normal (towards the balls), velocity [m/s],
                    stiffness_n, stiffness_s [N/m] (absent = rigid), friction f_w
@@ -1009,7 +1031,7 @@ std::string scene_reference()
                    per-contact normal channel k_maxwell K_m [N/m], c_maxwell C_m [N s/m], k_kelvin K_k
                    [N/m], c_kelvin C_k [N s/m]; shear_ratio n_b [-] (shear constants = normal / n_b);
                    friction = min of the two balls' f. Active while the balls overlap, no tension.
-[bonds]            law = "parallel_bond" | "burgers_bond" | "none"
+[bonds]            law = "parallel_bond" | "burgers_bond" | "none" (no other key)
                    parallel_bond: modulus E_bar [Pa] (seed Eq. 2), stiffness_ratio n_bar [-] (seed Eq. 4)
                    burgers_bond (theory.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity
                    eta1 [Pa s], kelvin_modulus E2 [Pa], kelvin_viscosity eta2 [Pa s] (per-area fibres

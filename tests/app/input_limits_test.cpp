@@ -239,14 +239,18 @@ TEST(InputIgnoredKeys, BondKeysWithLawNoneAreRefused)
 
 TEST(InputOverlap, ARadiusInTheWrongUnitIsRefusedNamingBothBalls)
 {
-    // 1 m typed for 1 mm: the balls 2 mm apart overlap by 1.998 m, and both the plane.
+    // 1 m typed for 1 mm: the balls 2 mm apart overlap by 1.998 m, and ball 1 the plane too:
+    // one line, naming the pair and counting the rest.
     const auto p = problems_of(with("radius = 1.0e-3\nmaterial = \"stone\"\n\n[[walls]]", "radius = 1.0\nmaterial = \"stone\"\n\n[[walls]]"));
-    ASSERT_EQ(p.size(), 2u) << fields(p);
+    ASSERT_EQ(p.size(), 1u) << fields(p);
     EXPECT_EQ(p[0].field, "balls[0], balls[1]");
     EXPECT_NE(p[0].value.find("ball 0"), std::string::npos) << p[0].value;
     EXPECT_NE(p[0].value.find("ball 1"), std::string::npos) << p[0].value;
+    EXPECT_NE(p[0].value.find("1 ball pair(s), 1 ball-wall overlap(s)"), std::string::npos) << p[0].value;
     EXPECT_NE(p[0].allowed.find("5 %"), std::string::npos) << p[0].allowed;
-    EXPECT_EQ(p[1].field, "walls[0]");
+    const auto wall = problems_of(with("point = [0.0, 0.0, -1.0e-3]", "point = [0.0, 0.0, -0.5e-3]"));
+    ASSERT_EQ(wall.size(), 1u) << fields(wall);
+    EXPECT_EQ(wall[0].field, "balls[0], walls[0]");
     const std::string intended = with("dt = 1.0e-7", "dt = 1.0e-7\nallow_initial_overlap = true",
                                       with("radius = 1.0e-3\nmaterial = \"stone\"\n\n[[walls]]",
                                            "radius = 1.0\nmaterial = \"stone\"\n\n[[walls]]"));

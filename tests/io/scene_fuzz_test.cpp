@@ -1,0 +1,237 @@
+// Every key of a set of valid scenes set to hostile values: a wrong type, nan, +-inf, 0, a
+// negative number, 2^32 and 1e300. The reader (and for a scene of balls what `check` does next,
+// prepare_scene) either accepts the value or throws InputError with exactly one problem, at
+// that key or its entry; never another exception. A value of the wrong type, or a non-finite
+// one for a number, is always refused. A few of them go through the program end to end.
+#include "drivers/run.hpp"
+#include "io/scene.hpp"
+#include "io/text_file.hpp"
+#include "io/toml_reader.hpp"
+#include "support/cli.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace adem {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Key paths of every leaf of `t` ("a.b", "a[0].b"), as set_at() takes them.
+void leaves(const toml::table& t, const std::string& prefix, std::vector<std::string>& out)
+{
+    for (auto&& [k, v] : t) {
+        const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+        if (const toml::table* sub = v.as_table()) leaves(*sub, path, out);
+        else if (const toml::array* a = v.as_array(); a && !a->empty() && a->get(0)->is_table())
+            for (std::size_t i = 0; i < a->size(); ++i) leaves(*a->get(i)->as_table(), path + "[" + std::to_string(i) + "]", out);
+        else out.push_back(path);
+    }
+}
+
+struct Outcome {
+    bool accepted = false;
+    std::vector<Problem> problems;
+    std::string other;   // another exception's message
+};
+
+Outcome check_text(const std::string& text)
+{
+    Outcome o;
+    try {
+        Scene s = parse_scene(text, "fuzz.toml");
+        if (!s.specimen) prepare_scene(s);
+        o.accepted = true;
+    } catch (const InputError& e) {
+        o.problems = e.problems();
+    } catch (const std::exception& e) {
+        o.other = e.what();
+    }
+    return o;
+}
+
+std::string text_of(const toml::table& t)
+{
+    std::ostringstream out;
+    out << t << '\n';
+    return out.str();
+}
+
+// The keys no shipped scene below uses: every [run] key, fcc and chain generators, an axis
+// boundary, walls with springs and a cylinder, the Burger's point contact, a schedule entry on
+// a wall; the scene is valid (a test below says so).
+const std::string every_key = R"(
+[scene]
+name = "every_key"
+description = "keys the shipped scenes do not use"
+[run]
+steps = 5
+dt_safety = 0.5
+seed = 3
+local_damping = 0.1
+gravity = [0.0, 0.0, -9.81]
+allow_unstable_dt = false
+threads = 1
+skin = 1.0e-4
+energy_check_every = 10
+allow_initial_overlap = false
+[materials.stone]
+density = 2650.0
+contact_modulus = 1.0e9
+stiffness_ratio = 2.0
+friction = 0.5
+[[balls]]
+position = [0.0, 0.0, 0.01]
+radius = 1.0e-3
+material = "stone"
+velocity = [0.0, 0.0, -0.1]
+spin = [0.0, 1.0, 0.0]
+fixed = false
+force = [0.0, 0.0, -1.0e-3]
+moment = [0.0, 0.0, 0.0]
+[[generate]]
+kind = "fcc"
+material = "stone"
+radius = 1.0e-3
+lattice_constant = 2.8284271247461903e-3
+cells = [1, 1, 1]
+origin = [0.0, 0.0, 0.0]
+[[generate]]
+kind = "chain"
+material = "stone"
+radius = 1.0e-3
+count = 2
+origin = [0.0, 0.0, 0.02]
+[[boundary]]
+axis = "z"
+below = 0.5e-3
+above = 1.0e-9
+fixed = true
+velocity = [0.0, 0.0, 0.0]
+spin = [0.0, 0.0, 0.0]
+force = [0.0, 0.0, 0.0]
+moment = [0.0, 0.0, 0.0]
+[[walls]]
+kind = "plane"
+name = "floor"
+point = [0.0, 0.0, -1.0e-3]
+normal = [0.0, 0.0, 1.0]
+velocity = [0.0, 0.0, 0.0]
+stiffness_n = 1.0e6
+stiffness_s = 1.0e6
+friction = 0.3
+[[walls]]
+kind = "cylinder"
+name = "mould"
+point = [0.0, 0.0, 0.0]
+axis = [0.0, 0.0, 1.0]
+radius = 0.05
+velocity = [0.0, 0.0, 0.0]
+friction = 0.3
+[[schedule]]
+at = 1.0e-6
+wall = 0
+velocity = [0.0, 0.0, 0.01]
+[contacts]
+ball_ball = "burgers"
+ball_wall = "linear"
+[contacts.burgers]
+k_maxwell = 1.0e6
+c_maxwell = 1.0e2
+k_kelvin = 1.0e6
+c_kelvin = 1.0e2
+shear_ratio = 2.0
+[output]
+directory = "out"
+stem = "every"
+history_every = 1
+snapshot_every = 2
+track_balls = [0]
+)";
+
+// A [specimen] scene with clumps, for the keys of [specimen.clumps].
+std::string with_clumps(const std::string& dense_graded)
+{
+    toml::table t = toml::parse(dense_graded);
+    t["specimen"].as_table()->insert("clumps", toml::table{{"fraction", 0.2}, {"aspect_ratio", 1.5}});
+    return text_of(t);
+}
+
+TEST(InputFuzz, TheBaseScenesAreValid)
+{
+    const Outcome o = check_text(every_key);
+    EXPECT_TRUE(o.accepted) << o.other << (o.problems.empty() ? "" : o.problems[0].field + ": " + o.problems[0].allowed);
+}
+
+const char* const hostile[] = {"\"text\"", "{ a = 1 }", "[1, 2]", "nan", "inf", "-inf", "0", "-1", "4294967296", "1e300"};
+
+TEST(InputFuzz, EveryKeyOfTheShippedScenesRefusesHostileValuesWithOneLine)
+{
+    std::size_t cases = 0;
+    std::vector<std::pair<std::string, std::string>> scenes = {{"every_key", every_key}};
+    for (const char* scene : {"verification/scenes/two_ball_stretch.toml", "verification/scenes/two_ball_burgers_rate.toml",
+                              "verification/scenes/bonded_block_compression.toml", "verification/scenes/oblique_impact.toml",
+                              "paper/scenes/dense_graded.toml"})
+        scenes.emplace_back(scene, read_input_file(test::source_path(scene)));
+    scenes.emplace_back("dense_graded with clumps", with_clumps(scenes.back().second));
+    const std::string reference = scene_reference();   // scene-help: every key fuzzed is listed there
+    for (const auto& [scene, text] : scenes) {
+        const toml::table base = parse_toml(text, scene);
+        std::vector<std::string> keys;
+        leaves(base, "", keys);
+        for (const std::string& key : keys) {
+            const std::string last = key.substr(key.rfind('.') + 1);
+            if (!key.starts_with("materials."))
+                EXPECT_NE(reference.find(last), std::string::npos) << key << " is not in scene-help";
+            const std::string entry = key.substr(0, key.rfind('.'));
+            for (const char* value : hostile) {
+                const toml::table v = toml::parse(std::string("v = ") + value);
+                toml::table edited = base;
+                ASSERT_EQ(set_at(edited, key, *v.get("v"), false), "") << key;
+                const Outcome o = check_text(text_of(edited));
+                ++cases;
+                const std::string what = scene + ": " + key + " = " + value;
+                ASSERT_TRUE(o.other.empty()) << what << ": " << o.other;
+                const toml::node* old = base.at_path(key).node();
+                const bool number = old && (old->is_integer() || old->is_floating_point());
+                const bool wrong_type = value[0] == '"' || value[0] == '{' || value[0] == '[';
+                const bool non_finite = std::string(value).find("inf") != std::string::npos || std::string(value) == "nan";
+                if (number && (wrong_type || non_finite)) EXPECT_FALSE(o.accepted) << what;
+                if (o.accepted) continue;
+                std::string all;
+                for (const Problem& p : o.problems) all += " | " + p.field + " = " + p.value + ": " + p.allowed;
+                EXPECT_EQ(o.problems.size(), 1u) << what << all;
+                if (o.problems.size() != 1) continue;
+                const Problem& p = o.problems[0];
+                // A boundary that selects every ball fixes them all: then no ball moves and
+                // run.dt_safety has no estimate, which is the key that message names.
+                if (key.starts_with("boundary[") && p.field == "run.dt_safety") continue;
+                const bool named = p.field.find(key) != std::string::npos || p.field.find(entry) != std::string::npos
+                                || p.value.find(entry) != std::string::npos
+                                || p.value.find(key.substr(key.rfind('.') + 1)) != std::string::npos;
+                EXPECT_TRUE(named) << what << ": " << p.field << " = " << p.value << ": " << p.allowed;
+            }
+        }
+    }
+    EXPECT_GT(cases, 500u);
+}
+
+TEST(InputFuzz, HostileValuesThroughTheProgramExitTwoAndWriteNothing)
+{
+    const fs::path dir = test::scratch_dir("InputFuzz.Program");
+    const std::string scene = test::quoted(test::source_path("verification/scenes/two_ball_stretch.toml"));
+    for (const char* set : {"run.dt=nan", "output.history_every=4294967296", "run.steps=20000000000", "balls[0].radius=inf",
+                            "bonds.modulus='\"text\"'", "materials.stone.density=-1", "run.steps=1e300"}) {
+        const test::CliResult r = test::run_cli("run " + scene + " -o out --set " + set, dir);
+        EXPECT_EQ(r.exit_code, 2) << set << "\n" << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << set << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(dir / "out")) << set << ": " << test::list_files(dir);
+    }
+    const test::CliResult ok = test::run_cli("run " + scene + " -o out --set run.steps=3", dir);
+    EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+}  // namespace
+}  // namespace adem
