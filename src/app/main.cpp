@@ -95,9 +95,10 @@ int check_command(const std::string& path, const std::vector<std::string>& sets)
     return 0;
 }
 
-int study_command(const std::string& path, const std::string& output_dir, bool quick, bool quiet)
+int study_command(const std::string& path, const std::vector<std::string>& sets, const std::string& output_dir, bool quick,
+                  bool quiet)
 {
-    const adem::Study study = adem::read_study(path, quick);   // every variant validated before any run
+    const adem::Study study = adem::read_study(path, quick, sets);   // every variant validated before any run
     adem::RunOptions options;
     options.output_directory = output_dir;
     options.progress = !quiet && interactive();
@@ -202,6 +203,7 @@ int main(int argc, char** argv)
                                                   "values and seeds) and write one tidy table STUDY.csv/.h5 and figures.");
     study->add_option("study", study_path, "study file, e.g. paper/studies/radius_multiplier.toml")->required();
     study->add_option("-o,--output-dir", study_dir, "directory for the results (default: the study's output.directory)");
+    study->add_option("--set", sets, set_help + " (of the study's base scene)")->expected(1)->take_all();
     study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
     study->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
@@ -251,7 +253,7 @@ int main(int argc, char** argv)
     try {
         if (*run) return run_command(scene_path, sets, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path, sets);
-        if (*study) return study_command(study_path, study_dir, quick, quiet);
+        if (*study) return study_command(study_path, sets, study_dir, quick, quiet);
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {

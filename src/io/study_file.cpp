@@ -76,7 +76,7 @@ std::string join(const std::vector<std::string>& keys, const char* sep)
 
 }  // namespace
 
-Study read_study(const std::string& path, bool quick)
+Study read_study(const std::string& path, bool quick, const std::vector<std::string>& command_line)
 {
     Study st;
     st.path = path;
@@ -171,11 +171,11 @@ Study read_study(const std::string& path, bool quick)
     }
     if (!problems.empty()) throw InputError(path, problems);
 
-    const Scene base = parse_scene(scene_text, scene_path.string());   // the scene's own errors, house style
+    const Scene base = parse_scene(scene_text, scene_path.string(), command_line);   // the scene's own errors, house style
     if (!base.specimen)
         throw InputError(path, {{"study.scene", dquote(scene_path.string()), "must be a [specimen] scene (a study runs lab tests)"}});
     if (seeds.empty()) seeds.push_back(base.seed);
-    const toml::table base_root = parse_toml(scene_text, scene_path.string());
+    const toml::table base_root = parse_toml(base.text, scene_path.string());   // with the overrides
     const bool seed_only = keys.size() == 1 && keys[0] == "run.seed";
     if (seed_only) seeds = {0};   // the values are the seeds
 
@@ -214,6 +214,7 @@ Study read_study(const std::string& path, bool quick)
                 if (auto d = (*vt)["distribution"].value<std::string>()) v.value_label = *d;
             v.scene = parse_scene(text.str(), scene_path.string() + " (study " + st.name + ": " + st.parameter + " = " +
                                                   v.value_text + ", seed " + std::to_string(seed_only ? 0 : seed) + ")");
+            v.scene.overrides = command_line;
             v.seed = seed_only ? static_cast<std::uint64_t>(*value.value_exact<std::int64_t>()) : seed;
             st.variants.push_back(std::move(v));
         }

@@ -55,6 +55,8 @@ struct Study {
 };
 
 // Reads and validates the study and every variant's scene; throws InputError, writes nothing.
-Study read_study(const std::string& path, bool quick);
+// `overrides` ("KEY=VALUE", io/scene.hpp parse_scene) change the base scene before the study's
+// own changes; each variant records them.
+Study read_study(const std::string& path, bool quick, const std::vector<std::string>& overrides = {});
 
 }  // namespace adem

@@ -4,6 +4,7 @@
 // one pass, one line each; command-line misuse (exit 2, one line) and --set overrides.
 #include "io/hdf5_file.hpp"
 #include "io/scene.hpp"
+#include "io/study_file.hpp"
 #include "support/cli.hpp"
 #include "support/scene_support.hpp"
 
@@ -353,6 +354,23 @@ TEST(InputSet, AnUnknownKeyOrBadValueNamesSet)
     EXPECT_FALSE(fs::exists(dir / "out"));
     const test::CliResult ok = test::run_cli("check " + scene + " --set bonds.kelvin_modulus=5e7", dir);
     EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
+TEST(InputSet, AStudyTakesOverridesOfItsBaseScene)
+{
+    const std::string study = test::source_path("paper/studies/friction.toml").string();
+    const Study st = read_study(study, true, {"specimen.settle_ratio=2e-3"});
+    ASSERT_FALSE(st.variants.empty());
+    for (const StudyVariant& v : st.variants) {
+        EXPECT_EQ(v.scene.overrides, std::vector<std::string>{"specimen.settle_ratio=2e-3"});
+        EXPECT_NE(v.scene.text.find("settle_ratio = 0.002"), std::string::npos) << v.scene.text;
+    }
+    const fs::path dir = test::scratch_dir("InputSet.Study");
+    const test::CliResult r = test::run_cli("study " + test::quoted(study) + " --quick -o out --set specimen.settle_ration=1", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(lines_of(r.output), 1u) << r.output;
+    EXPECT_NE(r.output.find("--set specimen.settle_ration"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 }  // namespace
