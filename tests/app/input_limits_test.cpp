@@ -18,52 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::problems_of;
 
-// Two bonded balls above a plane; each test changes one line of it.
-const std::string base_scene = R"(
-[scene]
-name = "base"
-
-[run]
-steps = 10
-dt = 1.0e-7
-
-[materials.stone]
-density = 2650.0
-contact_modulus = 1.0e9
-stiffness_ratio = 2.0
-friction = 0.5
-
-[[balls]]
-position = [0.0, 0.0, 0.0]
-radius = 1.0e-3
-material = "stone"
-
-[[balls]]
-position = [2.0e-3, 0.0, 0.0]
-radius = 1.0e-3
-material = "stone"
-
-[[walls]]
-kind = "plane"
-point = [0.0, 0.0, -1.0e-3]
-normal = [0.0, 0.0, 1.0]
-friction = 0.3
-
-[contacts]
-ball_ball = "linear"
-
-[bonds]
-law = "parallel_bond"
-modulus = 1.0e9
-stiffness_ratio = 2.0
-radius_multiplier = 0.5
-pairs = [[0, 1]]
-tensile_strength = { distribution = "constant", value = 1.0e6 }
-shear_strength = { distribution = "constant", value = 1.0e6 }
-
-[output]
-directory = "out"
-)";
+// Two bonded balls above a plane (tests/support); each test changes one line of it.
+const std::string& base_scene = test::valid_scene;
 
 std::string with(const std::string& from, const std::string& to, std::string text = base_scene)
 {
@@ -159,7 +115,7 @@ TEST(InputFileNames, NamesThatWouldLeaveTheOutputDirectoryAreRefused)
         ASSERT_EQ(stem.size(), 1u) << bad << "\n" << fields(stem);
         EXPECT_EQ(stem[0].field, "output.stem");
         EXPECT_EQ(stem[0].value.find('\n'), std::string::npos) << "one line: " << stem[0].value;
-        const auto name = problems_of(with("name = \"base\"", "name = \"" + bad + "\""));
+        const auto name = problems_of(with("name = \"valid\"", "name = \"" + bad + "\""));
         ASSERT_EQ(name.size(), 1u) << bad << "\n" << fields(name);
         EXPECT_EQ(name[0].field, "scene.name");
     }

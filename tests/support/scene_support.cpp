@@ -5,6 +5,53 @@
 
 namespace adem::test {
 
+const std::string valid_scene = R"(
+[scene]
+name = "valid"
+
+[run]
+steps = 10
+dt = 1.0e-7
+
+[materials.stone]
+density = 2650.0
+contact_modulus = 1.0e9
+stiffness_ratio = 2.0
+friction = 0.5
+
+[[balls]]
+position = [0.0, 0.0, 0.0]
+radius = 1.0e-3
+material = "stone"
+
+[[balls]]
+position = [2.0e-3, 0.0, 0.0]
+radius = 1.0e-3
+material = "stone"
+
+[[walls]]
+kind = "plane"
+point = [0.0, 0.0, -1.0e-3]
+normal = [0.0, 0.0, 1.0]
+friction = 0.3
+
+[contacts]
+ball_ball = "linear"
+
+[bonds]
+law = "parallel_bond"
+modulus = 1.0e9
+stiffness_ratio = 2.0
+radius_multiplier = 0.5
+pairs = [[0, 1]]
+tensile_strength = { distribution = "constant", value = 1.0e6 }
+shear_strength = { distribution = "weibull", shape = 3.0, scale = 1.0e6 }
+
+[output]
+directory = "out"
+)";
+
+
 std::vector<Problem> problems_of(const std::string& text)
 {
     try {
