@@ -5,6 +5,7 @@
 #include "drivers/lab_run.hpp"
 #include "drivers/paper.hpp"
 #include "drivers/run.hpp"
+#include "io/output_files.hpp"
 #include "io/scene.hpp"
 #include "drivers/study.hpp"
 #include "suite/suite.hpp"
@@ -220,6 +221,7 @@ int main(int argc, char** argv)
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
 
     CLI11_PARSE(app, argc, argv);
+    adem::run_files::handle_interrupts();   // SIGINT, SIGTERM: remove partial files, say what is left
     try {
         if (*run) return run_command(scene_path, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path);

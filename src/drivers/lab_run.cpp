@@ -4,6 +4,7 @@
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
+#include "io/output_files.hpp"
 #include "io/plots.hpp"
 
 #include <charconv>
@@ -132,7 +133,9 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
     const bool verbose = options.verbose;
     LabRunSummary summary;
     std::vector<LabSummaryRow> rows;
-    summary.specimen = s.specimen_file.empty() ? dir / (s.output.stem + "_specimen.h5") : fs::path(s.specimen_file);
+    const OutputLock lock(dir, s.output.stem);
+    summary.specimen = s.specimen_file.empty() ? output_file(dir, s.output.stem + "_specimen.h5", "output.stem")
+                                               : fs::path(s.specimen_file);
     const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose);
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
 
@@ -145,7 +148,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         w.settings.local_damping = s.world.settings.local_damping;
         w.settings.threads = s.world.settings.threads;
         w.settings.energy_check_every = s.world.settings.energy_check_every;
-        ResultWriter writer(dir / (s.output.stem + "_" + test.name), s.text, provenance);
+        ResultWriter writer(dir, s.output.stem + "_" + test.name, s.text, provenance);
         writer.add_snapshot(snapshot_of(w));
         std::ostream* progress = options.progress ? &std::cerr : nullptr;
         std::vector<LabRecord> records;
@@ -180,7 +183,8 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         writer.add_snapshot(snapshot_of(w));
         writer.finish(lab_history(records), w.breakages);
         summary.files.insert(summary.files.end(), {writer.h5_path(), writer.csv_path(), writer.xdmf_path()});
-        summary.files.push_back(plot_test(dir / (s.output.stem + "_" + test.name + ".png"), s, test, records));
+        summary.files.push_back(
+            plot_test(output_file(dir, s.output.stem + "_" + test.name + ".png", "test.name"), s, test, records));
         if (verbose) {
             std::cout << "test " << t << ":";
             for (const LabSummaryRow& r : rows)
@@ -188,7 +192,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
             std::cout << '\n';
         }
     }
-    const fs::path table = dir / (s.output.stem + "_summary.csv");
+    const fs::path table = output_file(dir, s.output.stem + "_summary.csv", "output.stem");
     write_summary(table, rows);
     summary.files.push_back(table);
     summary.rows = rows;

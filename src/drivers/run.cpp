@@ -2,6 +2,7 @@
 
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
+#include "io/output_files.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -136,7 +137,7 @@ std::vector<double> history_row(const Scene& s, const World& w)
 std::filesystem::path checkpoint_path(const Scene& s, const RunOptions& options)
 {
     const std::filesystem::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
-    return dir / (s.output.stem + "_checkpoint.h5");
+    return output_file(dir, s.output.stem + "_checkpoint.h5", "output.stem");
 }
 
 namespace {
@@ -214,19 +215,27 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
         provenance["restarted_from"] = options.restart.string();
         provenance["restart_step"] = std::to_string(resumed->step);
     }
-    ResultWriter writer(dir / s.output.stem, s.text, provenance);
+    const OutputLock lock(dir, s.output.stem);
+    ResultWriter writer(dir, s.output.stem, s.text, provenance);
 
     History history;
     history.columns = history_columns(s);
+    writer.begin_history(history.columns);
     if (resumed) history.rows = std::move(resumed->history);
     else history.rows.push_back(history_row(s, w));
+    for (const auto& row : history.rows) writer.add_history_row(row);
+    if (options.checkpoint_every == 0) history.rows.clear();   // streamed: only a checkpoint needs them
     writer.add_snapshot(snapshot_of(w));
     const std::int64_t first = resumed ? resumed->step + 1 : 1;
 
     const auto start = clock::now();
     auto last_print = start;
     step_scene(s, first, [&](std::int64_t k) {
-        if (records_history(s, k)) history.rows.push_back(history_row(s, w));
+        if (records_history(s, k)) {
+            std::vector<double> row = history_row(s, w);
+            writer.add_history_row(row);
+            if (options.checkpoint_every > 0) history.rows.push_back(std::move(row));
+        }
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
             writer.add_snapshot(snapshot_of(w));
         if (options.checkpoint_every > 0 && k % options.checkpoint_every == 0 && k < s.steps) {
@@ -234,6 +243,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
             info.progress = CheckpointInfo::RunProgress{k, s.schedule.next, {}, history.rows};
             for (const auto& c : history.columns) info.progress->history_columns.push_back(c.name);
             save_checkpoint(w, checkpoint_path(s, options), info);
+            run_files::checkpoint(checkpoint_path(s, options), k);
         }
         if (options.progress && clock::now() - last_print > std::chrono::milliseconds(500)) {
             last_print = clock::now();
@@ -245,7 +255,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
         }
     });
     if (options.progress) std::fprintf(stderr, "\r%*s\r", 70, "");
-    writer.finish(history, w.breakages);
+    writer.finish(w.breakages);
     summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
     summary.steps = s.steps;
     summary.simulated_time = w.time;

@@ -10,6 +10,7 @@
 #include "core/provenance.hpp"
 
 #include "io/hdf5_file.hpp"
+#include "io/output_files.hpp"
 
 #include <chrono>
 #include <ctime>
@@ -895,8 +896,8 @@ W read_world(const Reader& r, CheckpointInfo* info)
 
 void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo& info)
 {
-    fs::path tmp = path;
-    tmp += ".partial";
+    const fs::path tmp = partial_path(path);
+    run_files::writing(tmp, path);
     try {
         check_consistency<World>(w, path);
         std::error_code ec;
@@ -907,9 +908,11 @@ void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo&
             h5::close_file(file, tmp);
         }
         fs::rename(tmp, path);   // atomic on one file system: an old file stays until now
+        run_files::done(tmp);
     } catch (const std::exception& e) {
         std::error_code ec;      // the file handle is closed by now (unwound)
         fs::remove(tmp, ec);
+        run_files::done(tmp);
         throw CheckpointError("cannot save checkpoint " + path.string() + ": " + e.what());
     }
 }

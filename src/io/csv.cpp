@@ -1,6 +1,8 @@
 // io/csv.cpp -- see csv.hpp.
 #include "io/csv.hpp"
 
+#include "io/output_files.hpp"
+
 #include "io/text_file.hpp"
 
 #include <charconv>
@@ -170,9 +172,18 @@ void write_csv_to(const std::filesystem::path& file, const std::vector<std::stri
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows, const std::vector<std::string>& comments)
 {
-    const std::filesystem::path partial = path.string() + ".partial";
-    write_csv_to(partial, header, rows, comments);
-    std::filesystem::rename(partial, path);
+    const std::filesystem::path partial = partial_path(path);
+    run_files::writing(partial, path);
+    try {
+        write_csv_to(partial, header, rows, comments);
+        std::filesystem::rename(partial, path);
+    } catch (...) {
+        std::error_code ec;
+        std::filesystem::remove(partial, ec);
+        run_files::done(partial);
+        throw;
+    }
+    run_files::done(partial);
 }
 
 }  // namespace adem

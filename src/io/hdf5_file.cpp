@@ -3,12 +3,17 @@
 
 #include "core/check.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <numeric>
 
 namespace adem::h5 {
 
 namespace {
+
+// No HDF5 clean-up at exit: it would close again a file whose close failed (a full disk)
+// and crash; every file is closed or abandoned (its partial removed) before exit.
+[[maybe_unused]] const herr_t no_library_atexit = H5dont_atexit();
 
 // The library prints its error stack to stderr by default; we throw instead.
 void quiet_library_errors()
@@ -22,7 +27,11 @@ void quiet_library_errors()
 herr_t collect_description(unsigned, const H5E_error2_t* e, void* out)
 {
     auto& lines = *static_cast<std::vector<std::string>*>(out);
-    if (e->desc && *e->desc) lines.emplace_back(e->desc);
+    if (e->desc && *e->desc) {
+        std::string d = e->desc;   // a write failure's description spans lines: one line of ours
+        std::replace(d.begin(), d.end(), '\n', ' ');
+        lines.push_back(std::move(d));
+    }
     return 0;
 }
 
@@ -157,6 +166,29 @@ void write_dataset(hid_t parent, const std::string& name, hid_t file_type, hid_t
                      where);
     if (units) write_attribute(set.get(), "units", *units);
     set.close("H5Dclose", where);
+}
+
+Id create_column(hid_t parent, const std::string& name, hid_t file_type, hsize_t rows,
+                 const std::optional<std::string>& units)
+{
+    const std::string where = child_path(parent, name);
+    Id space(check_id(H5Screate_simple(1, &rows, nullptr), "H5Screate_simple", where), H5Sclose);
+    Id set(check_id(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    "H5Dcreate2", where),
+           H5Dclose);
+    if (units) write_attribute(set.get(), "units", *units);
+    return set;
+}
+
+void write_rows(hid_t column, hid_t memory_type, hsize_t first, hsize_t count, const void* data)
+{
+    if (count == 0) return;
+    const std::string where = path_of(column);
+    Id file_space(check_id(H5Dget_space(column), "H5Dget_space", where), H5Sclose);
+    check_status(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &first, nullptr, &count, nullptr),
+                 "H5Sselect_hyperslab", where);
+    Id memory(check_id(H5Screate_simple(1, &count, nullptr), "H5Screate_simple", where), H5Sclose);
+    check_status(H5Dwrite(column, memory_type, memory.get(), file_space.get(), H5P_DEFAULT, data), "H5Dwrite", where);
 }
 
 namespace {

@@ -98,6 +98,12 @@ void write_dataset(hid_t parent, const std::string& name, std::span<const T> dat
                   dims, units);
 }
 
+// A 1-D dataset of `rows` values written piece by piece with write_rows (a history streamed
+// from disk); `units` as for write_dataset.
+Id create_column(hid_t parent, const std::string& name, hid_t file_type, hsize_t rows,
+                 const std::optional<std::string>& units);
+void write_rows(hid_t column, hid_t memory_type, hsize_t first, hsize_t count, const void* data);
+
 // Scalar attributes on an open object; strings are variable-length UTF-8.
 void write_attribute(hid_t object, const std::string& name, double value);
 void write_attribute(hid_t object, const std::string& name, std::int64_t value);

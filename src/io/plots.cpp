@@ -1,6 +1,8 @@
 // io/plots.cpp -- see plots.hpp.
 #include "io/plots.hpp"
 
+#include "io/output_files.hpp"
+
 #include <gnuplot-iostream.h>
 
 #include <cstdlib>
@@ -24,8 +26,9 @@ void plot_lines(const std::filesystem::path& png, const PlotSpec& spec)
     if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
         throw std::runtime_error("cannot draw " + png.string() + ": the gnuplot program is not installed "
                                  "(Debian package gnuplot-nox; .ci/install-deps installs it)");
-    const std::filesystem::path partial = png.string() + ".partial";
+    const std::filesystem::path partial = partial_path(png);
     std::filesystem::remove(partial);
+    run_files::writing(partial, png);
     {
         Gnuplot gp("gnuplot > /dev/null 2>&1");
         gp << "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\n";
@@ -52,9 +55,11 @@ void plot_lines(const std::filesystem::path& png, const PlotSpec& spec)
     if (!std::filesystem::exists(partial) || std::filesystem::file_size(partial) == 0) {
         std::error_code ec;
         std::filesystem::remove(partial, ec);   // nothing that looks like a figure is left behind
+        run_files::done(partial);
         throw std::runtime_error("gnuplot did not write " + png.string() + " (a plot command it refused?)");
     }
     std::filesystem::rename(partial, png);
+    run_files::done(partial);
 }
 
 }  // namespace adem

@@ -5,15 +5,21 @@
 
 #include "core/check.hpp"
 #include "core/provenance.hpp"
+#include "io/csv.hpp"
 #include "io/history.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/output_files.hpp"
 #include "io/xdmf.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <system_error>
+#include <unistd.h>
 
 namespace adem {
 
@@ -62,7 +68,6 @@ fs::path with_suffix(const fs::path& p, const char* suffix)
     return out;
 }
 
-fs::path partial(const fs::path& p) { return with_suffix(p, ".partial"); }
 
 std::vector<double> flat(const std::vector<Vec3>& v)
 {
@@ -115,71 +120,145 @@ void check_snapshot(const Snapshot& s)
 }
 
 // Names become HDF5 link names and CSV header fields.
-void check_history(const History& h)
+void check_columns(const std::vector<HistoryColumn>& columns)
 {
     std::set<std::string> seen;
-    for (const HistoryColumn& c : h.columns) {
+    for (const HistoryColumn& c : columns) {
         require(!c.name.empty() && c.name != "." && c.name.find_first_of("/,\"\n\r") == std::string::npos,
                 "history column \"" + c.name + "\": a name must be non-empty, without / , \" or newline");
         require(c.unit.find_first_of(",[]\"\n\r") == std::string::npos,
                 "history column " + c.name + ": unit \"" + c.unit + "\" holds , [ ] \" or newline");
         require(seen.insert(c.name).second, "history column " + c.name + " appears twice");
     }
-    for (std::size_t r = 0; r < h.rows.size(); ++r)
-        require(h.rows[r].size() == h.columns.size(),
-                "history row " + std::to_string(r) + " has " + std::to_string(h.rows[r].size())
-                    + " values for " + std::to_string(h.columns.size()) + " columns");
+}
+
+// A recorded number that is NaN or infinite is an instability, never a result.
+void check_finite(double x, std::int64_t step, const std::string& item)
+{
+    if (std::isfinite(x)) return;
+    throw InstabilityError("step " + std::to_string(step) + ": " + (std::isnan(x) ? "NaN" : "infinity") + " in "
+                           + item + "; likely cause: a zero, tiny or non-finite size, stiffness or strength, or a "
+                           "time step above the stable limit");
+}
+
+void check_finite(const Vec3& v, std::int64_t step, const std::string& item)
+{
+    for (int k = 0; k < 3; ++k) check_finite(v[k], step, item);
+}
+
+void check_snapshot_finite(const Snapshot& s)
+{
+    for (std::size_t i = 0; i < s.position.size(); ++i) {
+        const std::string ball = " of ball " + std::to_string(i);
+        check_finite(s.position[i], s.step, "the snapshot's position" + ball);
+        check_finite(s.velocity[i], s.step, "the snapshot's velocity" + ball);
+        check_finite(s.spin[i], s.step, "the snapshot's spin" + ball);
+        check_finite(s.force[i], s.step, "the snapshot's force" + ball);
+        check_finite(s.radius[i], s.step, "the snapshot's radius" + ball);
+        for (double q : s.orientation[i].coeffs()) check_finite(q, s.step, "the snapshot's orientation" + ball);
+    }
+    for (std::size_t k = 0; k < s.bond_pair.size(); ++k) {
+        const std::string bond = " of bond " + std::to_string(s.bond_pair[k].first) + "-"
+                                 + std::to_string(s.bond_pair[k].second);
+        check_finite(s.bond_force_n[k], s.step, "the snapshot's force_n" + bond);
+        check_finite(s.bond_force_s[k], s.step, "the snapshot's force_s" + bond);
+        check_finite(s.bond_moment_n[k], s.step, "the snapshot's moment_n" + bond);
+        check_finite(s.bond_moment_s[k], s.step, "the snapshot's moment_s" + bond);
+        check_finite(s.bond_sigma_max[k], s.step, "the snapshot's sigma_max" + bond);
+        check_finite(s.bond_tau_max[k], s.step, "the snapshot's tau_max" + bond);
+    }
+}
+
+// An identifier of one run, written into its files: the time, the process and a clock tick.
+std::string new_run_id()
+{
+    const auto tick = std::chrono::steady_clock::now().time_since_epoch().count();
+    Fnv1a64 h;
+    h.add(&tick, sizeof tick);
+    return utc_now() + "-" + std::to_string(::getpid()) + "-" + h.hex().substr(0, 8);
 }
 
 }  // namespace
 
 struct ResultWriter::Impl {
-    fs::path stem;
+    fs::path dir;
+    std::string name;
+    std::string run_id;
     h5::Id file;
     h5::Id snapshots;
     std::vector<XdmfSnapshot> written;
     std::set<std::int64_t> steps;
-    std::vector<fs::path> renamed;   // final files this writer produced
+    std::vector<HistoryColumn> columns;
+    bool history_begun = false;
+    std::size_t step_column = 0;          // the column "step", if any (columns.size(): none)
+    std::int64_t history_rows = 0;
+    std::ofstream csv_out, rows_out;      // NAME.csv partial, the rows as binary64 (native order)
+    Fnv1a64 csv_sum;
+    std::vector<fs::path> partials;       // every partial file this writer made
     bool finished = false;
 
-    fs::path h5() const { return with_suffix(stem, ".h5"); }
-    fs::path csv() const { return with_suffix(stem, ".csv"); }
-    fs::path xdmf() const { return with_suffix(stem, ".xdmf"); }
+    fs::path final_path(const char* ext) const { return with_suffix(dir / name, ext); }
+    fs::path h5() const { return final_path(".h5"); }
+    fs::path csv() const { return final_path(".csv"); }
+    fs::path xdmf() const { return final_path(".xdmf"); }
+    fs::path rows_file() const { return partial_path(final_path(".history")); }
+
+    fs::path open_partial(const fs::path& final_file)
+    {
+        const fs::path p = partial_path(final_file);
+        run_files::writing(p, final_file);
+        partials.push_back(p);
+        return p;
+    }
 
     ~Impl()
     {
-        if (finished) return;
         snapshots.reset();
         file.reset();
+        csv_out.close();
+        rows_out.close();
         std::error_code ec;   // best effort while unwinding
-        for (const fs::path& p : {h5(), csv(), xdmf()}) fs::remove(partial(p), ec);
-        for (const fs::path& p : renamed) fs::remove(p, ec);
+        for (const fs::path& p : partials) {
+            fs::remove(p, ec);
+            run_files::done(p);
+        }
     }
 
     void flush()
     {
-        h5::check_status(H5Fflush(file.get(), H5F_SCOPE_LOCAL), "H5Fflush", partial(h5()).string());
+        h5::check_status(H5Fflush(file.get(), H5F_SCOPE_LOCAL), "H5Fflush", partial_path(h5()).string());
+    }
+
+    void csv_line(const std::vector<std::string>& cells)
+    {
+        std::string line;
+        for (std::size_t j = 0; j < cells.size(); ++j) {
+            if (j) line += ',';
+            line += csv_field(cells[j]);
+        }
+        line += '\n';
+        csv_sum.add(line.data(), line.size());
+        csv_out << line;
+        if (!csv_out) throw std::runtime_error("cannot write " + partial_path(csv()).string());
     }
 };
 
-ResultWriter::ResultWriter(fs::path stem, const std::string& scene_text,
+ResultWriter::ResultWriter(const fs::path& dir, const std::string& name, const std::string& scene_text,
                            const std::map<std::string, std::string>& provenance)
     : impl_(std::make_unique<Impl>())
 {
-    require(!stem.filename().empty(), "result stem \"" + stem.string() + "\" has no file name");
-    impl_->stem = std::move(stem);
-    const fs::path dir = impl_->stem.parent_path();
+    output_file(dir, name, "output.stem");   // one path component inside dir, or InputError
+    impl_->dir = dir;
+    impl_->name = name;
+    impl_->run_id = new_run_id();
     if (!dir.empty()) {
         std::error_code ec;
         fs::create_directories(dir, ec);
         if (ec) throw std::runtime_error("cannot create output directory " + dir.string() + ": " + ec.message());
     }
-    for (const fs::path& p : {h5_path(), csv_path(), xdmf_path()}) {
-        std::error_code ec;
-        fs::remove(p, ec);
-        fs::remove(partial(p), ec);
-    }
-    impl_->file = h5::create_file(partial(h5_path()));
+    const fs::path h5_partial = impl_->open_partial(h5_path());
+    impl_->open_partial(xdmf_path());   // written at finish; named now, so an interruption reports NAME.xdmf
+    impl_->file = h5::create_file(h5_partial);
     const hid_t root = impl_->file.get();
     h5::write_attribute(root, "scene", scene_text);
 
@@ -189,6 +268,7 @@ ResultWriter::ResultWriter(fs::path stem, const std::string& scene_text,
     prov.try_emplace("commit", build_commit());
     prov.try_emplace("build", build_description());
     prov.try_emplace("created", utc_now());
+    prov["run_id"] = impl_->run_id;
     h5::Id group = h5::create_group(root, "provenance");
     for (const auto& [key, value] : prov) h5::write_attribute(group.get(), key, value);
     group.close("H5Gclose", "/provenance");
@@ -203,6 +283,7 @@ void ResultWriter::add_snapshot(const Snapshot& s)
 {
     require(!impl_->finished, "add_snapshot after finish");
     check_snapshot(s);
+    check_snapshot_finite(s);
     require(impl_->steps.insert(s.step).second,
             "a snapshot of step " + std::to_string(s.step) + " was already written");
     const std::size_t n = s.position.size();
@@ -249,23 +330,93 @@ void ResultWriter::add_snapshot(const Snapshot& s)
     impl_->written.push_back({s.step, s.time, n, m});
 }
 
+void ResultWriter::begin_history(const std::vector<HistoryColumn>& columns)
+{
+    require(!impl_->finished && !impl_->history_begun, "begin_history twice or after finish");
+    check_columns(columns);
+    Impl& m = *impl_;
+    m.columns = columns;
+    m.history_begun = true;
+    m.step_column = columns.size();
+    for (std::size_t j = 0; j < columns.size(); ++j)
+        if (columns[j].name == "step") m.step_column = j;
+    const fs::path csv_partial = m.open_partial(csv_path());
+    m.csv_out.open(csv_partial, std::ios::binary | std::ios::trunc);
+    if (!m.csv_out) throw std::runtime_error("cannot open " + csv_partial.string() + " for writing");
+    const fs::path rows = m.open_partial(m.final_path(".history"));
+    m.rows_out.open(rows, std::ios::binary | std::ios::trunc);
+    if (!m.rows_out) throw std::runtime_error("cannot open " + rows.string() + " for writing");
+    std::vector<std::string> header;
+    for (const HistoryColumn& c : columns) header.push_back(c.name + " [" + c.unit + "]");
+    m.csv_line(header);
+}
+
+void ResultWriter::add_history_row(const std::vector<double>& row)
+{
+    Impl& m = *impl_;
+    require(m.history_begun && !m.finished, "add_history_row before begin_history or after finish");
+    require(row.size() == m.columns.size(), "history row " + std::to_string(m.history_rows) + " has "
+                                                + std::to_string(row.size()) + " values for "
+                                                + std::to_string(m.columns.size()) + " columns");
+    const std::int64_t step = m.step_column < row.size() && std::isfinite(row[m.step_column])
+                                  ? static_cast<std::int64_t>(row[m.step_column])
+                                  : m.history_rows;
+    for (std::size_t j = 0; j < row.size(); ++j)
+        check_finite(row[j], step, "history column " + m.columns[j].name
+                                       + (m.step_column < row.size() ? "" : " (row " + std::to_string(m.history_rows) + ")"));
+    std::vector<std::string> cells;
+    cells.reserve(row.size());
+    for (double x : row) cells.push_back(full_precision(x));
+    m.csv_line(cells);
+    m.rows_out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(double)));
+    if (!m.rows_out) throw std::runtime_error("cannot write " + m.rows_file().string());
+    ++m.history_rows;
+}
+
 void ResultWriter::finish(const History& history, const std::vector<Breakage>& breakages)
 {
-    require(!impl_->finished, "finish called twice");
-    check_history(history);
-    const hid_t root = impl_->file.get();
+    begin_history(history.columns);
+    for (const auto& row : history.rows) add_history_row(row);
+    finish(breakages);
+}
 
-    h5::Id hist = h5::create_group(root, "history", /*track_order=*/true);
-    for (std::size_t j = 0; j < history.columns.size(); ++j) {
-        std::vector<double> column;
-        column.reserve(history.rows.size());
-        for (const auto& row : history.rows) column.push_back(row[j]);
-        const HistoryColumn& c = history.columns[j];
-        h5::write_dataset<double>(hist.get(), c.name, column, {column.size()}, c.unit);
-        if (!c.meaning.empty()) h5::write_meaning(hist.get(), c.name, c.meaning);
+void ResultWriter::finish(const std::vector<Breakage>& breakages)
+{
+    Impl& m = *impl_;
+    require(!m.finished, "finish called twice");
+    if (!m.history_begun) begin_history({});
+    const hid_t root = m.file.get();
+
+    m.rows_out.close();
+    if (!m.rows_out) throw std::runtime_error("cannot write " + m.rows_file().string());
+    m.csv_out.close();
+    if (!m.csv_out) throw std::runtime_error("cannot write " + partial_path(csv_path()).string());
+    {   // the history, read back from the rows file a block at a time
+        h5::Id hist = h5::create_group(root, "history", /*track_order=*/true);
+        const std::size_t c = m.columns.size();
+        const auto rows = static_cast<hsize_t>(m.history_rows);
+        std::vector<h5::Id> sets;
+        for (const HistoryColumn& col : m.columns) {
+            sets.push_back(h5::create_column(hist.get(), col.name, H5T_IEEE_F64LE, rows, col.unit));
+            if (!col.meaning.empty()) h5::write_meaning(hist.get(), col.name, col.meaning);
+        }
+        std::ifstream in(m.rows_file(), std::ios::binary);
+        constexpr hsize_t block = 4096;
+        std::vector<double> buf, column;
+        for (hsize_t first = 0; first < rows && c > 0; first += block) {
+            const hsize_t n = std::min(block, rows - first);
+            buf.resize(n * c);
+            in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size() * sizeof(double)));
+            if (!in) throw std::runtime_error("cannot read back " + m.rows_file().string());
+            column.resize(n);
+            for (std::size_t j = 0; j < c; ++j) {
+                for (hsize_t i = 0; i < n; ++i) column[i] = buf[i * c + j];
+                h5::write_rows(sets[j].get(), H5T_NATIVE_DOUBLE, first, n, column.data());
+            }
+        }
+        for (std::size_t j = 0; j < c; ++j) sets[j].close("H5Dclose", "/history/" + m.columns[j].name);
+        hist.close("H5Gclose", "/history");
     }
-    hist.close("H5Gclose", "/history");
-
     const std::size_t k = breakages.size();
     std::vector<std::int64_t> step;
     std::vector<double> time, sigma, tau;
@@ -295,18 +446,22 @@ void ResultWriter::finish(const History& history, const std::vector<Breakage>& b
     put(g, "tau_max", tau, "Pa", "largest shear rim stress at breakage");
     brk.close("H5Gclose", "/breakages");
 
-    impl_->snapshots.close("H5Gclose", "/snapshots");
-    h5::close_file(impl_->file, partial(h5_path()));
-
-    write_history_csv(partial(csv_path()), history);
-    write_xdmf(partial(xdmf_path()), h5_path().filename().string(), impl_->written);
-
-    for (const fs::path& p : {h5_path(), csv_path(), xdmf_path()}) {
-        fs::rename(partial(p), p);
-        impl_->renamed.push_back(p);
+    {
+        h5::Id prov(h5::check_id(H5Gopen2(root, "provenance", H5P_DEFAULT), "H5Gopen2", "/provenance"), H5Gclose);
+        h5::write_attribute(prov.get(), "csv_checksum", "fnv1a64:" + m.csv_sum.hex());
+        prov.close("H5Gclose", "/provenance");
     }
-    impl_->finished = true;
+    m.snapshots.close("H5Gclose", "/snapshots");
+    h5::close_file(m.file, partial_path(h5_path()));
+    write_xdmf(partial_path(xdmf_path()), h5_path().filename().string(), m.written);
+
+    // NAME.h5 last: the set is complete once NAME.h5 is there, and it names its CSV by checksum.
+    for (const fs::path& p : {csv_path(), xdmf_path(), h5_path()}) fs::rename(partial_path(p), p);
+    m.finished = true;
+    std::error_code ec;
+    fs::remove(m.rows_file(), ec);   // read back into NAME.h5: no longer needed
 }
+
 
 fs::path ResultWriter::h5_path() const { return impl_->h5(); }
 fs::path ResultWriter::csv_path() const { return impl_->csv(); }

@@ -2,11 +2,13 @@
 // bond state, the breakage log, the scene text and provenance.
 //
 // Files (paper/output-format.md): NAME.h5 (everything), NAME.csv (the history), NAME.xdmf
-// (ParaView reads the snapshots through it). Each is written as NAME.ext.partial
-// and renamed when complete, so a crash never leaves a file that looks complete.
+// (ParaView reads the snapshots through it). Each is written as NAME.ext.partial-PID
+// (io/output_files.hpp) and renamed when complete, NAME.h5 last: an earlier complete
+// NAME.ext stays until then, and a crash never leaves a file that looks complete.
 // HDF5 layout:
 //   /scene                       string attribute: the scene file text
-//   /provenance                  attributes: version, build, seed, scene_path, created
+//   /provenance                  attributes: version, build, seed, scene_path, created, run_id,
+//                                csv_checksum (FNV-1a 64 of the NAME.csv written with it)
 //   /history/<column>            1-D double datasets, attribute "units"
 //   /snapshots/<step>/           attributes: step, time [s]
 //       balls/position (N x 3) [m], velocity (N x 3) [m/s], spin (N x 3) [rad/s],
@@ -49,23 +51,30 @@ struct Snapshot {
 // (the stored half-step values before prepare()).
 Snapshot snapshot_of(const World& w);
 
-// Writes NAME.h5.partial while the run goes on; finish() writes the history, the
-// breakages, the CSV and the XDMF, then renames every file to its final name.
-// Destroying an unfinished writer removes its .partial files. The constructor
-// creates the output directory if missing and removes stale NAME.{h5,csv,xdmf}
-// of an earlier run, so no file of another run can pass for this one. Failures
-// throw std::runtime_error (h5::Hdf5Error for the library) naming the path;
-// a malformed snapshot or history (sizes, names) is an InvariantError.
+// Writes NAME.h5.partial-PID while the run goes on (snapshots as they come; the history
+// streamed to NAME.csv.partial-PID and to a binary file of rows, so a long run holds none of
+// it in memory); finish() writes the history and the breakages into the HDF5 file and the
+// XDMF, then renames NAME.csv, NAME.xdmf and NAME.h5, in that order, over their final names.
+// Destroying an unfinished writer removes its partial files; earlier complete files of the
+// same name are untouched until the renames. NAME must be one path component inside `dir`
+// (else InputError); the constructor creates `dir` if missing. Failures throw
+// std::runtime_error (h5::Hdf5Error for the library) naming the path; a non-finite value in
+// a snapshot or a history row is an InstabilityError naming the step and the item; a
+// malformed snapshot or history (sizes, names) is an InvariantError.
 class ResultWriter {
 public:
-    // `stem` is the output path without extension, e.g. "out/creep".
-    ResultWriter(std::filesystem::path stem, const std::string& scene_text,
+    ResultWriter(const std::filesystem::path& dir, const std::string& name, const std::string& scene_text,
                  const std::map<std::string, std::string>& provenance);
     ~ResultWriter();
     ResultWriter(const ResultWriter&) = delete;
     ResultWriter& operator=(const ResultWriter&) = delete;
 
     void add_snapshot(const Snapshot& s);
+    // The history, row by row: the columns once, then one row per record.
+    void begin_history(const std::vector<HistoryColumn>& columns);
+    void add_history_row(const std::vector<double>& row);
+    void finish(const std::vector<Breakage>& breakages);
+    // The same with the whole history at once (begin_history, add_history_row, finish).
     void finish(const History& history, const std::vector<Breakage>& breakages);
 
     std::filesystem::path h5_path() const;

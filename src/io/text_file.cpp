@@ -1,6 +1,8 @@
 // io/text_file.cpp -- see text_file.hpp.
 #include "io/text_file.hpp"
 
+#include "io/output_files.hpp"
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -26,15 +28,16 @@ std::string read_input_file(const std::filesystem::path& path)
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text)
 {
-    const std::filesystem::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-        out << text;
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    std::filesystem::rename(partial, path);
+    const std::filesystem::path partial = partial_path(path);
+    run_files::writing(partial, path);
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    std::error_code ec;
+    if (out) std::filesystem::rename(partial, path, ec);
+    if (!out || ec) std::filesystem::remove(partial);
+    run_files::done(partial);
+    if (!out || ec) throw std::runtime_error("cannot write " + path.string() + (ec ? ": " + ec.message() : ""));
 }
 
 }  // namespace adem

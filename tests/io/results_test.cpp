@@ -6,6 +6,8 @@
 #include "specimen/bonding.hpp"
 #include "engine/step.hpp"
 #include "io/results.hpp"
+#include "io/hdf5_file.hpp"
+#include "io/output_files.hpp"
 
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
@@ -262,7 +264,7 @@ TEST(OutputHdf5, SnapshotsRoundTripBitwise)
     World w = small_bonded_world();
     std::vector<Snapshot> taken;
     {
-        ResultWriter writer(dir.path() / "run", "[scene]\n", some_provenance());
+        ResultWriter writer(dir.path(), "run", "[scene]\n", some_provenance());
         taken.push_back(snapshot_of(w));
         writer.add_snapshot(taken.back());
         advance_steps(w, 30);
@@ -322,7 +324,7 @@ TEST(OutputHdf5, HistoryAndBreakagesRoundTripBitwise)
         {40, 4.25e-6, 2, 7, Vec3(-0.0, 1.0 / 3.0, 5e-324), BreakMode::both, 3.0e6, 7.5e6},
         {41, 4.5e-6, 3, 4, Vec3(0.5, 0.25, 0.125), BreakMode::shear, -1.0e5, 8.0e6}};
     {
-        ResultWriter writer(dir.path() / "run", "", {});
+        ResultWriter writer(dir.path(), "run", "", {});
         writer.finish(h, br);
     }
     Handle f{H5Fopen((dir.path() / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
@@ -352,7 +354,7 @@ TEST(OutputHdf5, EmptyHistoryAndNoBreakagesGiveEmptyDatasets)
     History h;
     h.columns = {{"time", "s"}};
     {
-        ResultWriter writer(dir.path() / "run", "", {});
+        ResultWriter writer(dir.path(), "run", "", {});
         writer.finish(h, {});
     }
     Handle f{H5Fopen((dir.path() / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
@@ -366,7 +368,7 @@ TEST(OutputHdf5, SceneTextAndProvenanceAreStringAttributes)
     std::string scene = "# caf\xc3\xa9 \"quoted\" \\ back-slash\n[bonds]\nmodulus = 1e8\n";
     while (scene.size() < 100000) scene += "# padding past the 64 KiB compact attribute limit\n";
     {
-        ResultWriter writer(dir.path() / "run", scene, some_provenance());
+        ResultWriter writer(dir.path(), "run", scene, some_provenance());
         writer.finish({}, {});
     }
     Handle f{H5Fopen((dir.path() / "run.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
@@ -383,10 +385,10 @@ TEST(OutputHdf5, SceneTextAndProvenanceAreStringAttributes)
 TEST(OutputHdf5, LibraryFailureNamesTheCallAndThePath)
 {
     OutputDir dir;
-    const fs::path blocker = dir.path() / "run.h5.partial";   // a non-empty directory where the file goes
+    const fs::path blocker = partial_path(dir.path() / "run.h5");   // a non-empty directory where the file goes
     fs::create_directories(blocker / "x");
     try {
-        ResultWriter writer(dir.path() / "run", "", {});
+        ResultWriter writer(dir.path(), "run", "", {});
         FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
         const std::string what = e.what();
@@ -398,7 +400,7 @@ TEST(OutputHdf5, LibraryFailureNamesTheCallAndThePath)
 TEST(OutputHdf5, MalformedSnapshotIsRefused)
 {
     OutputDir dir;
-    ResultWriter writer(dir.path() / "run", "", {});
+    ResultWriter writer(dir.path(), "run", "", {});
     World w = small_bonded_world();
     Snapshot s = snapshot_of(w);
     writer.add_snapshot(s);
@@ -431,7 +433,7 @@ TEST(OutputCsv, ParsesBackToTheSameDoubles)
     h.columns = {{"time", "s"}, {"wall.top.force_z", "N"}, {"ball.3.moment_x", "N m"}};
     for (std::size_t r = 0; r < x.size(); ++r) h.rows.push_back({x[r], -x[r], x[x.size() - 1 - r]});
     {
-        ResultWriter writer(dir.path() / "run", "", {});
+        ResultWriter writer(dir.path(), "run", "", {});
         writer.finish(h, {});
     }
     std::ifstream in(dir.path() / "run.csv");
@@ -460,7 +462,7 @@ TEST(OutputCsv, RowOfWrongWidthIsRefused)
     History h;
     h.columns = {{"time", "s"}, {"step", "-"}};
     h.rows = {{0.0, 0.0}, {1.0}};
-    ResultWriter writer(dir.path() / "run", "", {});
+    ResultWriter writer(dir.path(), "run", "", {});
     EXPECT_THROW(writer.finish(h, {}), InvariantError);
     h.rows = {};
     h.columns = {{"a,b", "-"}};   // a comma would split the CSV header
@@ -527,7 +529,7 @@ TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
     World w = small_bonded_world();
     std::vector<Snapshot> taken;
     {
-        ResultWriter writer(dir.path() / "out" / "run", "", {});
+        ResultWriter writer(dir.path() / "out", "run", "", {});
         for (int k = 0; k < 3; ++k) {
             taken.push_back(snapshot_of(w));
             writer.add_snapshot(taken.back());
@@ -612,13 +614,21 @@ std::vector<fs::path> files_in(const fs::path& dir)
     return out;
 }
 
+std::string file_text(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream t;
+    t << in.rdbuf();
+    return t.str();
+}
+
 TEST(OutputFiles, OnlyPartialFilesUntilFinishThenOnlyFinalOnes)
 {
     OutputDir dir;
     World w = small_bonded_world();
-    ResultWriter writer(dir.path() / "run", "", {});
+    ResultWriter writer(dir.path(), "run", "", {});
     writer.add_snapshot(snapshot_of(w));
-    EXPECT_EQ(files_in(dir.path()), (std::vector<fs::path>{"run.h5.partial"}));
+    EXPECT_EQ(files_in(dir.path()), (std::vector<fs::path>{partial_path("run.h5")}));
     writer.finish({}, {});
     EXPECT_EQ(files_in(dir.path()), (std::vector<fs::path>{"run.csv", "run.h5", "run.xdmf"}));
     EXPECT_EQ(writer.h5_path(), dir.path() / "run.h5");
@@ -630,24 +640,32 @@ TEST(OutputFiles, UnfinishedWriterLeavesNothingBehind)
 {
     OutputDir dir;
     World w = small_bonded_world();
-    {   // an earlier complete run with the same stem must not pass for this one
-        ResultWriter old(dir.path() / "run", "old", {});
+    {   // an earlier complete run with the same stem stays whole until a rerun completes
+        ResultWriter old(dir.path(), "run", "old", {});
         old.finish({}, {});
     }
-    ASSERT_EQ(files_in(dir.path()).size(), 3u);
+    const std::vector<fs::path> earlier = files_in(dir.path());
+    ASSERT_EQ(earlier.size(), 3u);
+    const std::string old_h5 = file_text(dir.path() / "run.h5");
     {
-        ResultWriter writer(dir.path() / "run", "", {});
+        ResultWriter writer(dir.path(), "run", "", {});
         writer.add_snapshot(snapshot_of(w));
-        EXPECT_TRUE(fs::exists(dir.path() / "run.h5.partial"));
+        History h;
+        h.columns = {{"time", "s"}};
+        writer.begin_history(h.columns);
+        writer.add_history_row({1.0});
+        EXPECT_TRUE(fs::exists(partial_path(dir.path() / "run.h5")));
+        EXPECT_TRUE(fs::exists(partial_path(dir.path() / "run.csv")));
     }   // destroyed before finish(), as when a run throws
-    EXPECT_TRUE(files_in(dir.path()).empty());
+    EXPECT_EQ(files_in(dir.path()), earlier);
+    EXPECT_TRUE(file_text(dir.path() / "run.h5") == old_h5) << "the earlier result was changed";
 }
 
 TEST(OutputFiles, FailedFinishLeavesNothingBehind)
 {
     OutputDir dir;
     {
-        ResultWriter writer(dir.path() / "run", "", {});
+        ResultWriter writer(dir.path(), "run", "", {});
         History h;
         h.columns = {{"time", "s"}};
         h.rows = {{1.0, 2.0}};
@@ -659,8 +677,7 @@ TEST(OutputFiles, FailedFinishLeavesNothingBehind)
 TEST(OutputFiles, CreatesAMissingOutputDirectory)
 {
     OutputDir dir;
-    const fs::path stem = dir.path() / "a" / "b" / "run";
-    ResultWriter writer(stem, "", {});
+    ResultWriter writer(dir.path() / "a" / "b", "run", "", {});
     writer.finish({}, {});
     EXPECT_TRUE(fs::is_regular_file(dir.path() / "a" / "b" / "run.h5"));
 }
@@ -670,9 +687,8 @@ TEST(OutputFiles, UnwritableDirectoryGivesAnExceptionNamingThePath)
     OutputDir dir;
     const fs::path file = dir.path() / "plain_file";
     std::ofstream(file) << "x";
-    const fs::path stem = file / "out" / "run";   // a directory can never be made inside a file
-    try {
-        ResultWriter writer(stem, "", {});
+    try {   // a directory can never be made inside a file
+        ResultWriter writer(file / "out", "run", "", {});
         FAIL() << "no exception";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find((file / "out").string()), std::string::npos) << e.what();
@@ -683,13 +699,97 @@ TEST(OutputFiles, UnwritableDirectoryGivesAnExceptionNamingThePath)
         fs::create_directories(ro);
         fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
         try {
-            ResultWriter writer(ro / "run", "", {});
+            ResultWriter writer(ro, "run", "", {});
             ADD_FAILURE() << "no exception";
         } catch (const std::runtime_error& e) {
-            EXPECT_NE(std::string(e.what()).find((ro / "run.h5.partial").string()), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find((ro / "run.h5.partial-").string()), std::string::npos) << e.what();
         }
         fs::permissions(ro, fs::perms::owner_all);
     }
+}
+
+// Defence in depth: whatever the scene reader let through, a result never lands outside
+// the output directory, and an absolute name never ignores it.
+TEST(OutputFiles, NameThatIsNotOneComponentInsideTheDirectoryIsRefused)
+{
+    OutputDir dir;
+    const fs::path out = dir.path() / "out";
+    for (const std::string name : {"../escape", "/tmp/absolute", "a/b", "..", ".", ""}) {
+        try {
+            ResultWriter writer(out, name, "", {});
+            ADD_FAILURE() << "accepted \"" << name << "\"";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("output.stem"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_FALSE(fs::exists(dir.path() / "escape.h5"));
+    EXPECT_FALSE(fs::exists(out)) << "nothing is made for a refused name";
+}
+
+// A NaN or infinity is never recorded as a result: the writer stops naming the step and item.
+TEST(OutputFiles, NonFiniteSnapshotValueNamesTheStepAndTheBond)
+{
+    OutputDir dir;
+    World w = small_bonded_world();
+    Snapshot s = snapshot_of(w);
+    s.step = 7;
+    s.bond_sigma_max[1] = std::numeric_limits<double>::quiet_NaN();
+    {
+        ResultWriter writer(dir.path(), "run", "", {});
+        try {
+            writer.add_snapshot(s);
+            ADD_FAILURE() << "NaN accepted";
+        } catch (const InstabilityError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("step 7"), std::string::npos) << what;
+            EXPECT_NE(what.find("sigma_max of bond 1-2"), std::string::npos) << what;
+        }
+    }
+    EXPECT_TRUE(files_in(dir.path()).empty());
+}
+
+TEST(OutputFiles, NonFiniteHistoryValueNamesTheStepAndTheColumn)
+{
+    OutputDir dir;
+    ResultWriter writer(dir.path(), "run", "", {});
+    writer.begin_history({{"time", "s"}, {"step", "-"}, {"bond.0-1.sigma_max", "Pa"}});
+    writer.add_history_row({0.0, 0.0, 1.0});
+    try {
+        writer.add_history_row({1e-6, 10.0, std::numeric_limits<double>::infinity()});
+        FAIL() << "infinity accepted";
+    } catch (const InstabilityError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("step 10"), std::string::npos) << what;
+        EXPECT_NE(what.find("infinity in history column bond.0-1.sigma_max"), std::string::npos) << what;
+    }
+}
+
+// The history streamed row by row gives the same files as the whole history at once, and
+// NAME.h5 names the CSV written with it by checksum and carries a run id.
+TEST(OutputFiles, StreamedHistoryEqualsTheWholeAndTheH5NamesItsCsv)
+{
+    OutputDir dir;
+    History h;
+    h.columns = {{"time", "s"}, {"x", "m"}};
+    for (int i = 0; i < 10000; ++i) h.rows.push_back({1e-6 * i, std::sin(0.01 * i)});   // > one 4096-row block
+    {
+        ResultWriter whole(dir.path() / "a", "run", "", {});
+        whole.finish(h, {});
+        ResultWriter streamed(dir.path() / "b", "run", "", {});
+        streamed.begin_history(h.columns);
+        for (const auto& row : h.rows) streamed.add_history_row(row);
+        streamed.finish({});
+    }
+    const std::string csv = file_text(dir.path() / "a" / "run.csv");
+    EXPECT_TRUE(csv == file_text(dir.path() / "b" / "run.csv"));
+    h5::Id file = h5::open_file_read_only(dir.path() / "b" / "run.h5");
+    EXPECT_EQ(h5::read_dataset<double>(file.get(), "history/x"), h.values("x"));
+    h5::Id prov = h5::open_group(file.get(), "provenance");
+    Fnv1a64 sum;
+    sum.add(csv.data(), csv.size());
+    EXPECT_EQ(h5::read_string_attribute(prov.get(), "csv_checksum"), "fnv1a64:" + sum.hex());
+    EXPECT_FALSE(h5::read_string_attribute(prov.get(), "run_id").empty());
+    EXPECT_EQ(files_in(dir.path() / "b"), (std::vector<fs::path>{"run.csv", "run.h5", "run.xdmf"}));
 }
 
 }  // namespace
