@@ -3,6 +3,7 @@
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/output_files.hpp"
+#include "core/provenance.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -146,10 +147,19 @@ namespace {
 CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& file)
 {
     CheckpointInfo info;
-    World w = load_checkpoint(file, &info);
     auto refuse = [&](const std::string& value, const std::string& allowed) {
         throw InputError(file.string(), {{"restart", value, allowed}});
     };
+    World w;
+    try {
+        w = load_checkpoint(file, &info);
+    } catch (const CheckpointError& e) {   // unreadable or damaged: bad input, never a restart with other numbers
+        refuse("", e.what());
+    }
+    if (info.version != program_version() || info.commit != build_commit())
+        std::cerr << "warning: " << file.string() << " was written by asphalt-dem " << info.version << " (commit "
+                  << info.commit << "), this is " << program_version() << " (commit " << build_commit()
+                  << "): the same checkpoint format, but the continued run is that of this build\n";
     if (!info.progress) refuse("a checkpoint without /run", "a checkpoint written by `asphalt-dem run --checkpoint-every`");
     if (info.scene != s.text)
         refuse("made from another scene text", "the checkpoint of a run of " + s.path + " as it is now");
@@ -218,31 +228,31 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     const OutputLock lock(dir, s.output.stem);
     ResultWriter writer(dir, s.output.stem, s.text, provenance);
 
-    History history;
-    history.columns = history_columns(s);
-    writer.begin_history(history.columns);
-    if (resumed) history.rows = std::move(resumed->history);
-    else history.rows.push_back(history_row(s, w));
-    for (const auto& row : history.rows) writer.add_history_row(row);
-    if (options.checkpoint_every == 0) history.rows.clear();   // streamed: only a checkpoint needs them
-    writer.add_snapshot(snapshot_of(w));
+    const std::vector<HistoryColumn> columns = history_columns(s);
+    if (resumed) {   // the history rows stay beside the checkpoint they were saved with
+        writer.keep_history_in(options.restart.parent_path() / resumed->history_file);
+        writer.resume(options.restart, *resumed);
+    } else if (options.checkpoint_every > 0) {
+        writer.keep_history_in(output_file(dir, s.output.stem + "_checkpoint.history", "output.stem"));
+    }
+    writer.begin_history(columns);
+    if (!resumed) {
+        writer.add_history_row(history_row(s, w));
+        writer.add_snapshot(snapshot_of(w));
+    }
     const std::int64_t first = resumed ? resumed->step + 1 : 1;
 
     const auto start = clock::now();
     auto last_print = start;
     step_scene(s, first, [&](std::int64_t k) {
-        if (records_history(s, k)) {
-            std::vector<double> row = history_row(s, w);
-            writer.add_history_row(row);
-            if (options.checkpoint_every > 0) history.rows.push_back(std::move(row));
-        }
+        if (records_history(s, k)) writer.add_history_row(history_row(s, w));
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
             writer.add_snapshot(snapshot_of(w));
         if (options.checkpoint_every > 0 && k % options.checkpoint_every == 0 && k < s.steps) {
             CheckpointInfo info{s.text, s.seed, "asphalt-dem run " + s.path + ", after step " + std::to_string(k), {}};
-            info.progress = CheckpointInfo::RunProgress{k, s.schedule.next, {}, history.rows};
-            for (const auto& c : history.columns) info.progress->history_columns.push_back(c.name);
-            save_checkpoint(w, checkpoint_path(s, options), info);
+            info.progress = CheckpointInfo::RunProgress{k, s.schedule.next, {}, {}, 0, {}};
+            for (const auto& c : columns) info.progress->history_columns.push_back(c.name);
+            writer.save_checkpoint(w, checkpoint_path(s, options), info);
             run_files::checkpoint(checkpoint_path(s, options), k);
         }
         if (options.progress && clock::now() - last_print > std::chrono::milliseconds(500)) {

@@ -14,6 +14,8 @@
 
 #include <chrono>
 #include <ctime>
+#include <fstream>
+#include <sstream>
 #include <limits>
 #include <map>
 #include <type_traits>
@@ -757,21 +759,19 @@ void check_consistency(const W& w, const fs::path& file)
 
 constexpr const char* format_name = "asphalt-dem checkpoint";
 
-void write_progress(hid_t root, const CheckpointInfo::RunProgress& p)
+void write_progress(hid_t root, const CheckpointInfo::RunProgress& p,
+                    const std::function<void(std::int64_t)>& fill_run)
 {
     h5::Id g = h5::create_group(root, "run", /*track_order=*/true);
     h5::write_attribute(g.get(), "step", p.step);
     h5::write_attribute(g.get(), "schedule_next", static_cast<std::int64_t>(p.schedule_next));
-    const std::size_t cols = p.history_columns.size();
-    std::vector<double> flat;
-    flat.reserve(p.history.size() * cols);
-    for (const auto& row : p.history) {
-        if (row.size() != cols) throw CheckpointError("run progress: a history row has " + std::to_string(row.size())
-                                                      + " values for " + std::to_string(cols) + " columns");
-        flat.insert(flat.end(), row.begin(), row.end());
-    }
-    h5::write_dataset<double>(g.get(), "history", flat, {p.history.size(), cols}, "see history_columns");
+    h5::write_attribute(g.get(), "history_file", p.history_file);
+    h5::write_attribute(g.get(), "history_rows", p.history_rows);
+    h5::write_attribute(g.get(), "history_checksum", p.history_checksum);
     h5::write_strings(g.get(), "history_columns", p.history_columns);
+    static_assert(std::is_same_v<hid_t, std::int64_t>, "fill_run passes an hid_t as std::int64_t");
+    if (fill_run) fill_run(g.get());
+    g.close("H5Gclose", "/run");
 }
 
 CheckpointInfo::RunProgress read_progress(const Reader& r)
@@ -782,19 +782,16 @@ CheckpointInfo::RunProgress read_progress(const Reader& r)
     const std::int64_t next = h5::read_int_attribute(g.get(), "schedule_next");
     if (p.step < 0 || next < 0) bad(r.file, "/run", "negative step or schedule_next");
     p.schedule_next = static_cast<std::size_t>(next);
+    p.history_file = h5::read_string_attribute(g.get(), "history_file");
+    p.history_rows = h5::read_int_attribute(g.get(), "history_rows");
+    p.history_checksum = h5::read_string_attribute(g.get(), "history_checksum");
+    if (p.history_rows < 0) bad(r.file, "/run", "negative history_rows");
     p.history_columns = h5::read_strings(g.get(), "history_columns");
-    std::vector<hsize_t> dims;
-    const std::vector<double> flat = h5::read_dataset<double>(g.get(), "history", &dims);
-    if (dims.size() != 2 || dims[1] != p.history_columns.size())
-        bad(r.file, "/run/history", "shape does not match history_columns");
-    for (hsize_t i = 0; i < dims[0]; ++i)
-        p.history.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(i * dims[1]),
-                               flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * dims[1]));
     return p;
 }
 
 template <class W>
-void write_world(hid_t root, const W& w, const CheckpointInfo& info)
+void write_world(hid_t root, const W& w, const CheckpointInfo& info, const std::function<void(std::int64_t)>& fill_run)
 {
     h5::write_attribute(root, "format", std::string(format_name));
     h5::write_attribute(root, "format_version", checkpoint_format_version);
@@ -837,7 +834,7 @@ void write_world(hid_t root, const W& w, const CheckpointInfo& info)
     }
     for_each_pair_set(w, [&](const char* name, const auto& set) { write_table(root, name, set); });
     write_table(root, "breakages", w.breakages);
-    if (info.progress) write_progress(root, *info.progress);
+    if (info.progress) write_progress(root, *info.progress, fill_run);
 }
 
 template <class W>
@@ -852,6 +849,8 @@ W read_world(const Reader& r, CheckpointInfo* info)
         bad(r.file, "/", "format_version " + std::to_string(version) + ", this build reads "
                              + std::to_string(checkpoint_format_version));
     if (info) {
+        info->version = h5::read_string_attribute(root, "adem_version");
+        info->commit = h5::read_string_attribute(root, "adem_commit");
         info->scene = h5::read_string_attribute(root, "scene");
         info->seed = h5::read_uint_attribute(root, "seed");
         info->note = h5::read_string_attribute(root, "note");
@@ -892,9 +891,68 @@ W read_world(const Reader& r, CheckpointInfo* info)
     return w;
 }
 
+// ---- The user block: format, build and checksum --------------------------------------
+
+constexpr hsize_t header_bytes = 512;
+constexpr const char* header_magic = "asphalt-dem checkpoint\n";
+
+// FNV-1a 64 of the bytes of `file` from `offset` to its end, and their number.
+std::pair<std::string, std::uint64_t> payload_checksum(const fs::path& file, hsize_t offset)
+{
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(offset));
+    Fnv1a64 sum;
+    std::uint64_t bytes = 0;
+    std::vector<char> buf(1 << 16);
+    while (in) {
+        in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+        const auto n = static_cast<std::size_t>(in.gcount());
+        sum.add(buf.data(), n);
+        bytes += n;
+    }
+    return {sum.hex(), bytes};
+}
+
+void write_header(const fs::path& file)
+{
+    const auto [sum, bytes] = payload_checksum(file, header_bytes);
+    std::string h = std::string(header_magic) + "format_version " + std::to_string(checkpoint_format_version)
+                    + "\nversion " + program_version() + "\ncommit " + build_commit() + "\npayload_bytes "
+                    + std::to_string(bytes) + "\nfnv1a64 " + sum + "\n";
+    require(h.size() < header_bytes, "checkpoint header longer than its user block");
+    h.resize(header_bytes, '\0');
+    std::fstream out(file, std::ios::binary | std::ios::in | std::ios::out);
+    out.write(h.data(), static_cast<std::streamsize>(h.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write the checksum header of " + file.string());
+}
+
+// Empty when the header is present, of this format and matches the payload; else why not.
+std::string header_problem(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::string h(header_bytes, '\0');
+    in.read(h.data(), static_cast<std::streamsize>(h.size()));
+    if (h.rfind(header_magic, 0) != 0)
+        return "no asphalt-dem checkpoint header (not a checkpoint, or one of format_version 1, before checksums)";
+    std::map<std::string, std::string> field;
+    std::istringstream lines(h.substr(0, h.find('\0')));
+    for (std::string line; std::getline(lines, line);)
+        if (const auto sp = line.find(' '); sp != std::string::npos) field[line.substr(0, sp)] = line.substr(sp + 1);
+    if (field["format_version"] != std::to_string(checkpoint_format_version))
+        return "format_version " + field["format_version"] + ", this build reads "
+               + std::to_string(checkpoint_format_version);
+    const auto [sum, bytes] = payload_checksum(file, header_bytes);
+    if (field["payload_bytes"] != std::to_string(bytes) || field["fnv1a64"] != sum)
+        return "damaged: its " + std::to_string(bytes) + " bytes do not match the checksum saved with them ("
+               + field["payload_bytes"] + " bytes, fnv1a64 " + field["fnv1a64"] + "; now " + sum + ")";
+    return {};
+}
+
 }  // namespace
 
-void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo& info)
+void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo& info,
+                     const std::function<void(std::int64_t)>& fill_run)
 {
     const fs::path tmp = partial_path(path);
     run_files::writing(tmp, path);
@@ -903,10 +961,11 @@ void save_checkpoint(const World& w, const fs::path& path, const CheckpointInfo&
         std::error_code ec;
         fs::remove(tmp, ec);
         {
-            h5::Id file = h5::create_file(tmp);
-            write_world<World>(file.get(), w, info);
+            h5::Id file = h5::create_file(tmp, header_bytes);
+            write_world<World>(file.get(), w, info, fill_run);
             h5::close_file(file, tmp);
         }
+        write_header(tmp);
         fs::rename(tmp, path);   // atomic on one file system: an old file stays until now
         run_files::done(tmp);
     } catch (const std::exception& e) {
@@ -921,16 +980,20 @@ World load_checkpoint(const fs::path& path, CheckpointInfo* info)
 {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) bad(path, "", "no such file");
-    try {
+    const std::string problem = header_problem(path);
+    if (!problem.empty() && problem.rfind("damaged", 0) != 0) bad(path, "", problem);
+    try {   // a damaged file is read too, so that an edited dataset is named; it is refused either way
         h5::Id file = h5::open_file_read_only(path);
         const Reader r{file.get(), path};
         World w = read_world<World>(r, info);
         h5::close_file(file, path);
+        if (!problem.empty()) bad(path, "", problem);
         return w;
-    } catch (const CheckpointError&) {
-        throw;
+    } catch (const CheckpointError& e) {
+        if (problem.empty()) throw;
+        throw CheckpointError(std::string(e.what()) + "; " + problem);
     } catch (const std::exception& e) {
-        bad(path, "", e.what());
+        bad(path, "", e.what() + (problem.empty() ? std::string() : "; " + problem));
     }
 }
 

@@ -3,13 +3,21 @@
 // Use: save a prepared specimen once and start many runs from it; restart a run
 // from a checkpoint with bitwise the numbers of the uninterrupted run (every double
 // is stored as IEEE binary64, every member that influences a later step is stored).
-// The file is written as NAME.partial and renamed when complete, so a crash never
+// The file is written as NAME.partial-PID and renamed when complete, so a crash never
 // leaves a file that looks complete.
 //
-// Layout (format_version 1; every dataset has a "units" attribute; tables are one
+// Trust: the first 512 bytes (an HDF5 user block) are text lines
+//   asphalt-dem checkpoint / format_version 2 / version V / commit C / payload_bytes N /
+//   fnv1a64 H
+// with H the FNV-1a 64 checksum of the N bytes after them. A file without this block, of
+// another format_version, of another length or checksum is refused (CheckpointError): a
+// flipped byte is never restarted with other numbers. The version and commit of the build
+// that wrote it are returned in CheckpointInfo; the caller decides (drivers/run.cpp warns).
+//
+// Layout (format_version 2; every dataset has a "units" attribute; tables are one
 // dataset per column, N rows, vectors N x 3, quaternions N x 4 as w, x, y, z):
-//   /                 attributes format, format_version, adem_version, created,
-//                     scene, seed, note (CheckpointInfo)
+//   /                 attributes format, format_version, adem_version, adem_commit,
+//                     created, scene, seed, note (CheckpointInfo)
 //   /world            time, step, prepared, ball_ball_law (0 none, 1 linear,
 //                     2 burgers), ball_wall_law (scalars)
 //   /settings         the Settings fields (scalars; gravity 3)
@@ -29,8 +37,12 @@
 //                     pair tables: a, b (or wall, ball), params/<field>, state/<field>
 //   /breakages        table: step, time, a, b, point, mode, sigma_max, tau_max
 //   /run              (a checkpoint of `asphalt-dem run`, CheckpointInfo::progress only)
-//                     attributes step, schedule_next; history (R x C doubles),
-//                     history_columns (C strings): the history recorded so far
+//                     attributes step, schedule_next, history_file, history_rows,
+//                     history_checksum; history_columns (C strings); snapshots/<step>
+//                     (the run's snapshots so far, as in NAME.h5). The history itself
+//                     is in history_file beside the checkpoint (R rows of C binary64,
+//                     appended as recorded), of which the first history_rows rows
+//                     have the FNV-1a 64 checksum history_checksum.
 // Not in the World, so not in the file: a run's Schedule (engine/schedule.hpp) and
 // the scene's output settings; the caller restores those (scene text is kept).
 #pragma once
@@ -38,6 +50,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -56,9 +69,12 @@ struct CheckpointInfo {
         std::int64_t step = 0;                        // steps of the run taken
         std::size_t schedule_next = 0;                // Schedule::next (engine/schedule.hpp)
         std::vector<std::string> history_columns;     // names, as drivers/run.hpp history_columns()
-        std::vector<std::vector<double>> history;     // the rows recorded so far
+        std::string history_file;                     // file name of the rows, beside the checkpoint
+        std::int64_t history_rows = 0;                // rows recorded so far
+        std::string history_checksum;                 // FNV-1a 64 (hex) of those rows' bytes
     };
     std::optional<RunProgress> progress;
+    std::string version{}, commit{};   // of the build that wrote the file (read back; written from core/provenance)
 };
 
 // A checkpoint that cannot be written or read; the message names the file and,
@@ -68,12 +84,14 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr std::int64_t checkpoint_format_version = 1;
+inline constexpr std::int64_t checkpoint_format_version = 2;
 
-// Writes path.partial, then renames it to path (replacing an older file atomically).
-// On failure CheckpointError is thrown, path.partial is removed and an older file at
-// path, if any, is untouched.
-void save_checkpoint(const World& w, const std::filesystem::path& path, const CheckpointInfo& info = {});
+// Writes path.partial-PID, then renames it to path (replacing an older file atomically).
+// On failure CheckpointError is thrown, the partial is removed and an older file at
+// path, if any, is untouched. `fill_run`, when given, adds to the /run group (its HDF5
+// identifier): io/results.cpp copies the run's snapshots there.
+void save_checkpoint(const World& w, const std::filesystem::path& path, const CheckpointInfo& info = {},
+                     const std::function<void(std::int64_t)>& fill_run = {});
 
 // Reads a file written by save_checkpoint; info, when given, receives its CheckpointInfo.
 // A World saved prepared continues with advance() alone: prepare() again would re-detect,

@@ -111,15 +111,16 @@ std::string child_path(hid_t parent, const std::string& name)
 
 }  // namespace
 
-Id create_file(const std::filesystem::path& path)
+Id create_file(const std::filesystem::path& path, hsize_t userblock)
 {
     quiet_library_errors();
     const std::string s = path.string();
     // SEMI: closing the file fails if an object in it was left open (a leak here).
     Id fapl(check_id(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate", s), H5Pclose);
     check_status(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "H5Pset_fclose_degree", s);
-    return Id(check_id(H5Fcreate(s.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "H5Fcreate", s),
-              H5Fclose);
+    Id fcpl(check_id(H5Pcreate(H5P_FILE_CREATE), "H5Pcreate", s), H5Pclose);
+    if (userblock > 0) check_status(H5Pset_userblock(fcpl.get(), userblock), "H5Pset_userblock", s);
+    return Id(check_id(H5Fcreate(s.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), "H5Fcreate", s), H5Fclose);
 }
 
 Id open_file_read_only(const std::filesystem::path& path)

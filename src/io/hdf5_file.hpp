@@ -54,7 +54,9 @@ private:
 // HDF5 path of an open object, e.g. "/snapshots/100/balls"; "?" if unknown.
 std::string path_of(hid_t object);
 
-Id create_file(const std::filesystem::path& path);      // truncates
+// Truncates; `userblock` bytes (0, or a power of two >= 512) at the start of the file are
+// left to the caller (HDF5 ignores them).
+Id create_file(const std::filesystem::path& path, hsize_t userblock = 0);
 Id open_file_read_only(const std::filesystem::path& path);
 void close_file(Id& file, const std::filesystem::path& path);
 

@@ -193,7 +193,9 @@ struct ResultWriter::Impl {
     std::size_t step_column = 0;          // the column "step", if any (columns.size(): none)
     std::int64_t history_rows = 0;
     std::ofstream csv_out, rows_out;      // NAME.csv partial, the rows as binary64 (native order)
-    Fnv1a64 csv_sum;
+    Fnv1a64 csv_sum, rows_sum;
+    fs::path kept_rows;                   // a checkpointed run's rows file (else a partial)
+    std::int64_t resumed_rows = 0;        // rows of kept_rows taken over from a checkpoint
     std::vector<fs::path> partials;       // every partial file this writer made
     bool finished = false;
 
@@ -201,7 +203,15 @@ struct ResultWriter::Impl {
     fs::path h5() const { return final_path(".h5"); }
     fs::path csv() const { return final_path(".csv"); }
     fs::path xdmf() const { return final_path(".xdmf"); }
-    fs::path rows_file() const { return partial_path(final_path(".history")); }
+    fs::path rows_file() const { return kept_rows.empty() ? partial_path(final_path(".history")) : kept_rows; }
+
+    void csv_row(const double* row)
+    {
+        std::vector<std::string> cells;
+        cells.reserve(columns.size());
+        for (std::size_t j = 0; j < columns.size(); ++j) cells.push_back(full_precision(row[j]));
+        csv_line(cells);
+    }
 
     fs::path open_partial(const fs::path& final_file)
     {
@@ -343,12 +353,107 @@ void ResultWriter::begin_history(const std::vector<HistoryColumn>& columns)
     const fs::path csv_partial = m.open_partial(csv_path());
     m.csv_out.open(csv_partial, std::ios::binary | std::ios::trunc);
     if (!m.csv_out) throw std::runtime_error("cannot open " + csv_partial.string() + " for writing");
-    const fs::path rows = m.open_partial(m.final_path(".history"));
-    m.rows_out.open(rows, std::ios::binary | std::ios::trunc);
-    if (!m.rows_out) throw std::runtime_error("cannot open " + rows.string() + " for writing");
     std::vector<std::string> header;
     for (const HistoryColumn& c : columns) header.push_back(c.name + " [" + c.unit + "]");
     m.csv_line(header);
+    const fs::path rows = m.kept_rows.empty() ? m.open_partial(m.final_path(".history")) : m.kept_rows;
+    const std::size_t row_bytes = columns.size() * sizeof(double);
+    if (m.resumed_rows > 0) {   // the rows before the checkpoint: kept, and the CSV rewritten from them
+        fs::resize_file(rows, static_cast<std::uintmax_t>(m.resumed_rows) * row_bytes);
+        std::ifstream in(rows, std::ios::binary);
+        std::vector<double> row(columns.size());
+        for (std::int64_t i = 0; i < m.resumed_rows; ++i) {
+            in.read(reinterpret_cast<char*>(row.data()), static_cast<std::streamsize>(row_bytes));
+            if (!in) throw std::runtime_error("cannot read back " + rows.string());
+            m.csv_row(row.data());
+            m.rows_sum.add(row.data(), row_bytes);
+        }
+        m.history_rows = m.resumed_rows;
+        m.rows_out.open(rows, std::ios::binary | std::ios::app);
+    } else {
+        m.rows_out.open(rows, std::ios::binary | std::ios::trunc);
+    }
+    if (!m.rows_out) throw std::runtime_error("cannot open " + rows.string() + " for writing");
+}
+
+void ResultWriter::keep_history_in(const fs::path& rows_file)
+{
+    require(!impl_->history_begun, "keep_history_in after begin_history");
+    impl_->kept_rows = rows_file;
+}
+
+void ResultWriter::save_checkpoint(const World& w, const fs::path& path, CheckpointInfo info)
+{
+    Impl& m = *impl_;
+    require(m.history_begun && !m.kept_rows.empty() && info.progress, "save_checkpoint without kept history");
+    m.rows_out.flush();
+    if (!m.rows_out) throw std::runtime_error("cannot write " + m.rows_file().string());
+    m.flush();
+    CheckpointInfo::RunProgress& p = *info.progress;
+    p.history_file = fs::proximate(m.kept_rows, path.parent_path().empty() ? fs::path(".") : path.parent_path()).string();
+    p.history_rows = m.history_rows;
+    p.history_checksum = m.rows_sum.hex();
+    adem::save_checkpoint(w, path, info, [&](std::int64_t run) {
+        h5::Id copies = h5::create_group(run, "snapshots", /*track_order=*/true);
+        for (const XdmfSnapshot& x : m.written) {
+            const std::string name = std::to_string(x.step);
+            h5::check_status(H5Ocopy(m.snapshots.get(), name.c_str(), copies.get(), name.c_str(), H5P_DEFAULT,
+                                     H5P_DEFAULT),
+                             "H5Ocopy", "/snapshots/" + name);
+        }
+        copies.close("H5Gclose", "/run/snapshots");
+    });
+}
+
+void ResultWriter::resume(const fs::path& checkpoint, const CheckpointInfo::RunProgress& p)
+{
+    Impl& m = *impl_;
+    require(!m.history_begun && !m.kept_rows.empty(), "resume needs keep_history_in and comes before begin_history");
+    {   // the snapshots written before the checkpoint, in their order
+        h5::Id src = h5::open_file_read_only(checkpoint);
+        h5::Id from = h5::open_group(src.get(), "run/snapshots");
+        H5G_info_t info;
+        h5::check_status(H5Gget_info(from.get(), &info), "H5Gget_info", checkpoint.string() + ":/run/snapshots");
+        for (hsize_t i = 0; i < info.nlinks; ++i) {
+            char name[32];
+            if (H5Lget_name_by_idx(from.get(), ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name,
+                                   H5P_DEFAULT) < 0)
+                h5::fail("H5Lget_name_by_idx", checkpoint.string() + ":/run/snapshots");
+            h5::check_status(H5Ocopy(from.get(), name, m.snapshots.get(), name, H5P_DEFAULT, H5P_DEFAULT), "H5Ocopy",
+                             checkpoint.string() + ":/run/snapshots/" + name);
+            h5::Id snap = h5::open_group(from.get(), name);
+            XdmfSnapshot x;
+            x.step = h5::read_int_attribute(snap.get(), "step");
+            x.time = h5::read_double_attribute(snap.get(), "time");
+            x.balls = static_cast<std::size_t>(h5::dataset_info(snap.get(), "balls/radius").dims.at(0));
+            x.bonds = static_cast<std::size_t>(h5::dataset_info(snap.get(), "bonds/force_n").dims.at(0));
+            m.steps.insert(x.step);
+            m.written.push_back(x);
+        }
+    }
+    m.flush();
+    const std::uintmax_t bytes = static_cast<std::uintmax_t>(p.history_rows) * p.history_columns.size() * sizeof(double);
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(m.kept_rows, ec);
+    Fnv1a64 sum;
+    if (!ec && size >= bytes) {
+        std::ifstream in(m.kept_rows, std::ios::binary);
+        std::vector<char> buf(1 << 16);
+        for (std::uintmax_t left = bytes; left > 0 && in;) {
+            const auto n = static_cast<std::streamsize>(std::min<std::uintmax_t>(left, buf.size()));
+            in.read(buf.data(), n);
+            sum.add(buf.data(), static_cast<std::size_t>(in.gcount()));
+            left -= static_cast<std::uintmax_t>(in.gcount());
+            if (in.gcount() == 0) break;
+        }
+    }
+    if (ec || size < bytes || sum.hex() != p.history_checksum)
+        throw InputError(m.kept_rows.string(), {{"(history of " + checkpoint.string() + ")",
+                                                 ec ? "missing" : std::to_string(size) + " bytes",
+                                                 "its first " + std::to_string(p.history_rows) + " rows as saved with "
+                                                 "the checkpoint (fnv1a64 " + p.history_checksum + "): it was "
+                                                 "changed or started over by a later run"}});
+    m.resumed_rows = p.history_rows;
 }
 
 void ResultWriter::add_history_row(const std::vector<double>& row)
@@ -364,10 +469,8 @@ void ResultWriter::add_history_row(const std::vector<double>& row)
     for (std::size_t j = 0; j < row.size(); ++j)
         check_finite(row[j], step, "history column " + m.columns[j].name
                                        + (m.step_column < row.size() ? "" : " (row " + std::to_string(m.history_rows) + ")"));
-    std::vector<std::string> cells;
-    cells.reserve(row.size());
-    for (double x : row) cells.push_back(full_precision(x));
-    m.csv_line(cells);
+    m.csv_row(row.data());
+    m.rows_sum.add(row.data(), row.size() * sizeof(double));
     m.rows_out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(double)));
     if (!m.rows_out) throw std::runtime_error("cannot write " + m.rows_file().string());
     ++m.history_rows;
@@ -458,8 +561,10 @@ void ResultWriter::finish(const std::vector<Breakage>& breakages)
     // NAME.h5 last: the set is complete once NAME.h5 is there, and it names its CSV by checksum.
     for (const fs::path& p : {csv_path(), xdmf_path(), h5_path()}) fs::rename(partial_path(p), p);
     m.finished = true;
-    std::error_code ec;
-    fs::remove(m.rows_file(), ec);   // read back into NAME.h5: no longer needed
+    if (m.kept_rows.empty()) {
+        std::error_code ec;
+        fs::remove(m.rows_file(), ec);   // read back into NAME.h5: no longer needed
+    }
 }
 
 

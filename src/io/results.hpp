@@ -24,6 +24,7 @@
 // /provenance gets version, build and created (UTC) when the caller does not give them.
 // The XDMF layout is described in io/xdmf.hpp.
 #pragma once
+#include "io/checkpoint.hpp"
 #include "io/history.hpp"
 #include "world/world.hpp"
 
@@ -74,6 +75,18 @@ public:
     void begin_history(const std::vector<HistoryColumn>& columns);
     void add_history_row(const std::vector<double>& row);
     void finish(const std::vector<Breakage>& breakages);
+
+    // A run with checkpoints (before begin_history): the history rows go to `rows_file`
+    // (binary64, appended as recorded), which is kept, since the checkpoints name it.
+    void keep_history_in(const std::filesystem::path& rows_file);
+    // Saves a checkpoint of `w` (io/checkpoint.hpp); info.progress gets the history so far
+    // (file, rows, checksum) and /run/snapshots a copy of every snapshot written.
+    void save_checkpoint(const World& w, const std::filesystem::path& path, CheckpointInfo info);
+    // Continues a run from a checkpoint (after keep_history_in, before begin_history): the
+    // checkpoint's snapshots are copied in, and begin_history() keeps the first
+    // progress.history_rows rows of the kept file, rewriting the CSV from them. InputError
+    // when those rows do not match the checksum the checkpoint saved with them.
+    void resume(const std::filesystem::path& checkpoint, const CheckpointInfo::RunProgress& progress);
     // The same with the whole history at once (begin_history, add_history_row, finish).
     void finish(const History& history, const std::vector<Breakage>& breakages);
 

@@ -5,6 +5,7 @@
 #include "io/hdf5_file.hpp"
 #include "support/cli.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -99,6 +100,72 @@ TEST(RestartIdentity, BurgersBondAcrossAScheduledReversal)
         ASSERT_FALSE(a.empty());
         EXPECT_TRUE(a == file_text(p.part / (p.stem + ".csv"))) << "history differs after the restart, " << total;
     }
+}
+
+// The snapshots of NAME.h5 (by their step) in file order.
+std::vector<std::string> snapshot_names(const fs::path& h5)
+{
+    h5::Id file = h5::open_file_read_only(h5);
+    h5::Id snaps = h5::open_group(file.get(), "snapshots");
+    H5G_info_t info;
+    h5::check_status(H5Gget_info(snaps.get(), &info), "H5Gget_info", h5.string());
+    std::vector<std::string> out;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        char name[64];
+        H5Lget_name_by_idx(snaps.get(), ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+        out.emplace_back(name);
+    }
+    return out;
+}
+
+// A run stopped after its checkpoint and restarted has the snapshots of the run that never
+// stopped, those before the checkpoint included, bitwise, and the same XDMF index.
+TEST(RestartIdentity, RestartedRunKeepsTheSnapshotsBeforeTheCheckpoint)
+{
+    std::string text = file_text(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    const std::string every = "history_every = 1";
+    ASSERT_NE(text.find(every), std::string::npos);
+    text.replace(text.find(every), every.size(), "history_every = 1\nsnapshot_every = 300");
+    const fs::path dir = test::scratch_dir("restart_snapshots_scene");
+    std::ofstream(dir / "rate.toml") << text;
+    const Pair p = run_both("snapshots", dir / "rate.toml", "two_ball_burgers_rate", 700);   // saved at 700, 1400
+    const std::vector<std::string> full = snapshot_names(p.full / (p.stem + ".h5"));
+    EXPECT_EQ(full, (std::vector<std::string>{"0", "300", "600", "900", "1200", "1500", "1600"}));
+    EXPECT_EQ(snapshot_names(p.part / (p.stem + ".h5")), full);
+    EXPECT_TRUE(file_text(p.full / (p.stem + ".xdmf")) == file_text(p.part / (p.stem + ".xdmf")));
+    for (const std::string& step : full) {
+        h5::Id a = h5::open_file_read_only(p.full / (p.stem + ".h5"));
+        h5::Id b = h5::open_file_read_only(p.part / (p.stem + ".h5"));
+        for (const char* d : {"balls/position", "balls/velocity", "bonds/force_n", "bonds/sigma_max"})
+            EXPECT_EQ(h5::read_dataset<double>(a.get(), "snapshots/" + step + "/" + d),
+                      h5::read_dataset<double>(b.get(), "snapshots/" + step + "/" + d))
+                << step << " " << d;
+    }
+}
+
+// An unreadable or damaged checkpoint is bad input: exit 2, one line naming the file.
+TEST(RestartInput, DamagedCheckpointIsRefusedInOneLine)
+{
+    const fs::path dir = test::scratch_dir("restart_damaged");
+    const std::string rate = test::quoted(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    ASSERT_EQ(test::run_cli("run -q " + rate + " -o a --checkpoint-every 1000", dir).exit_code, 0);
+    std::ofstream(dir / "junk.h5") << "not a checkpoint\n";
+    const test::CliResult junk = test::run_cli("run -q " + rate + " -o b --restart junk.h5", dir);
+    EXPECT_EQ(junk.exit_code, 2) << junk.output;
+    EXPECT_NE(junk.output.find("junk.h5"), std::string::npos) << junk.output;
+    EXPECT_EQ(std::count(junk.output.begin(), junk.output.end(), '\n'), 1) << junk.output;
+
+    const fs::path saved = dir / "a" / "two_ball_burgers_rate_checkpoint.h5";
+    std::string bytes = file_text(saved);
+    ASSERT_GT(bytes.size(), 10000u);
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 1);
+    std::ofstream(dir / "flipped.h5", std::ios::binary) << bytes;
+    fs::copy_file(dir / "a" / "two_ball_burgers_rate_checkpoint.history", dir / "two_ball_burgers_rate_checkpoint.history");
+    const test::CliResult flipped = test::run_cli("run -q " + rate + " -o b --restart flipped.h5", dir);
+    EXPECT_EQ(flipped.exit_code, 2) << flipped.output;
+    EXPECT_NE(flipped.output.find("damaged"), std::string::npos) << flipped.output;
+    EXPECT_EQ(std::count(flipped.output.begin(), flipped.output.end(), '\n'), 1) << flipped.output;
+    EXPECT_FALSE(fs::exists(dir / "b" / "two_ball_burgers_rate.h5"));
 }
 
 // A checkpoint of another scene text, or of a specimen, is refused with the field named,

@@ -8,6 +8,7 @@
 #include "io/checkpoint.hpp"
 
 #include "engine/step.hpp"
+#include "core/provenance.hpp"
 #include "io/hdf5_file.hpp"
 #include "specimen/lattice.hpp"
 #include "support/world_support.hpp"
@@ -615,6 +616,47 @@ TEST(CheckpointErrors, MissingDatasetAndWrongVersionAreNamed)
     }
     e = error_of(p);
     EXPECT_NE(e.find("/burgers_bonds"), std::string::npos) << e;
+}
+
+// A checkpoint is trusted only whole: one flipped byte anywhere (the checksum header, the
+// HDF5 metadata, any number) is refused with a message, never restarted with other numbers.
+// 97 offsets spread over the file, each flipped alone.
+TEST(CheckpointTrust, FlippedByteAnywhereIsRefused)
+{
+    World w = prepared_block(Case::burgers_bond);
+    const fs::path good = scratch("trusted.h5");
+    save_checkpoint(w, good);
+    std::string bytes;
+    {
+        std::ifstream in(good, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    ASSERT_GT(bytes.size(), 4096u);
+    const fs::path bad = scratch("flipped.h5");
+    for (std::size_t k = 0; k < 97; ++k) {
+        const std::size_t at = k * (bytes.size() - 1) / 96;
+        std::string b = bytes;
+        b[at] = static_cast<char>(b[at] ^ 0x10);
+        std::ofstream(bad, std::ios::binary | std::ios::trunc) << b;
+        try {
+            load_checkpoint(bad);
+            ADD_FAILURE() << "byte " << at << " of " << bytes.size() << " flipped: accepted";
+        } catch (const CheckpointError& e) {
+            EXPECT_NE(std::string(e.what()).find(bad.string()), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_NO_THROW(load_checkpoint(good));
+}
+
+// The build that wrote a checkpoint is recorded (core/provenance.hpp) and read back.
+TEST(CheckpointTrust, VersionAndCommitOfTheWriterAreReadBack)
+{
+    const fs::path p = scratch("built.h5");
+    save_checkpoint(prepared_block(Case::parallel_bond), p);
+    CheckpointInfo info;
+    load_checkpoint(p, &info);
+    EXPECT_EQ(info.version, program_version());
+    EXPECT_EQ(info.commit, build_commit());
 }
 
 // ---- Atomic write -------------------------------------------------------------------
