@@ -3,6 +3,7 @@
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/output_files.hpp"
+#include "io/toml_reader.hpp"
 #include "core/provenance.hpp"
 
 #include <algorithm>
@@ -10,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <optional>
+#include <set>
 #include <type_traits>
 #include <unistd.h>
 
@@ -143,8 +146,72 @@ std::filesystem::path checkpoint_path(const Scene& s, const RunOptions& options)
 
 namespace {
 
+// Every leaf of a TOML table by key path ("run.steps", "balls[1].radius"); arrays of
+// values are one leaf.
+void flatten(const toml::table& t, const std::string& path, std::map<std::string, std::string>& out)
+{
+    for (const auto& [key, node] : t) {
+        const std::string p = path.empty() ? std::string(key.str()) : path + "." + std::string(key.str());
+        if (const toml::table* sub = node.as_table()) {
+            flatten(*sub, p, out);
+        } else if (const toml::array* a = node.as_array(); a && !a->empty() && a->is_array_of_tables()) {
+            for (std::size_t i = 0; i < a->size(); ++i) flatten(*a->get(i)->as_table(), p + "[" + std::to_string(i) + "]", out);
+        } else {
+            out[p] = node_text(node);
+        }
+    }
+}
+
+// The [[schedule]] entries applied before the restart time (theory.md §5.2: a change at
+// `at` applies at the first step boundary t^n >= at), as text, in order.
+std::vector<std::map<std::string, std::string>> past_schedule(const toml::table& root, double restart_time, double dt)
+{
+    std::vector<std::map<std::string, std::string>> out;
+    if (const toml::array* a = root["schedule"].as_array())
+        for (const toml::node& entry : *a)
+            if (const toml::table* t = entry.as_table())
+                if (application_time((*t)["at"].value_or(0.0), dt) < restart_time - 0.5 * dt)
+                    flatten(*t, "", out.emplace_back());
+    return out;
+}
+
+// A restart may change what follows the checkpoint only: run.steps, run.duration, the
+// output cadence and [[schedule]] entries not yet applied. Returns those changes as
+// "key: old -> new"; InputError naming the first other key that differs.
+std::vector<std::string> changed_tail(const std::string& saved, const Scene& s, const World& w,
+                                      std::int64_t step, const std::filesystem::path& file)
+{
+    const toml::table before = parse_toml(saved, file.string() + " (its scene)");
+    const toml::table now = parse_toml(s.text, s.path);
+    std::map<std::string, std::string> a, b;
+    flatten(before, "", a);
+    flatten(now, "", b);
+    auto is_tail = [](const std::string& key) {
+        return key == "run.steps" || key == "run.duration" || key == "output.history_every"
+               || key == "output.snapshot_every" || key.rfind("schedule[", 0) == 0;
+    };
+    const std::string rule = "the checkpoint " + file.string() + " was made from another scene text, and this "
+                             "changes the run before it (step " + std::to_string(step)
+                             + "): a restart may change only run.steps, run.duration, output.history_every, "
+                               "output.snapshot_every and [[schedule]] entries not yet applied";
+    std::vector<std::string> changes;
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a) keys.insert(k);
+    for (const auto& [k, v] : b) keys.insert(k);
+    for (const std::string& k : keys) {
+        const std::string old_value = a.contains(k) ? a[k] : "(none)", new_value = b.contains(k) ? b[k] : "(none)";
+        if (old_value == new_value) continue;
+        if (!is_tail(k)) throw InputError(s.path, {{k, new_value + " (checkpoint: " + old_value + ")", rule}});
+        changes.push_back(k + ": " + old_value + " -> " + new_value);
+    }
+    if (past_schedule(before, w.time, w.settings.dt) != past_schedule(now, w.time, w.settings.dt))
+        throw InputError(s.path, {{"schedule", "an entry applied before the checkpoint differs", rule}});
+    return changes;
+}
+
 // Replaces the scene's World by the one saved in `file` and returns where the run stood.
-CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& file)
+CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& file,
+                                        std::vector<std::string>& scene_changes)
 {
     CheckpointInfo info;
     auto refuse = [&](const std::string& value, const std::string& allowed) {
@@ -161,9 +228,8 @@ CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& f
                   << info.commit << "), this is " << program_version() << " (commit " << build_commit()
                   << "): the same checkpoint format, but the continued run is that of this build\n";
     if (!info.progress) refuse("a checkpoint without /run", "a checkpoint written by `asphalt-dem run --checkpoint-every`");
-    if (info.scene != s.text)
-        refuse("made from another scene text", "the checkpoint of a run of " + s.path + " as it is now");
     CheckpointInfo::RunProgress p = std::move(*info.progress);
+    if (info.scene != s.text) scene_changes = changed_tail(info.scene, s, w, p.step, file);
     std::vector<std::string> names;
     for (const auto& c : history_columns(s)) names.push_back(c.name);
     if (p.history_columns != names) refuse("other history columns", "the columns of this scene's history");
@@ -208,7 +274,8 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
 {
     using clock = std::chrono::steady_clock;
     std::optional<CheckpointInfo::RunProgress> resumed;
-    if (!options.restart.empty()) resumed = restore_run(s, options.restart);   // saved prepared
+    std::vector<std::string> scene_changes;   // a restart's changed tail
+    if (!options.restart.empty()) resumed = restore_run(s, options.restart, scene_changes);   // saved prepared
     World& w = s.world;
     if (!resumed) prepare_scene(s);
     if (options.verbose)
@@ -224,6 +291,9 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     if (resumed) {
         provenance["restarted_from"] = options.restart.string();
         provenance["restart_step"] = std::to_string(resumed->step);
+        std::string changes;
+        for (const std::string& c : scene_changes) changes += (changes.empty() ? "" : "; ") + c;
+        if (!changes.empty()) provenance["restart_scene_changes"] = changes;
     }
     const OutputLock lock(dir, s.output.stem);
     ResultWriter writer(dir, s.output.stem, s.text, provenance);

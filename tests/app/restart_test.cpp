@@ -168,6 +168,57 @@ TEST(RestartInput, DamagedCheckpointIsRefusedInOneLine)
     EXPECT_FALSE(fs::exists(dir / "b" / "two_ball_burgers_rate.h5"));
 }
 
+// `text` with `from` replaced by `to` (which must be there).
+std::string edited(std::string text, const std::string& from, const std::string& to)
+{
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+// A checkpoint continues under a scene changed after it: more steps and a [[schedule]]
+// entry still to come give the run that was never stopped, and the output names the change.
+TEST(RestartTail, MoreStepsAndALaterScheduleEntryAreAccepted)
+{
+    const std::string text = file_text(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    const fs::path dir = test::scratch_dir("restart_tail");
+    std::ofstream(dir / "short.toml") << edited(edited(text, "steps = 1600", "steps = 1200"), "at = 2.0", "at = 2.5");
+    std::ofstream(dir / "long.toml") << text;   // 1600 steps, the reversal at 2.0 s = step 800
+    ASSERT_EQ(test::run_cli("run -q long.toml -o full", dir).exit_code, 0);
+    ASSERT_EQ(test::run_cli("run -q short.toml -o part --checkpoint-every 700", dir).exit_code, 0);   // saved at 700
+    const test::CliResult r =
+        test::run_cli("run -q long.toml -o part --restart part/two_ball_burgers_rate_checkpoint.h5", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string csv = "two_ball_burgers_rate.csv";
+    EXPECT_TRUE(file_text(dir / "full" / csv) == file_text(dir / "part" / csv)) << "not the uninterrupted run";
+    h5::Id file = h5::open_file_read_only(dir / "part" / "two_ball_burgers_rate.h5");
+    h5::Id prov = h5::open_group(file.get(), "provenance");
+    const std::string changes = h5::read_string_attribute(prov.get(), "restart_scene_changes");
+    EXPECT_NE(changes.find("run.steps: 1200 -> 1600"), std::string::npos) << changes;
+    EXPECT_NE(changes.find("schedule[0].at: 2.5 -> 2"), std::string::npos) << changes;
+}
+
+// A change to what happened before the checkpoint is refused naming the key: a law's
+// parameter, or a [[schedule]] entry already applied.
+TEST(RestartTail, ChangeOfThePastIsRefusedNamingTheKey)
+{
+    const std::string text = file_text(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    const fs::path dir = test::scratch_dir("restart_past");
+    std::ofstream(dir / "rate.toml") << text;
+    ASSERT_EQ(test::run_cli("run -q rate.toml -o a --checkpoint-every 1000", dir).exit_code, 0);   // step 1000
+    const std::string restart = " -o b --restart a/two_ball_burgers_rate_checkpoint.h5";
+    std::ofstream(dir / "law.toml") << edited(text, "kelvin_modulus = 5.0e7", "kelvin_modulus = 6.0e7");
+    const test::CliResult law = test::run_cli("run -q law.toml" + restart, dir);
+    EXPECT_EQ(law.exit_code, 2) << law.output;
+    EXPECT_NE(law.output.find("bonds.kelvin_modulus"), std::string::npos) << law.output;
+    std::ofstream(dir / "past.toml") << edited(text, "at = 2.0", "at = 2.25");   // applied at step 800 < 1000
+    const test::CliResult past = test::run_cli("run -q past.toml" + restart, dir);
+    EXPECT_EQ(past.exit_code, 2) << past.output;
+    EXPECT_NE(past.output.find("schedule"), std::string::npos) << past.output;
+    EXPECT_FALSE(fs::exists(dir / "b" / "two_ball_burgers_rate.h5"));
+}
+
 // A checkpoint of another scene text, or of a specimen, is refused with the field named,
 // and nothing is written.
 TEST(RestartInput, ForeignCheckpointIsRefused)
