@@ -57,7 +57,13 @@ World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary&
 {
     if (fs::exists(file)) {
         CheckpointInfo info;
-        World w = load_checkpoint(file, &info);
+        World w;
+        try {
+            w = load_checkpoint(file, &info);
+        } catch (const CheckpointError& e) {   // damaged, or of another checkpoint format: never reused
+            throw InputError(s.path, {{"specimen.file", file.string(),
+                                       std::string(e.what()) + ": delete it to make a new specimen"}});
+        }
         if (info.note != s.specimen_fingerprint)
             throw InputError(s.path, {{"specimen.file", file.string(),
                                        "was prepared from other [specimen], [materials], [contacts] or [bonds] "

@@ -9,7 +9,7 @@
 //   STEM_TEST.h5/.csv/.xdmf  per test: history (the LabRecord columns), snapshots at the start,
 //                          at the turn to unloading (uniaxial) and at the end, the breakage log
 //   STEM_summary.csv       one tidy table: test, quantity, value, unit (written last)
-// Every file is written as .partial and renamed when complete.
+// Every file is written as .partial-PID and renamed when complete; the run holds DIR/STEM.lock.
 #pragma once
 #include "drivers/run.hpp"
 

@@ -48,14 +48,18 @@ std::vector<double> history_row(const Scene& s, const World& w);
 // left on disk that looks complete) or std::runtime_error (I/O).
 //
 // Checkpoints and restart: with checkpoint_every = N the run saves the World, the
-// schedule's position and the history so far to DIR/STEM_checkpoint.h5 after every
-// N-th step (not after the last; each save replaces the one before, atomically). A run
-// started with restart = that file continues from its step with advance() alone
-// (io/checkpoint.hpp), so its history, its breakages and its final state are bitwise
-// those of the run that was never stopped. The checkpoint must have been made from the
-// same scene text (else InputError). The restarted run's NAME.h5 holds the whole
-// history; its snapshots start at the restart step (the earlier ones were in the
-// stopped run's files), and /provenance names the checkpoint and its step.
+// schedule's position and its snapshots so far to DIR/STEM_checkpoint.h5 after every
+// N-th step (not after the last; each save replaces the one before, atomically); the
+// history rows go to DIR/STEM_checkpoint.history as they are recorded, and the checkpoint
+// names how many there were and their checksum. A run started with restart = that file
+// continues from its step with advance() alone (io/checkpoint.hpp), so its history, its
+// snapshots, its breakages and its final state are bitwise those of the run that was
+// never stopped. The scene may differ from the checkpoint's only after it (run.steps,
+// run.duration, output.history_every, output.snapshot_every, [[schedule]] entries not yet
+// applied; recorded in /provenance restart_scene_changes), else InputError naming the
+// key; an unreadable or damaged checkpoint is an InputError too. A checkpoint of another
+// build is continued with a warning on stderr. The run holds DIR/STEM.lock
+// (io/output_files.hpp) while it writes.
 RunSummary run_scene(Scene& s, const RunOptions& options);
 
 // DIR/STEM_checkpoint.h5 of a scene run.

@@ -6,7 +6,7 @@
 // ';' when it has a ';' and no ',' outside quotes (a spreadsheet in a decimal-comma locale;
 // numbers may then read 1,5e3), else ','. Cells are trimmed of spaces and tabs unless quoted.
 // Writing: full-precision numbers (%.17g, locale independent) and fields quoted only when
-// they must be; write_csv() writes NAME.partial and renames it when complete.
+// they must be; write_csv() writes NAME.partial-PID and renames it when complete.
 #pragma once
 #include "core/check.hpp"
 
@@ -48,7 +48,7 @@ std::string csv_field(const std::string& s);
 // `comments` become "# ..." lines before the header.
 void write_csv_to(const std::filesystem::path& file, const std::vector<std::string>& header,
                   const std::vector<std::vector<std::string>>& rows, const std::vector<std::string>& comments = {});
-// The same into path.partial, renamed over path when complete.
+// The same into path.partial-PID (io/output_files.hpp), renamed over path when complete.
 void write_csv(const std::filesystem::path& path, const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows, const std::vector<std::string>& comments = {});
 

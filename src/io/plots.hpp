@@ -1,6 +1,6 @@
 // io/plots.hpp -- PNG line plots drawn by gnuplot through gnuplot-iostream.
 //
-// Each plot is written as NAME.png.partial and renamed when gnuplot has finished,
+// Each plot is written as NAME.png.partial-PID and renamed when gnuplot has finished,
 // like every other result file. Plotting needs the gnuplot program (Debian package
 // gnuplot-nox, installed by .ci/install-deps); without it plot_lines() throws
 // std::runtime_error and writes nothing.
