@@ -168,8 +168,9 @@ int main(int argc, char** argv)
                     "save DIR/NAME_checkpoint.h5 every N steps (the World, the schedule and the history so far)")
         ->check(CLI::PositiveNumber);
     run->add_option("--restart", restart,
-                    "continue the run saved in this checkpoint (made from the same scene file): the same numbers "
-                    "as the run that was never stopped")
+                    "continue the run saved in this checkpoint (made from this scene file, or one changed only after "
+                    "the checkpoint: run.steps, run.duration, output cadence, later [[schedule]] entries): the same "
+                    "numbers as the run that was never stopped")
         ->check(CLI::ExistingFile);
 
     std::string check_path;

@@ -982,19 +982,20 @@ World load_checkpoint(const fs::path& path, CheckpointInfo* info)
     if (!fs::is_regular_file(path, ec)) bad(path, "", "no such file");
     const std::string problem = header_problem(path);
     if (!problem.empty() && problem.rfind("damaged", 0) != 0) bad(path, "", problem);
+    World w;
     try {   // a damaged file is read too, so that an edited dataset is named; it is refused either way
         h5::Id file = h5::open_file_read_only(path);
         const Reader r{file.get(), path};
-        World w = read_world<World>(r, info);
+        w = read_world<World>(r, info);
         h5::close_file(file, path);
-        if (!problem.empty()) bad(path, "", problem);
-        return w;
     } catch (const CheckpointError& e) {
         if (problem.empty()) throw;
         throw CheckpointError(std::string(e.what()) + "; " + problem);
     } catch (const std::exception& e) {
         bad(path, "", e.what() + (problem.empty() ? std::string() : "; " + problem));
     }
+    if (!problem.empty()) bad(path, "", problem);
+    return w;
 }
 
 }  // namespace adem
