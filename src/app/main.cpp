@@ -5,6 +5,7 @@
 #include "drivers/lab_run.hpp"
 #include "drivers/paper.hpp"
 #include "drivers/run.hpp"
+#include "io/output_files.hpp"
 #include "io/scene.hpp"
 #include "drivers/study.hpp"
 #include "suite/suite.hpp"
@@ -187,8 +188,9 @@ int main(int argc, char** argv)
                     "save DIR/NAME_checkpoint.h5 every N steps (the World, the schedule and the history so far)")
         ->check(CLI::Validator(positive_steps, "N >= 1"));
     run->add_option("--restart", restart,
-                    "continue the run saved in this checkpoint (made from the same scene file): the same numbers "
-                    "as the run that was never stopped")
+                    "continue the run saved in this checkpoint (made from this scene file, or one changed only after "
+                    "the checkpoint: run.steps, run.duration, output cadence, later [[schedule]] entries): the same "
+                    "numbers as the run that was never stopped")
         ->check(CLI::ExistingFile);
 
     std::string check_path;
@@ -250,6 +252,7 @@ int main(int argc, char** argv)
         std::cerr << "usage error: " << first_line(e.what()) << " (asphalt-dem --help lists the commands)\n";
         return 2;
     }
+    adem::run_files::handle_interrupts();   // SIGINT, SIGTERM: remove partial files, say what is left
     try {
         if (*run) return run_command(scene_path, sets, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path, sets);

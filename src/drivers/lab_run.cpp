@@ -4,6 +4,7 @@
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
+#include "io/output_files.hpp"
 #include "io/plots.hpp"
 
 #include <charconv>
@@ -56,7 +57,13 @@ World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary&
 {
     if (fs::exists(file)) {
         CheckpointInfo info;
-        World w = load_checkpoint(file, &info);
+        World w;
+        try {
+            w = load_checkpoint(file, &info);
+        } catch (const CheckpointError& e) {   // damaged, or of another checkpoint format: never reused
+            throw InputError(s.path, {{"specimen.file", file.string(),
+                                       std::string(e.what()) + ": delete it to make a new specimen"}});
+        }
         if (info.note != s.specimen_fingerprint)
             throw InputError(s.path, {{"specimen.file", file.string(),
                                        "was prepared from other [specimen], [materials], [contacts] or [bonds] "
@@ -132,7 +139,9 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
     const bool verbose = options.verbose;
     LabRunSummary summary;
     std::vector<LabSummaryRow> rows;
-    summary.specimen = s.specimen_file.empty() ? dir / (s.output.stem + "_specimen.h5") : fs::path(s.specimen_file);
+    const OutputLock lock(dir, s.output.stem);
+    summary.specimen = s.specimen_file.empty() ? output_file(dir, s.output.stem + "_specimen.h5", "output.stem")
+                                               : fs::path(s.specimen_file);
     const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose);
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
 
@@ -146,7 +155,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         w.settings.local_damping = s.world.settings.local_damping;
         w.settings.threads = s.world.settings.threads;
         w.settings.energy_check_every = s.world.settings.energy_check_every;
-        ResultWriter writer(dir / (s.output.stem + "_" + test.name), s.text, provenance);
+        ResultWriter writer(dir, s.output.stem + "_" + test.name, s.text, provenance);
         writer.add_snapshot(snapshot_of(w));
         std::ostream* progress = options.progress ? &std::cerr : nullptr;
         std::vector<LabRecord> records;
@@ -181,7 +190,8 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         writer.add_snapshot(snapshot_of(w));
         writer.finish(lab_history(records), w.breakages);
         summary.files.insert(summary.files.end(), {writer.h5_path(), writer.csv_path(), writer.xdmf_path()});
-        summary.files.push_back(plot_test(dir / (s.output.stem + "_" + test.name + ".png"), s, test, records));
+        summary.files.push_back(
+            plot_test(output_file(dir, s.output.stem + "_" + test.name + ".png", "test.name"), s, test, records));
         if (verbose) {
             std::cout << "test " << t << ":";
             for (const LabSummaryRow& r : rows)
@@ -189,7 +199,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
             std::cout << '\n';
         }
     }
-    const fs::path table = dir / (s.output.stem + "_summary.csv");
+    const fs::path table = output_file(dir, s.output.stem + "_summary.csv", "output.stem");
     write_summary(table, rows);
     summary.files.push_back(table);
     summary.rows = rows;

@@ -54,7 +54,9 @@ private:
 // HDF5 path of an open object, e.g. "/snapshots/100/balls"; "?" if unknown.
 std::string path_of(hid_t object);
 
-Id create_file(const std::filesystem::path& path);      // truncates
+// Truncates; `userblock` bytes (0, or a power of two >= 512) at the start of the file are
+// left to the caller (HDF5 ignores them).
+Id create_file(const std::filesystem::path& path, hsize_t userblock = 0);
 Id open_file_read_only(const std::filesystem::path& path);
 void close_file(Id& file, const std::filesystem::path& path);
 
@@ -97,6 +99,12 @@ void write_dataset(hid_t parent, const std::string& name, std::span<const T> dat
     write_dataset(parent, name, Element<T>::file(), Element<T>::memory(), data.data(), data.size(),
                   dims, units);
 }
+
+// A 1-D dataset of `rows` values written piece by piece with write_rows (a history streamed
+// from disk); `units` as for write_dataset.
+Id create_column(hid_t parent, const std::string& name, hid_t file_type, hsize_t rows,
+                 const std::optional<std::string>& units);
+void write_rows(hid_t column, hid_t memory_type, hsize_t first, hsize_t count, const void* data);
 
 // Scalar attributes on an open object; strings are variable-length UTF-8.
 void write_attribute(hid_t object, const std::string& name, double value);
