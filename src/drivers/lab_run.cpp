@@ -146,13 +146,24 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         w.settings.threads = s.world.settings.threads;
         w.settings.energy_check_every = s.world.settings.energy_check_every;
         ResultWriter writer(dir / (s.output.stem + "_" + test.name), s.text, provenance);
-        writer.add_snapshot(snapshot_of(w));
+        // Snapshots at the start, every output.snapshot_every steps, at the turn (uniaxial) and
+        // at the end; a step already taken is not taken twice.
+        std::int64_t last_snapshot = -1;
+        const auto snapshot = [&](const World& x) {
+            if (x.step == last_snapshot) return;
+            writer.add_snapshot(snapshot_of(x));
+            last_snapshot = x.step;
+        };
+        const auto every = [&](const World& x) {
+            if (s.output.snapshot_every > 0 && x.step % s.output.snapshot_every == 0) snapshot(x);
+        };
+        snapshot(w);
         std::ostream* progress = options.progress ? &std::cerr : nullptr;
         std::vector<LabRecord> records;
         const std::string& t = test.name;
         if (test.kind == LabTest::Kind::uniaxial) {
             const UniaxialResult r =
-                run_uniaxial(w, test.uniaxial, progress, [&](const World& x) { writer.add_snapshot(snapshot_of(x)); });
+                run_uniaxial(w, test.uniaxial, progress, snapshot, every);
             records = r.records;
             rows.push_back({t, "youngs_modulus", r.youngs_modulus, "Pa"});
             rows.push_back({t, "poisson_ratio", r.poisson_ratio, "-"});
@@ -166,7 +177,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
             rows.push_back({t, "steps", static_cast<double>(r.steps), "-"});
             rows.push_back({t, "seconds", r.seconds, "s"});
         } else {
-            const CreepResult r = run_creep(w, test.creep, progress);
+            const CreepResult r = run_creep(w, test.creep, progress, every);
             records = r.records;
             rows.push_back({t, "max_stress_error", r.max_stress_error, "-"});
             rows.push_back({t, "rms_stress_error", r.rms_stress_error, "-"});
@@ -177,7 +188,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
             rows.push_back({t, "steps", static_cast<double>(r.steps), "-"});
             rows.push_back({t, "seconds", r.seconds, "s"});
         }
-        writer.add_snapshot(snapshot_of(w));
+        snapshot(w);
         writer.finish(lab_history(records), w.breakages);
         summary.files.insert(summary.files.end(), {writer.h5_path(), writer.csv_path(), writer.xdmf_path()});
         summary.files.push_back(plot_test(dir / (s.output.stem + "_" + test.name + ".png"), s, test, records));

@@ -7,7 +7,8 @@
 //                          [specimen], [materials], [contacts], [bonds] and run.seed/dt_safety
 //                          (a fingerprint of those tables is stored in it), an error otherwise
 //   STEM_TEST.h5/.csv/.xdmf  per test: history (the LabRecord columns), snapshots at the start,
-//                          at the turn to unloading (uniaxial) and at the end, the breakage log
+//                          every output.snapshot_every steps (when > 0), at the turn to
+//                          unloading (uniaxial) and at the end, the breakage log
 //   STEM_summary.csv       one tidy table: test, quantity, value, unit (written last)
 // Every file is written as .partial and renamed when complete.
 #pragma once

@@ -785,7 +785,7 @@ std::string scene_reference()
                    default 0.5), max_speed [m/s], record_every
                    kind = "none": prepare the specimen only. name (default the kind) sets the file stem.
 [output]           directory (default "out"), stem (default scene.name), history_every (steps, default 1),
-                   snapshot_every (steps; 0 = first and last only), track_balls = [ids],
+                   snapshot_every (steps; 0 = first and last only; each [[test]] too), track_balls = [ids],
                    track_bonds = [[a, b], ...]
 )";
 }

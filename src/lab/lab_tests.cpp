@@ -70,8 +70,8 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y)
     return c1;
 }
 
-UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress,
-                            const std::function<void(const World&)>& at_turn)
+UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress, const WorldObserver& at_turn,
+                            const WorldObserver& after_step)
 {
     if (!(spec.strain_rate > 0.0) || !(spec.target_strain > 0.0) || spec.record_every < 1)
         throw std::invalid_argument("run_uniaxial: strain_rate and target_strain must be > 0, record_every >= 1");
@@ -88,6 +88,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
     const double t_total = (spec.unload ? 2.0 : 1.0) * spec.target_strain / spec.strain_rate;
     for (std::int64_t k = 1; k <= spec.max_steps; ++k) {
         advance(w);
+        if (after_step) after_step(w);
         const double eps = axial_strain(w, g);
         const bool record = k % spec.record_every == 0;
         if (phase == 0 && eps >= spec.target_strain) {
@@ -142,7 +143,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
     return out;
 }
 
-CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
+CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress, const WorldObserver& after_step)
 {
     if (!(spec.stress > 0.0) || !(spec.ramp_time > 0.0) || !(spec.duration > 0.0) || !(spec.gain > 0.0 && spec.gain < 1.0))
         throw std::invalid_argument("run_creep: stress, ramp_time, duration must be > 0 and gain in (0, 1)");
@@ -175,6 +176,7 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
         speed = std::clamp(speed, -max_speed, max_speed);
         w.walls[g.top].velocity = Vec3(0.0, 0.0, -speed);   // positive speed compresses
         advance(w);
+        if (after_step) after_step(w);
         const int phase = w.time >= t0 - 0.5 * w.settings.dt ? 1 : 0;
         if (phase == 1) {
             const double e = (platen_stress(w, g, g.top) - spec.stress) / spec.stress;

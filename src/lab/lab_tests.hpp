@@ -96,10 +96,13 @@ struct CreepResult {
 
 // Both run on a World whose balls sit between two platens (specimen_gauges()); it is
 // prepared here if it is not yet. Progress lines go to `progress` when given.
-// `at_turn`, when given, sees the World at the turn from loading to unloading.
+// `at_turn`, when given, sees the World at the turn from loading to unloading;
+// `after_step`, when given, sees it after every step (snapshots, drivers/lab_run.hpp).
+using WorldObserver = std::function<void(const World&)>;
 UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress = nullptr,
-                            const std::function<void(const World&)>& at_turn = {});
-CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress = nullptr);
+                            const WorldObserver& at_turn = {}, const WorldObserver& after_step = {});
+CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress = nullptr,
+                      const WorldObserver& after_step = {});
 
 // Least-squares line y = c0 + c1 x (GSL); returns c1.
 double fitted_slope(const std::vector<double>& x, const std::vector<double>& y);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -125,6 +126,38 @@ TEST(LabScene, MakesTestsAndReusesTheSpecimen)
     const test::CliResult refused = test::run_cli("run changed.toml", dir);
     EXPECT_EQ(refused.exit_code, 2) << refused.output;
     EXPECT_NE(refused.output.find("specimen.file"), std::string::npos) << refused.output;
+}
+
+// How many snapshots an XDMF index lists (one "step N" grid each, io/xdmf.hpp).
+std::size_t snapshot_count(const std::filesystem::path& xdmf)
+{
+    std::ifstream in(xdmf);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t n = 0;
+    for (auto at = text.find("<Grid Name=\"step "); at != std::string::npos; at = text.find("<Grid Name=\"step ", at + 1)) ++n;
+    return n;
+}
+
+TEST(LabScene, SnapshotEveryIsHonouredByEachTest)
+{
+    const auto dir = test::scratch_dir("lab_scene_snapshots");
+    std::string text = small_scene;
+    text.replace(text.find("[output]\n"), 9, "[output]\nsnapshot_every = 100\n");
+    std::ofstream(dir / "small.toml") << text;
+    const test::CliResult r = test::run_cli("run small.toml", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto a = read_summary(dir / "out" / "small_summary.csv");
+    // Creep: the start (step 0), every 100th step and the end.
+    const auto creep_steps = static_cast<std::size_t>(a.at("creep.steps"));
+    ASSERT_GT(creep_steps, 300u);
+    const std::size_t creep_expected = 1 + creep_steps / 100 + (creep_steps % 100 != 0);
+    EXPECT_EQ(snapshot_count(dir / "out" / "small_creep.xdmf"), creep_expected);
+    // Uniaxial: the same, and the turn to unloading when it is not a multiple of 100.
+    const auto uniaxial_steps = static_cast<std::size_t>(a.at("uniaxial.steps"));
+    const std::size_t uniaxial_at_least = 1 + uniaxial_steps / 100 + (uniaxial_steps % 100 != 0);
+    const std::size_t uniaxial_count = snapshot_count(dir / "out" / "small_uniaxial.xdmf");
+    EXPECT_GE(uniaxial_count, uniaxial_at_least);
+    EXPECT_LE(uniaxial_count, uniaxial_at_least + 1);
 }
 
 using test::problems_of;
