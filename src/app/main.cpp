@@ -81,7 +81,8 @@ int check_command(const std::string& path)
         std::cout << "scene " << scene.name << " is valid: specimen " << p.mould_diameter_m << " m x "
                   << p.mould_height_m << " m at solid fraction " << p.solid_fraction << ", seed " << p.seed << ", "
                   << (scene.specimen->bonds ? "bonded" : "unbonded") << ", " << scene.tests.size()
-                  << " test(s); the specimen is made at run time\n";
+                  << " test(s); the specimen is made at run time\n  " << adem::preparation_notes(*scene.specimen)
+                  << '\n';
         return 0;
     }
     adem::prepare_scene(scene);

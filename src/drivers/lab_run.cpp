@@ -52,7 +52,7 @@ void write_summary(const fs::path& path, const std::vector<LabSummaryRow>& rows)
 }
 
 World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary& summary, std::vector<LabSummaryRow>& rows,
-                            bool verbose)
+                            bool verbose, bool progress)
 {
     if (fs::exists(file)) {
         CheckpointInfo info;
@@ -68,7 +68,9 @@ World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary&
     }
     SpecimenReport rep;
     const auto start = std::chrono::steady_clock::now();
-    World w = prepare_specimen(*s.specimen, rep, verbose ? &std::cout : nullptr);
+    SpecimenSpec spec = *s.specimen;
+    if (progress) spec.packing.progress = &std::cerr;
+    World w = prepare_specimen(spec, rep, verbose ? &std::cout : nullptr);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fs::create_directories(file.parent_path().empty() ? fs::path(".") : file.parent_path());
     save_checkpoint(w, file, {s.text, s.specimen->packing.seed, s.specimen_fingerprint, {}});
@@ -133,7 +135,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
     LabRunSummary summary;
     std::vector<LabSummaryRow> rows;
     summary.specimen = s.specimen_file.empty() ? dir / (s.output.stem + "_specimen.h5") : fs::path(s.specimen_file);
-    const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose);
+    const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose, options.progress);
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
 
     const std::map<std::string, std::string> provenance = {

@@ -1,12 +1,12 @@
 #include "drivers/run.hpp"
 
+#include "core/progress.hpp"
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <type_traits>
@@ -224,7 +224,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     const std::int64_t first = resumed ? resumed->step + 1 : 1;
 
     const auto start = clock::now();
-    auto last_print = start;
+    ProgressLine progress(options.progress ? &std::cerr : nullptr, "run", first - 1);
     step_scene(s, first, [&](std::int64_t k) {
         if (records_history(s, k)) history.rows.push_back(history_row(s, w));
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
@@ -235,16 +235,9 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
             for (const auto& c : history.columns) info.progress->history_columns.push_back(c.name);
             save_checkpoint(w, checkpoint_path(s, options), info);
         }
-        if (options.progress && clock::now() - last_print > std::chrono::milliseconds(500)) {
-            last_print = clock::now();
-            const double elapsed = std::chrono::duration<double>(last_print - start).count();
-            const double rate = static_cast<double>(k - first + 1) / elapsed;
-            std::fprintf(stderr, "\rstep %lld/%lld  t = %.4g s  %.3g steps/s  %.0f s left   ",
-                         static_cast<long long>(k), static_cast<long long>(s.steps), w.time, rate,
-                         (s.steps - k) / rate);
-        }
+        progress.update(k, s.steps, w.time, static_cast<double>(k - first + 1) / static_cast<double>(s.steps - first + 1));
     });
-    if (options.progress) std::fprintf(stderr, "\r%*s\r", 70, "");
+    progress.clear();
     writer.finish(history, w.breakages);
     summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
     summary.steps = s.steps;

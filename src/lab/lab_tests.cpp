@@ -2,6 +2,7 @@
 // (see lab_tests.hpp).
 #include "lab/lab_tests.hpp"
 
+#include "core/progress.hpp"
 #include "engine/step.hpp"
 
 #include <gsl/gsl_fit.h>
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace adem {
@@ -36,20 +38,13 @@ LabRecord record_of(const World& w, const SpecimenGauges& g, int phase)
     return r;
 }
 
-// One progress line every half second.
-struct ProgressLine {
-    std::ostream* out;
-    clock_type::time_point start = clock_type::now(), last = start;
-    void print(const World& w, const char* what, double done_fraction, double strain)
-    {
-        if (!out || clock_type::now() - last < std::chrono::milliseconds(500)) return;
-        last = clock_type::now();
-        const double elapsed = std::chrono::duration<double>(last - start).count();
-        const double left = done_fraction > 0.0 ? elapsed * (1.0 - done_fraction) / done_fraction : 0.0;
-        *out << what << ": step " << w.step << ", t = " << w.time << " s, strain " << strain << ", "
-             << static_cast<double>(w.step) / elapsed << " steps/s, about " << std::lround(left) << " s left\n";
-    }
-};
+std::string strain_text(double strain)
+{
+    std::ostringstream s;
+    s.precision(3);
+    s << "strain " << strain;
+    return s.str();
+}
 
 void count_modes(const World& w, std::size_t& tension, std::size_t& shear)
 {
@@ -84,7 +79,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
     UniaxialResult out;
     out.records.push_back(record_of(w, g, 0));
     int phase = 0;
-    ProgressLine line{progress};
+    ProgressLine line(progress, "uniaxial");
     const double t_total = (spec.unload ? 2.0 : 1.0) * spec.target_strain / spec.strain_rate;
     for (std::int64_t k = 1; k <= spec.max_steps; ++k) {
         advance(w);
@@ -105,7 +100,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
             break;
         }
         if (record) out.records.push_back(record_of(w, g, phase));
-        line.print(w, "uniaxial", w.time / t_total, eps);
+        line.update(w.step, 0, w.time, w.time / t_total, strain_text(eps));
         if (k == spec.max_steps) throw std::runtime_error("run_uniaxial: max_steps reached before the test ended");
     }
     for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
@@ -163,7 +158,7 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress, c
         out.records.push_back(r);
     };
     rec(0, 0.0);
-    ProgressLine line{progress};
+    ProgressLine line(progress, "creep");
     double err2 = 0.0;
     std::size_t hold_steps = 0;
     for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * w.settings.dt; ++k) {
@@ -186,7 +181,8 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress, c
             if (out.strain_at_hold_start == 0.0) out.strain_at_hold_start = axial_strain(w, g);
         }
         if (k % spec.record_every == 0) rec(phase, target);
-        line.print(w, "creep", (w.time - (t0 - spec.ramp_time)) / (t_end - (t0 - spec.ramp_time)), axial_strain(w, g));
+        line.update(w.step, 0, w.time, (w.time - (t0 - spec.ramp_time)) / (t_end - (t0 - spec.ramp_time)),
+                    strain_text(axial_strain(w, g)));
     }
     if (w.time < t_end - 0.5 * w.settings.dt) throw std::runtime_error("run_creep: max_steps reached before the test ended");
     rec(1, spec.stress);

@@ -1,5 +1,6 @@
 #include "specimen/packing.hpp"
 
+#include "core/progress.hpp"
 #include "core/random.hpp"
 
 #include "detect/neighbour_list.hpp"
@@ -12,6 +13,7 @@
 #include <gsl/gsl_rng.h>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -273,6 +275,7 @@ World pack_specimen(const PackingSpec& spec, PackingReport& report)
         throw std::runtime_error(msg.str());
     };
 
+    ProgressLine progress(spec.progress, "packing");
     while (true) {
         if (scale < 1.0) {
             if (overlap <= hold_overlap) {
@@ -309,13 +312,16 @@ World pack_specimen(const PackingSpec& spec, PackingReport& report)
         if (steps % measure_every == 0) {
             ratio = unbalanced_force_ratio(w);
             overlap = mean_overlap_ratio(w);
-            if (spec.progress && steps % 1000 == 0)
-                *spec.progress << "packing step " << steps << " ("
-                               << std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count()
-                               << " s): scale " << scale << ", solid fraction "
-                               << spec.solid_fraction * scale * scale * scale << ", candidate pairs " << w.contacts.size() << ", touching " << contact_sums(w).touching
-                               << ", rebuilds " << w.detections
-                               << ", unbalanced ratio " << ratio << ", mean overlap / R " << overlap << '\n';
+            if (progress.due()) {   // growth is most of the work; equilibration has no known end
+                std::ostringstream detail;
+                detail.precision(3);
+                detail << "solid fraction " << spec.solid_fraction * scale * scale * scale << ", touching "
+                       << contact_sums(w).touching << ", unbalanced ratio " << ratio;
+                const std::optional<double> done =
+                    scale < 1.0 ? std::optional<double>(std::log(scale / spec.initial_radius_factor) / std::log(1.0 / spec.initial_radius_factor))
+                                : std::nullopt;
+                progress.update(steps, 0, w.time, done, detail.str());
+            }
             if (scale >= 1.0 && ratio < spec.equilibrium_ratio) break;
             if (scale < 1.0 && overlap > hold_overlap && ratio < spec.equilibrium_ratio)
                 fail("growth stalled in equilibrium with the mean overlap above " + text(hold_overlap)

@@ -61,7 +61,7 @@ struct PackingSpec {
     double max_mean_overlap = 0.01;       // bound on mean_overlap_ratio() at the end [-]
     std::int64_t max_steps = 5'000'000;
     int placement_attempts = 100'000;     // tries per ball
-    std::ostream* progress = nullptr;     // progress lines every 1000 steps when set
+    std::ostream* progress = nullptr;     // a progress line (core/progress.hpp) when set
 };
 
 struct PackingReport {

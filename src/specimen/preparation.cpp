@@ -13,6 +13,7 @@
 #include <memory>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace adem {
@@ -88,13 +89,40 @@ std::size_t replace_with_clumps(World& w, double fraction, double aspect_ratio, 
     return made;
 }
 
+std::string packing_line(const PackingReport& r)
+{
+    std::ostringstream s;
+    s << "packed " << r.particles << " particles to solid fraction " << r.solid_fraction << " in " << r.seconds
+      << " s (unbalanced ratio " << r.unbalanced_ratio;
+    if (r.touching_contacts == 0)
+        s << ": no contact touches after growth, nothing carries or lacks load; a loose packing below jamming, "
+             "which the seating compacts";
+    s << ')';
+    return s.str();
+}
+
+std::string seating_line(const SpecimenReport& r)
+{
+    std::ostringstream s;
+    s << "seated from " << r.packing_stress << " Pa";
+    if (r.packing_stress == 0.0) s << " (the top platen touched no particle after packing)";
+    s << " to " << r.seated_stress << " Pa in " << r.seating_steps << " steps";
+    return s.str();
+}
+
+std::string preparation_notes(const SpecimenSpec& spec)
+{
+    std::ostringstream s;
+    s << "the run packs by radius growth, then the seating servo moves the top platen to " << spec.seating_stress
+      << " Pa; a packing below jamming reports unbalanced ratio 0 (no contact touches after growth) and seating "
+         "from 0 Pa (the platen touched nothing): a loose packing, not a failure";
+    return s.str();
+}
+
 World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::ostream* progress)
 {
     World w = pack_specimen(spec.packing, report.packing);
-    if (progress)
-        *progress << "packed " << report.packing.particles << " particles to solid fraction "
-                  << report.packing.solid_fraction << " in " << report.packing.seconds << " s (unbalanced ratio "
-                  << report.packing.unbalanced_ratio << ")\n";
+    if (progress) *progress << packing_line(report.packing) << '\n';
     // From here on dt follows the estimate at every rebuild (contacts form under load; the
     // clumps' smaller pebbles and inertia, then the bonds, change it: theory.md §7.3).
     w.settings.dt_safety = spec.dt_safety;
@@ -111,9 +139,7 @@ World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::os
         report.packing_stress = platen_stress(w, g, g.top);
         report.seating_steps = seat(w, spec.seating_stress, spec.settle_ratio, spec.settle_damping, spec.max_settle_steps);
         report.seated_stress = platen_stress(w, g, g.top);
-        if (progress)
-            *progress << "seated from " << report.packing_stress << " Pa to " << report.seated_stress << " Pa in "
-                      << report.seating_steps << " steps\n";
+        if (progress) *progress << seating_line(report) << '\n';
     }
     if (spec.contact_law != BallBallLaw::linear) {
         w.ball_ball_law = spec.contact_law;

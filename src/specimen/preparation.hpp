@@ -27,6 +27,7 @@
 
 #include <iosfwd>
 #include <optional>
+#include <string>
 
 namespace adem {
 
@@ -61,6 +62,14 @@ struct SpecimenReport {
 
 // Throws InputError (bad spec) or std::runtime_error (cannot be made).
 World prepare_specimen(const SpecimenSpec& spec, SpecimenReport& report, std::ostream* progress = nullptr);
+
+// The report's lines: the packing (particles, solid fraction, unbalanced ratio) and the
+// seating (from, to); a ratio of 0 and a start at 0 Pa say what they mean (nothing touched
+// after growth: a loose packing that the seating compacts).
+std::string packing_line(const PackingReport& r);
+std::string seating_line(const SpecimenReport& r);
+// What those numbers mean, before the specimen is made (`asphalt-dem check`).
+std::string preparation_notes(const SpecimenSpec& spec);
 
 // Replaces a seeded random `fraction` of the (free) spheres of w by two-ball clumps of
 // the same volume (bodies/clump.hpp); pair lists are rebuilt. Returns how many.

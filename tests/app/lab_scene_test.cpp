@@ -82,6 +82,15 @@ TEST(LabScene, MakesTestsAndReusesTheSpecimen)
     std::ofstream(dir / "small.toml") << small_scene;
     const test::CliResult first = test::run_cli("run small.toml", dir);
     ASSERT_EQ(first.exit_code, 0) << first.output;
+    // Loose at 0.50: nothing touches after growth, and the report says so rather than print
+    // a bare "ratio 0" and "from 0 Pa" that read like a failure.
+    EXPECT_NE(first.output.find("unbalanced ratio 0: no contact touches after growth"), std::string::npos) << first.output;
+    EXPECT_NE(first.output.find("seated from 0 Pa (the top platen touched no particle after packing)"), std::string::npos)
+        << first.output;
+    const test::CliResult checked = test::run_cli("check small.toml", dir);
+    EXPECT_EQ(checked.exit_code, 0) << checked.output;
+    EXPECT_NE(checked.output.find("unbalanced ratio 0 (no contact touches after growth)"), std::string::npos)
+        << checked.output;
     for (const char* f : {"small_specimen.h5", "small_uniaxial.h5", "small_uniaxial.csv", "small_uniaxial.xdmf",
                           "small_uniaxial.png", "small_creep.h5", "small_creep.csv", "small_creep.png",
                           "small_summary.csv"})

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -104,6 +106,21 @@ TEST(PackingLoose, ReachesFractionWithoutOverlap)
 // Eq. 1 holds for U_n << R, and the lens volumes then change the solid fraction by
 // < 1e-4. A wall penetration < 5 % of R: the largest of ~100 contact forces of an
 // exponential-tailed distribution is ~ln(100) ~ 5 times the mean.
+TEST(PackingProgress, ShowsOneLineRewrittenInPlace)
+{
+    PackingSpec s = small(0.45);
+    std::ostringstream out;
+    s.progress = &out;
+    PackingReport r;
+    pack_specimen(s, r);
+    const std::string text = out.str();
+    // core/progress.hpp: step, simulated time and what the packing has reached, on one line.
+    EXPECT_EQ(text.rfind("\rpacking: step ", 0), 0u) << text;
+    EXPECT_NE(text.find(", t = "), std::string::npos) << text;
+    EXPECT_NE(text.find("solid fraction"), std::string::npos) << text;
+    EXPECT_EQ(text.find('\n'), std::string::npos) << text;
+}
+
 TEST(PackingJammed, EquilibriumWithSmallOverlaps)
 {
     const PackingSpec s = small(0.54);
