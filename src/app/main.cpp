@@ -95,7 +95,7 @@ int check_command(const std::string& path)
     return 0;
 }
 
-int study_command(const std::string& path, const std::string& output_dir, bool quick, bool quiet)
+int study_command(const std::string& path, const std::string& output_dir, bool quick, bool quiet, bool keep_going)
 {
     const adem::Study study = adem::read_study(path, quick);   // every variant validated before any run
     adem::RunOptions options;
@@ -104,10 +104,11 @@ int study_command(const std::string& path, const std::string& output_dir, bool q
     options.verbose = !quiet;
     if (!quiet) std::cout << "study " << study.name << (quick ? " (quick)" : "") << ": " << study.parameter << ", "
                           << study.variants.size() << " variant(s)\n";
-    const adem::StudyResult r = adem::run_study(study, options);
+    const adem::StudyResult r = adem::run_study(study, options, keep_going);
     if (!quiet) {
-        std::cout << "done in " << r.wall_seconds << " s; " << r.rows.size() << " rows:\n  " << r.csv.string() << "\n  "
-                  << r.h5.string() << "\n";
+        std::cout << "done in " << r.wall_seconds << " s; " << r.rows.size() << " rows";
+        if (r.failed > 0) std::cout << " (" << r.failed << " variant(s) failed: status = failed, with the error, in the table)";
+        std::cout << ":\n  " << r.csv.string() << "\n  " << r.h5.string() << "\n";
         for (const auto& f : r.figures) std::cout << "  " << f.string() << "\n";
     }
     return 0;
@@ -185,6 +186,10 @@ int main(int argc, char** argv)
     study->add_option("-o,--output-dir", study_dir, "directory for the results (default: the study's output.directory)");
     study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
     study->add_flag("-q,--quiet", quiet, "print nothing but errors");
+    bool keep_going = false;
+    study->add_flag("--keep-going", keep_going,
+                    "record a variant that fails (status = failed and its error in the table) and go on; without it "
+                    "the study stops at the first failure, naming the variant");
 
     std::string verify_only, verify_dir, verify_data, verify_source;
     bool verify_full = false;
@@ -224,7 +229,7 @@ int main(int argc, char** argv)
     try {
         if (*run) return run_command(scene_path, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path);
-        if (*study) return study_command(study_path, study_dir, quick, quiet);
+        if (*study) return study_command(study_path, study_dir, quick, quiet, keep_going);
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {

@@ -136,7 +136,7 @@ std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, c
 
 }  // namespace
 
-StudyResult run_study(const Study& study, const RunOptions& options)
+StudyResult run_study(const Study& study, const RunOptions& options, bool keep_going)
 {
     const auto start = std::chrono::steady_clock::now();
     const fs::path dir = options.output_directory.empty() ? study.output_directory : options.output_directory;
@@ -155,10 +155,21 @@ StudyResult run_study(const Study& study, const RunOptions& options)
         RunOptions o = options;
         o.output_directory = root / ("value_" + std::to_string(v.value_index) + "_seed_" + std::to_string(v.seed));
         o.verbose = false;
-        if (options.verbose)
-            std::cout << "variant " << k + 1 << "/" << study.variants.size() << ": " << study.parameter << " = "
-                      << v.value_text << ", seed " << v.seed << std::flush;
-        const LabRunSummary r = run_lab_scene(scene, o);
+        const std::string variant = "variant " + std::to_string(k + 1) + "/" + std::to_string(study.variants.size())
+                                    + ": " + study.parameter + " = " + v.value_text + ", seed " + std::to_string(v.seed);
+        // The variant's own line, ended before its runs show their progress line (stderr, rewritten in place).
+        if (options.verbose) std::cout << variant << std::endl;
+        LabRunSummary r;
+        try {
+            r = run_lab_scene(scene, o);
+        } catch (const std::exception& e) {
+            std::cerr << variant << ": failed: " << e.what() << '\n';
+            if (!keep_going) throw;
+            result.rows.push_back({v.value_text, v.value_number, v.seed, "", "", std::numeric_limits<double>::quiet_NaN(),
+                                   "", "failed", e.what()});
+            ++result.failed;
+            continue;
+        }
         std::vector<LabSummaryRow> rows;   // the specimen's rows, made now or saved when it was made
         if (r.specimen_reused) {
             if (fs::exists(specimen_rows)) rows = load_specimen_rows(specimen_rows);
@@ -169,10 +180,9 @@ StudyResult run_study(const Study& study, const RunOptions& options)
             if (!r.specimen_reused || x.test != "specimen") rows.push_back(x);
         for (const LabSummaryRow& x : rows)
             if (!wall_clock(x.quantity))
-                result.rows.push_back({v.value_text, v.value_number, v.seed, x.test, x.quantity, x.value, x.unit});
+                result.rows.push_back({v.value_text, v.value_number, v.seed, x.test, x.quantity, x.value, x.unit, "ok", ""});
         if (options.verbose)
-            std::cout << ": " << (r.specimen_reused ? "specimen reused, " : "specimen made, ") << r.wall_seconds
-                      << " s\n";
+            std::cout << "  " << (r.specimen_reused ? "specimen reused, " : "specimen made, ") << r.wall_seconds << " s\n";
     }
     result.csv = dir / (stem + ".csv");
     result.h5 = dir / (stem + ".h5");

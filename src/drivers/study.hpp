@@ -9,7 +9,8 @@
 //                       keys) pack once per seed; bonds are part of the specimen
 //   DIR/STEM.csv        the tidy table: study, parameter, parameter_value (text),
 //                       parameter_number (empty when not a number), seed, test, quantity,
-//                       value, unit; one row per (value, seed, test, quantity), variants in
+//                       value, unit, status ("ok" | "failed"), error (the message of a failed
+//                       variant); one row per (value, seed, test, quantity), variants in
 //                       order (values outer, seeds inner). Wall-clock rows (seconds,
 //                       packing_seconds, prepare_seconds) are left out: the table of a
 //                       study is the same on every run
@@ -32,10 +33,14 @@ struct StudyResult {
     std::filesystem::path csv, h5;
     std::vector<std::filesystem::path> figures;
     std::vector<StudyRow> rows;
+    std::size_t failed = 0;          // variants that stopped with an error (keep_going)
     double wall_seconds = 0.0;
 };
 
 // Runs every variant (options.output_directory overrides the study's) and writes the table.
-StudyResult run_study(const Study& study, const RunOptions& options);
+// A variant that throws is named on stderr ("variant K/N: KEY = VALUE, seed S: failed: ...");
+// then the study stops with that exception, or with keep_going records it as one row
+// (status "failed", error the message, value NaN, no test or quantity) and goes on.
+StudyResult run_study(const Study& study, const RunOptions& options, bool keep_going = false);
 
 }  // namespace adem

@@ -17,15 +17,17 @@ void write_study_csv(const fs::path& path, const Study& study, const std::vector
     for (const StudyRow& r : rows)
         cells.push_back({study.name, study.parameter, r.parameter_value,
                          r.parameter_number ? format_number(*r.parameter_number) : "", std::to_string(r.seed), r.test,
-                         r.quantity, format_number(r.value), r.unit});
-    write_csv(path, {"study", "parameter", "parameter_value", "parameter_number", "seed", "test", "quantity", "value", "unit"},
+                         r.quantity, format_number(r.value), r.unit, r.status, r.error});
+    write_csv(path,
+              {"study", "parameter", "parameter_value", "parameter_number", "seed", "test", "quantity", "value", "unit",
+               "status", "error"},
               cells);
 }
 
 void write_study_h5(const fs::path& path, const Study& study, const std::vector<StudyRow>& rows)
 {
     const fs::path partial = path.string() + ".partial";
-    std::vector<std::string> col_study, col_parameter, col_text, col_test, col_quantity, col_unit;
+    std::vector<std::string> col_study, col_parameter, col_text, col_test, col_quantity, col_unit, col_status, col_error;
     std::vector<double> col_number, col_value;
     std::vector<std::int64_t> col_seed;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -39,6 +41,8 @@ void write_study_h5(const fs::path& path, const Study& study, const std::vector<
         col_quantity.push_back(r.quantity);
         col_value.push_back(r.value);
         col_unit.push_back(r.unit);
+        col_status.push_back(r.status);
+        col_error.push_back(r.error);
     }
     const std::vector<hsize_t> dims{rows.size()};
     h5::Id file = h5::create_file(partial);
@@ -58,6 +62,8 @@ void write_study_h5(const fs::path& path, const Study& study, const std::vector<
         h5::write_strings(g.get(), "quantity", col_quantity);
         h5::write_dataset<double>(g.get(), "value", col_value, dims);
         h5::write_strings(g.get(), "unit", col_unit);
+        h5::write_strings(g.get(), "status", col_status);
+        h5::write_strings(g.get(), "error", col_error);
         g.close("H5Gclose", "/table");
     }
     h5::close_file(file, partial);

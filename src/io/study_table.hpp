@@ -18,9 +18,12 @@ struct StudyRow {
     std::string test, quantity;
     double value = 0.0;
     std::string unit;
+    std::string status = "ok";   // "failed": the variant stopped with `error` (study --keep-going); one row, no test
+    std::string error;
 };
 
-// study,parameter,parameter_value,parameter_number,seed,test,quantity,value,unit (.partial, renamed).
+// study,parameter,parameter_value,parameter_number,seed,test,quantity,value,unit,status,error
+// (.partial, renamed).
 void write_study_csv(const std::filesystem::path& path, const Study& study, const std::vector<StudyRow>& rows);
 // The same columns in /table (strings; parameter_number and value doubles, NaN = not a
 // number; seed int64), the study file's text as attribute study_text (.partial, renamed).

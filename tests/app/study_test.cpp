@@ -107,7 +107,7 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
     const Table t = read_table(dir / "out" / "lambda_quick.csv");
     ASSERT_FALSE(t.empty());
     EXPECT_EQ(t[0], (std::vector<std::string>{"study", "parameter", "parameter_value", "parameter_number", "seed",
-                                              "test", "quantity", "value", "unit"}));
+                                              "test", "quantity", "value", "unit", "status", "error"}));
     // The quantities of one variant, from its own lab summary minus the wall-clock rows.
     std::set<std::pair<std::string, std::string>> quantities;
     for (const auto& row : read_table(dir / "out" / "lambda_quick" / "value_0_seed_1" / "tiny_summary.csv"))
@@ -120,7 +120,9 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
     std::map<std::string, double> particles;
     for (std::size_t k = 1; k < t.size(); ++k) {
         const auto& row = t[k];
-        ASSERT_EQ(row.size(), 9u) << k;
+        ASSERT_EQ(row.size(), 11u) << k;
+        EXPECT_EQ(row[9], "ok") << k;
+        EXPECT_EQ(row[10], "") << k;
         EXPECT_EQ(row[0], "lambda");
         EXPECT_EQ(row[1], "bonds.radius_multiplier");
         EXPECT_EQ(row[2], values[(k - 1) / quantities.size()]) << k;   // values outer, in file order
@@ -173,6 +175,67 @@ TEST(StudyTable, RadiusMultiplierStudyGivesOneRowPerVariantQuantityAndStiffnessR
     EXPECT_EQ(read_table(dir / "out" / "lambda_quick.csv"), t);
     fs::remove_all(dir);
     fs::remove_all(again);
+}
+
+// A solid fraction far above jamming (0.65 against ~0.54 in the 30 mm mould) stalls the
+// packing (specimen/packing.hpp): the failing variant of a study.
+const std::string jamming_study = "[study]\nname = \"lambda\"\nscene = \"scene/tiny.toml\"\n"
+                                  "parameter = \"specimen.solid_fraction\"\nvalues = [0.54, 0.65]\nseeds = [1]\n"
+                                  "quick = { values = [0.54, 0.65], seeds = [1], set = { \"specimen.diameter\" = 0.03, "
+                                  "\"specimen.height\" = 0.03 } }\n[output]\ndirectory = \"out\"\n";
+
+TEST(StudyKeepGoing, AFailedVariantIsARowWithItsErrorAndTheStudyGoesOn)
+{
+    const fs::path dir = test::scratch_dir("study_keep_going");
+    write_study(dir, jamming_study);
+    const test::CliResult r = test::run_cli("study -q --quick --keep-going lambda.toml", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("variant 2/2: specimen.solid_fraction = 0.65, seed 1: failed"), std::string::npos) << r.output;
+    const Table t = read_table(dir / "out" / "lambda_quick.csv");
+    ASSERT_GT(t.size(), 2u);
+    std::size_t ok = 0, failed = 0;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        ASSERT_EQ(t[k].size(), 11u) << k;
+        if (t[k][9] == "ok") {
+            ++ok;
+            EXPECT_EQ(t[k][2], "0.54") << k;
+        } else {
+            ++failed;
+            EXPECT_EQ(t[k][9], "failed") << k;
+            EXPECT_EQ(t[k][2], "0.65") << k;
+            EXPECT_NE(t[k][10].find("growth stalled"), std::string::npos) << t[k][10];
+        }
+    }
+    EXPECT_GT(ok, 20u);       // the good variant's whole summary
+    EXPECT_EQ(failed, 1u);    // one row for the failed one
+
+    // Without --keep-going the study stops at the failure, naming the variant; no table.
+    const fs::path stop = test::scratch_dir("study_stops");
+    write_study(stop, jamming_study);
+    const test::CliResult s = test::run_cli("study -q --quick lambda.toml", stop);
+    EXPECT_EQ(s.exit_code, 1) << s.output;
+    EXPECT_NE(s.output.find("variant 2/2: specimen.solid_fraction = 0.65, seed 1: failed: pack_specimen: growth stalled"),
+              std::string::npos)
+        << s.output;
+    EXPECT_FALSE(fs::exists(stop / "out" / "lambda_quick.csv"));
+}
+
+TEST(StudyProgress, TheVariantLineStaysWholeOnATerminal)
+{
+    // `script` gives the program a terminal, where progress lines show (app/main.cpp).
+    if (test::run_shell("command -v script", fs::temp_directory_path()).exit_code != 0)
+        GTEST_SKIP() << "no `script` (util-linux) to run the program on a terminal";
+    const fs::path dir = test::scratch_dir("study_progress");
+    write_study(dir, study_text("\"bonds.radius_multiplier\"", "[0.5]", "seeds = [1]\n"));
+    const test::CliResult r =
+        test::run_shell("env -u CI script -qec \"'" ADEM_CLI "' study --quick lambda.toml\" /dev/null", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string line = "variant 1/3: bonds.radius_multiplier = 0.3, seed 1";
+    const auto at = r.output.find(line);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    // Ended at once (a terminal shows "\r\n"); the progress line comes after, on its own.
+    EXPECT_EQ(r.output.substr(at + line.size(), 2), "\r\n") << r.output;
+    EXPECT_NE(r.output.find("\runiaxial: step "), std::string::npos) << r.output;
 }
 
 TEST(StudyInput, BadStudiesAreRefusedAndNothingIsWritten)
