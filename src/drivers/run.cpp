@@ -61,6 +61,11 @@ std::vector<HistoryColumn> history_columns(const Scene& s)
         add_vector(c, "wall." + wall.name + ".force", "N", "force the balls exert on wall " + wall.name);
         add_vector(c, "wall." + wall.name + ".position", "m", "reference point of wall " + wall.name);
     }
+    for (const WallServo& servo : s.servos) {
+        const std::string n = "servo." + s.world.walls[servo.wall].name;
+        c.push_back({n + ".stress", "Pa", "normal force of the balls on the servo wall over its area, compression positive"});
+        c.push_back({n + ".target_stress", "Pa", "the stress the servo holds now ([[servo]], [[schedule]] stress)"});
+    }
     for (BallId i : s.output.track_balls) {
         const std::string b = "ball." + std::to_string(i);
         add_vector(c, b + ".position", "m", "centre of ball " + std::to_string(i));
@@ -105,6 +110,8 @@ std::vector<double> history_row(const Scene& s, const World& w)
         put(row, wall.force);
         put(row, wall.point);
     }
+    for (const WallServo& servo : s.servos)
+        row.insert(row.end(), {wall_stress(w, servo), servo_target(servo, w.time, 0.0)});
     for (BallId i : s.output.track_balls) {
         const Ball& b = w.balls[i];
         const Eigen::AngleAxisd aa(b.orientation);
@@ -161,6 +168,7 @@ CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& f
         refuse("step " + std::to_string(p.step), "a step before the scene's last, " + std::to_string(s.steps));
     s.world = std::move(w);
     s.schedule.next = p.schedule_next;
+    for (std::size_t j = 0; j < s.schedule.next; ++j) retarget(s.servos, s.schedule.changes[j], s.world.settings.dt);
     return p;
 }
 
@@ -176,7 +184,10 @@ bool records_history(const Scene& s, std::int64_t k) { return k % s.output.histo
 void step_scene(Scene& s, std::int64_t first, const std::function<void(std::int64_t)>& after_step)
 {
     for (std::int64_t k = first; k <= s.steps; ++k) {
+        const std::size_t before = s.schedule.next;
         apply_due(s.schedule, s.world);   // changes due at t^{k-1}: motion over the coming step
+        for (std::size_t j = before; j < s.schedule.next; ++j) retarget(s.servos, s.schedule.changes[j], s.world.settings.dt);
+        for (const WallServo& servo : s.servos) drive_servo(s.world, servo);   // servo walls' motion over it
         advance(s.world);
         after_step(k);
     }

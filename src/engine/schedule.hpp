@@ -23,6 +23,8 @@ struct ScheduledChange {
     std::optional<Vec3> spin;        // prescribed balls [rad/s]
     std::optional<Vec3> force;       // applied force of any ball [N]
     std::optional<Vec3> moment;      // applied moment of any ball [N m]
+    std::optional<double> stress;    // new target of the wall's servo [Pa] (lab/lab_tests.hpp WallServo,
+                                     // retarget(); apply_due() leaves it to the driver)
 };
 
 struct Schedule {

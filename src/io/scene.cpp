@@ -2,7 +2,10 @@
 // names exist as text.
 #include "io/scene.hpp"
 
+#include "io/checkpoint.hpp"
 #include "io/toml_reader.hpp"
+
+#include "lab/gauges.hpp"
 
 #include "specimen/bonding.hpp"
 #include "specimen/lattice.hpp"
@@ -54,7 +57,7 @@ struct RunInput {
     std::optional<std::int64_t> steps;
 };
 
-RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
+RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab, bool from_specimen = false)
 {
     RunInput in;
     const toml::table* t = r.table(root, "", "run", !lab);
@@ -73,12 +76,20 @@ RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab)
     } else {
         if (in.steps.has_value() == in.duration.has_value() && !t->get("steps") == !t->get("duration"))
             r.problem("run.steps", "", "give exactly one of run.steps and run.duration");
-        if (!t->get("dt") == !t->get("dt_safety"))
-            r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)");
+        if (!t->get("dt") == !t->get("dt_safety") && !(from_specimen && !t->get("dt")))
+            r.problem("run.dt", "", "give exactly one of run.dt [s] and run.dt_safety (fraction of the estimated limit)"
+                                    + std::string(from_specimen ? ", or neither: the saved specimen's rule" : ""));
     }
     if (!lab) {   // the engine takes the time step from this rule when the run starts
-        if (in.dt) st.dt_fixed = *in.dt;
-        if (in.dt_safety) st.dt_safety = *in.dt_safety;
+        if (in.dt) {   // over a saved specimen's rule too
+            st.dt_fixed = *in.dt;
+            st.dt_safety = 0.0;
+            st.dt_follows_estimate = false;
+        }
+        if (in.dt_safety) {
+            st.dt_safety = *in.dt_safety;
+            st.dt_fixed = 0.0;
+        }
     }
     if (auto v = r.integer(*t, "run", "seed", false, 0)) s.seed = static_cast<std::uint64_t>(*v);
     if (auto v = r.number(*t, "run", "local_damping", false, "-", [](double a) {
@@ -464,6 +475,100 @@ void read_output(TomlReader& r, const toml::table& root, Scene& s)
     }
 }
 
+// A wall named by its name ("top_platen") or its index in the World's walls.
+std::optional<int> wall_ref(TomlReader& r, const toml::table& t, const std::string& path, const World& w)
+{
+    const toml::node* n = t.get("wall");
+    if (!n) {
+        r.problem(path + ".wall", "", "is required: the name or index of a wall");
+        return std::nullopt;
+    }
+    std::string names;
+    for (const Wall& wall : w.walls) names += (names.empty() ? "" : ", ") + ("\"" + wall.name + "\"");
+    const std::string allowed = w.walls.empty() ? std::string("the scene has no wall")
+                                                : "the name or index (0 to " + std::to_string(w.walls.size() - 1)
+                                                      + ") of a wall: " + names;
+    if (auto k = n->value<std::int64_t>(); k && n->is_integer()) {
+        if (*k >= 0 && *k < static_cast<std::int64_t>(w.walls.size())) return static_cast<int>(*k);
+    } else if (auto name = n->value<std::string>()) {
+        for (std::size_t k = 0; k < w.walls.size(); ++k)
+            if (w.walls[k].name == *name) return static_cast<int>(k);
+    }
+    r.problem(path + ".wall", node_text(*n), allowed);
+    return std::nullopt;
+}
+
+// ---- [start]: a scene of balls that starts from a saved specimen ---------------------------
+// The World (balls, clumps, bonds and their state, walls, laws, materials, time-step rule) is
+// the one a [specimen] scene saved (drivers/lab_run.hpp STEM_specimen.h5, io/checkpoint.hpp);
+// the scene adds [run], [[servo]], [[schedule]] and [output]. Returns false when it is refused.
+bool read_start(TomlReader& r, const toml::table& root, Scene& s)
+{
+    const toml::table* t = r.table(root, "", "start", true);
+    if (!t) return false;
+    r.known_keys(*t, "start", {"specimen"});
+    for (const char* key : {"materials", "balls", "generate", "boundary", "walls", "contacts", "bonds"})
+        if (root.get(key))
+            r.problem(key, "", "not used with [start]: the saved specimen brings its balls, walls, materials and laws");
+    const std::optional<std::string> file = r.text(*t, "start", "specimen", true);
+    if (!file) return false;
+    s.start_specimen = *file;
+    const std::string value = "\"" + *file + "\"";
+    if (!std::filesystem::is_regular_file(*file)) {
+        r.problem("start.specimen", value, "no such file: give a STEM_specimen.h5 saved by a [specimen] scene "
+                                           "(a path as given, from the working directory)");
+        return false;
+    }
+    try {
+        s.world = load_checkpoint(*file);
+    } catch (const std::exception& e) {
+        r.problem("start.specimen", value, std::string("must be a specimen saved by a [specimen] scene: ") + e.what());
+        return false;
+    }
+    return true;
+}
+
+// ---- [[servo]]: walls whose velocity holds a stress (lab/lab_tests.hpp WallServo) ----------
+void read_servos(TomlReader& r, const toml::table& root, Scene& s)
+{
+    const auto entries = r.tables(root, "", "servo");
+    const World& w = s.world;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const toml::table& t = *entries[i];
+        const std::string path = index_path("servo", i);
+        r.known_keys(t, path, {"wall", "stress", "area", "gain", "max_speed", "ramp_time"});
+        WallServo servo;
+        const std::optional<int> k = wall_ref(r, t, path, w);
+        servo.stress = r.number(t, path, "stress", true, "Pa", non_negative).value_or(0.0);
+        servo.max_speed = r.number(t, path, "max_speed", true, "m/s", positive).value_or(0.0);
+        if (auto v = r.number(t, path, "gain", false, "-", [](double a) {
+                return a > 0.0 && a < 1.0 ? std::string() : std::string("must be in (0, 1): the servo is stable below 1");
+            }))
+            servo.gain = *v;
+        if (auto v = r.number(t, path, "ramp_time", false, "s", non_negative)) servo.ramp_time = *v;
+        servo.ramp_from = servo.stress;   // no ramp before the first change
+        auto area = r.number(t, path, "area", false, "m^2", positive);
+        if (!k) continue;
+        servo.wall = *k;
+        if (w.walls[*k].kind != Wall::Kind::plane) {
+            r.problem(path + ".wall", "\"" + w.walls[*k].name + "\"", "must be a plane wall (a servo moves it along its normal)");
+            continue;
+        }
+        if (std::any_of(s.servos.begin(), s.servos.end(), [&](const WallServo& x) { return x.wall == *k; }))
+            r.problem(path + ".wall", "\"" + w.walls[*k].name + "\"", "has a servo already");
+        if (!area) {
+            try {   // a platen of a specimen: its initial cross-section, as the lab tests use (lab/gauges.hpp)
+                area = specimen_gauges(w).area0;
+            } catch (const std::invalid_argument&) {
+                r.problem(path + ".area", "", "is required here (no specimen platens to take it from) [m^2]");
+                continue;
+            }
+        }
+        servo.area = *area;
+        s.servos.push_back(servo);
+    }
+}
+
 // ---- [[schedule]]: timed changes (engine/schedule.hpp) ------------------------------------
 void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
                    const std::vector<std::vector<BallId>>& boundaries)
@@ -473,19 +578,22 @@ void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const toml::table& t = *entries[i];
         const std::string path = index_path("schedule", i);
-        r.known_keys(t, path, {"at", "boundary", "wall", "velocity", "spin", "force", "moment"});
+        r.known_keys(t, path, {"at", "boundary", "wall", "velocity", "spin", "force", "moment", "stress"});
         ScheduledChange c;
         auto at = r.number(t, path, "at", true, "s", non_negative);
         c.velocity = r.vector3(t, path, "velocity", false, "m/s");
         c.spin = r.vector3(t, path, "spin", false, "rad/s");
         c.force = r.vector3(t, path, "force", false, "N");
         c.moment = r.vector3(t, path, "moment", false, "N m");
-        if (!t.get("velocity") && !t.get("spin") && !t.get("force") && !t.get("moment"))
-            r.problem(path, "", "give at least one of velocity [m/s], spin [rad/s], force [N], moment [N m]");
+        c.stress = r.number(t, path, "stress", false, "Pa", non_negative);
+        if (!t.get("velocity") && !t.get("spin") && !t.get("force") && !t.get("moment") && !t.get("stress"))
+            r.problem(path, "", "give at least one of velocity [m/s], spin [rad/s], force [N], moment [N m], stress [Pa]");
+        if (t.get("stress") && t.get("velocity"))
+            r.problem(path + ".stress", node_text(*t.get("stress")), "give velocity or stress, not both");
         const bool by_boundary = t.get("boundary") != nullptr, by_wall = t.get("wall") != nullptr;
         if (by_boundary == by_wall) {
             r.problem(path + ".boundary", "",
-                      "give exactly one of boundary (index of a [[boundary]] entry) and wall (index of a [[walls]] entry)");
+                      "give exactly one of boundary (index of a [[boundary]] entry) and wall (name or index of a wall)");
             continue;
         }
         if (by_boundary) {
@@ -508,19 +616,15 @@ void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
                         break;
                     }
         } else {
-            const auto n = static_cast<std::int64_t>(w.walls.size());
-            auto k = r.integer(t, path, "wall", true, 0);
-            if (k && *k >= n) {
-                r.problem(path + ".wall", std::to_string(*k),
-                          n == 0 ? "the scene has no [[walls]] entry"
-                                 : "must be the index of a [[walls]] entry, in [0, " + std::to_string(n) + ")");
-                k.reset();
-            }
+            const std::optional<int> k = wall_ref(r, t, path, w);
             if (!k) continue;
-            c.wall = static_cast<int>(*k);
+            c.wall = *k;
             for (const char* key : {"spin", "force", "moment"})
                 if (const toml::node* v = t.get(key))
-                    r.problem(path + "." + key, node_text(*v), "a wall takes velocity only [m/s]");
+                    r.problem(path + "." + key, node_text(*v), "a wall takes velocity [m/s] or stress [Pa] (a servo wall)");
+            if (c.stress && std::none_of(s.servos.begin(), s.servos.end(), [&](const WallServo& x) { return x.wall == *k; }))
+                r.problem(path + ".stress", node_text(*t.get("stress")),
+                          "sets the target of a servo wall: wall " + w.walls[*k].name + " has no [[servo]] entry");
         }
         if (!at) continue;
         c.time = *at;
@@ -667,13 +771,15 @@ Scene parse_scene(const std::string& text, const std::string& path)
     const toml::table root = parse_toml(text, path);
     TomlReader r(path);
     r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
-                            "bonds", "output", "schedule", "specimen", "test"});
+                            "bonds", "output", "schedule", "specimen", "test", "start", "servo"});
     const bool lab = root.get("specimen") != nullptr;   // a graded specimen made at run time, then [[test]]s
     if (lab) {
         s.specimen.emplace();
         for (const char* key : {"balls", "generate", "boundary", "walls", "schedule"})
             if (root.get(key))
                 r.problem(key, "", "not used with [specimen]: the specimen, its mould and platens are made at run time");
+        for (const char* key : {"start", "servo"})
+            if (root.get(key)) r.problem(key, "", "not used with [specimen]: a [start] scene runs on a saved specimen");
     } else if (root.get("test")) {
         r.problem("test", "", "needs a [specimen] table (the [[test]]s run on a prepared specimen)");
     }
@@ -683,6 +789,19 @@ Scene parse_scene(const std::string& text, const std::string& path)
         s.description = r.text(*t, "scene", "description", false).value_or("");
         if (s.name.empty() && t->get("name")) r.problem("scene.name", "\"\"", "must not be empty");
         if (s.name.find('/') != std::string::npos) r.problem("scene.name", "\"" + s.name + "\"", "must not contain '/'");
+    }
+    const bool from_specimen = !lab && root.get("start") != nullptr;
+    if (from_specimen) {   // the saved World first: [run] and [output] read on top of it
+        const bool loaded = read_start(r, root, s);
+        const RunInput run = read_run(r, root, s, false, true);
+        if (loaded && r.ok()) read_output(r, root, s);
+        if (loaded && r.ok()) read_servos(r, root, s);
+        if (loaded && r.ok()) read_schedule(r, root, s, {});
+        r.finish();
+        s.key_units = r.units();
+        s.steps = run.steps.value_or(0);
+        s.duration = run.duration;
+        return s;
     }
     const RunInput run = read_run(r, root, s, lab);
     const auto materials = read_materials(r, root, s.world);
@@ -748,10 +867,23 @@ std::string scene_reference()
                    kind = "cylinder": name, point, axis, radius [m] (balls inside), velocity,
                    stiffness_n, stiffness_s, friction
 [[schedule]]       timed changes: at [s] (>= 0; applies at the first step boundary t^n >= at, between
-                   steps), boundary = i (the balls [[boundary]] entry i selects) | wall = i ([[walls]]
-                   entry i) -- exactly one; velocity [m/s], spin [rad/s] (prescribed balls; walls:
-                   velocity only), force [N], moment [N m] (applied loads of any ball). Entries are
-                   sorted by at (equal times keep file order).
+                   steps), boundary = i (the balls [[boundary]] entry i selects) | wall = "NAME" or i
+                   (a wall by name or index) -- exactly one; velocity [m/s], spin [rad/s] (prescribed
+                   balls; walls: velocity, which turns a servo off), force [N], moment [N m] (applied
+                   loads of any ball), stress [Pa] (a servo wall's new target). Entries are sorted by
+                   at (equal times keep file order).
+[start]            specimen = "FILE": start from a specimen a [specimen] scene saved (STEM_specimen.h5;
+                   a path from the working directory) instead of [materials], [[balls]], [[generate]],
+                   [[walls]], [[boundary]], [contacts], [bonds]: its balls, bonds, laws and walls
+                   ("bottom_platen", "top_platen", and "mould" unless it was removed) come from the
+                   file. [run] takes steps | duration; dt or dt_safety are optional (default: the
+                   specimen's rule, dt_safety x the estimate at every rebuild).
+[[servo]]          a plane wall whose velocity along its normal holds a stress (the creep test's servo,
+                   lab/lab_tests.hpp): wall = "NAME" | i, stress [Pa] (target from the start,
+                   compression positive), max_speed [m/s], gain (in (0, 1), default 0.5), area [m^2]
+                   (the stress is the normal force over it; default the specimen's initial
+                   cross-section), ramp_time [s] ([[schedule]] stress changes are reached linearly over
+                   it, default 0). History: servo.NAME.stress, servo.NAME.target_stress [Pa].
 [contacts]         ball_ball = "linear" | "burgers" | "none"; ball_wall = "linear" | "none" (default
                    linear when there are walls). "none" switches detection off: no cost.
 [contacts.burgers] Burger's point contact (theory.md §5; required with ball_ball = "burgers"):

@@ -48,6 +48,8 @@ struct Scene {
     std::optional<double> duration;         // run.duration [s]
     World world;               // built, not yet prepared; its Settings hold the time-step rule
     Schedule schedule;         // [[schedule]]: timed changes; run_scene applies them before each step
+    std::vector<WallServo> servos;   // [[servo]]: walls whose velocity holds a stress (lab/lab_tests.hpp)
+    std::string start_specimen;      // [start] specimen: the saved specimen the World was loaded from
     std::optional<BondSpec> bonds;   // [bonds] as read, for a scene of balls (a [specimen] scene: specimen->bonds)
     OutputSpec output;
     // A [specimen] scene (lab/): the World is empty until the specimen is made at run time.

@@ -57,6 +57,47 @@ void count_modes(const World& w, std::size_t& tension, std::size_t& shear)
 
 }  // namespace
 
+double servo_speed(const World& w, int k, double error, double area, double gain, double max_speed)
+{
+    const double k_platen = platen_stiffness(w, k);   // theory.md §1.1 springs of the wall pairs
+    const double speed = k_platen > 0.0 ? gain * area * error / (k_platen * w.settings.dt) : max_speed;
+    return std::clamp(speed, -max_speed, max_speed);
+}
+
+double wall_stress(const World& w, const WallServo& s)
+{
+    return -w.walls[s.wall].force.dot(w.walls[s.wall].direction) / s.area;
+}
+
+double servo_target(const WallServo& s, double t, double dt)
+{
+    if (s.ramp_time <= 0.0) return s.stress;
+    const double ramp = std::clamp((t + dt - s.ramp_start) / s.ramp_time, 0.0, 1.0);
+    return s.ramp_from + (s.stress - s.ramp_from) * ramp;
+}
+
+void drive_servo(World& w, const WallServo& s)
+{
+    if (!s.active) return;
+    const double error = servo_target(s, w.time, w.settings.dt) - wall_stress(w, s);
+    const double speed = servo_speed(w, s.wall, error, s.area, s.gain, s.max_speed);
+    w.walls[s.wall].velocity = speed * w.walls[s.wall].direction;
+}
+
+void retarget(std::vector<WallServo>& servos, const ScheduledChange& c, double dt)
+{
+    for (WallServo& s : servos) {
+        if (s.wall != c.wall) continue;
+        if (c.stress) {
+            s.ramp_from = s.active ? servo_target(s, c.time, dt) : s.stress;
+            s.ramp_start = c.time;
+            s.stress = *c.stress;
+            s.active = true;
+        }
+        if (c.velocity) s.active = false;
+    }
+}
+
 double fitted_slope(const std::vector<double>& x, const std::vector<double>& y)
 {
     if (x.size() < 2 || x.size() != y.size()) throw std::invalid_argument("fitted_slope: need two or more points");
@@ -162,13 +203,10 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress, c
     double err2 = 0.0;
     std::size_t hold_steps = 0;
     for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * w.settings.dt; ++k) {
-        // Servo: the platen's contact stiffness now (theory.md §1.1 springs of the wall pairs).
-        const double k_platen = platen_stiffness(w, g.top);
         const double ramp = std::min(1.0, (w.time + w.settings.dt - (t0 - spec.ramp_time)) / spec.ramp_time);
         const double target = sigma_0 + (spec.stress - sigma_0) * ramp;
         const double error = target - platen_stress(w, g, g.top);
-        double speed = k_platen > 0.0 ? spec.gain * g.area0 * error / (k_platen * w.settings.dt) : max_speed;
-        speed = std::clamp(speed, -max_speed, max_speed);
+        const double speed = servo_speed(w, g.top, error, g.area0, spec.gain, max_speed);
         w.walls[g.top].velocity = Vec3(0.0, 0.0, -speed);   // positive speed compresses
         advance(w);
         if (after_step) after_step(w);

@@ -26,6 +26,7 @@
 // tests/lab/lab_test.cpp on a Burger's specimen creeping 70 % over the hold): RMS <= 2 %,
 // max <= 10 %, the max at the kink where the ramp ends (measured 1.0-1.1 % and 5.2-6.0 %).
 #pragma once
+#include "engine/schedule.hpp"
 #include "lab/gauges.hpp"
 
 #include <cstdint>
@@ -103,6 +104,36 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
                             const WorldObserver& at_turn = {}, const WorldObserver& after_step = {});
 CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress = nullptr,
                       const WorldObserver& after_step = {});
+
+// The servo of the creep test and the seating: the speed [m/s] (positive towards the balls)
+// that moves wall k's stress a fraction `gain` of `error` = target - stress [Pa] in one step,
+// as seen through its contacts' stiffness, G error with G = gain area / (k_platen dt),
+// capped at +-max_speed (max_speed when nothing touches).
+double servo_speed(const World& w, int k, double error, double area, double gain, double max_speed);
+
+// A servo wall of a scene (io/scene.hpp [[servo]]): a plane wall moved along its normal by
+// servo_speed() to hold the stress the balls put on it at `stress`.
+struct WallServo {
+    int wall = -1;
+    double stress = 0.0;      // target, compression positive [Pa]
+    double ramp_time = 0.0;   // a [[schedule]] change of target is reached linearly over this [s]
+    double ramp_from = 0.0;   // target before that change [Pa]
+    double ramp_start = 0.0;  // its scheduled time [s]
+    double area = 0.0;        // the stress is the normal force over it [m^2]
+    double gain = 0.5;        // alpha in (0, 1) [-]
+    double max_speed = 0.0;   // [m/s]
+    bool active = true;       // off once a [[schedule]] entry prescribes the wall's velocity
+};
+// The balls' normal push on the servo's wall over its area, compression positive [Pa].
+double wall_stress(const World& w, const WallServo& s);
+// The target at the end of the step from time t [Pa] (the ramp as the creep test's).
+double servo_target(const WallServo& s, double t, double dt);
+// Sets the wall's velocity for the coming step (an inactive servo leaves it alone).
+void drive_servo(World& w, const WallServo& s);
+// What a [[schedule]] change does to the servo of its wall: stress sets the target (reached
+// over ramp_time from the change's scheduled time, so a restarted run replays it exactly) and
+// switches it on, velocity switches it off (the wall then moves as prescribed).
+void retarget(std::vector<WallServo>& servos, const ScheduledChange& c, double dt);
 
 // Least-squares line y = c0 + c1 x (GSL); returns c1.
 double fitted_slope(const std::vector<double>& x, const std::vector<double>& y);

@@ -5,6 +5,7 @@
 #include "engine/changes.hpp"
 #include "engine/step.hpp"
 #include "lab/gauges.hpp"
+#include "lab/lab_tests.hpp"
 
 #include <gsl/gsl_rng.h>
 
@@ -52,9 +53,7 @@ std::int64_t seat(World& w, double stress, double ratio, double alpha, std::int6
             throw std::runtime_error("seating: top platen stress " + format_number(top) + " Pa, target "
                                      + format_number(stress) + " Pa, not reached in " + std::to_string(max_steps)
                                      + " steps");
-        const double k_platen = platen_stiffness(w, g.top);   // the servo of lab/lab_tests.hpp, gain 0.5
-        double v = k_platen > 0.0 ? 0.5 * g.area0 * (stress - top) / (k_platen * w.settings.dt) : v_max;
-        v = std::clamp(v, -v_max, v_max);
+        const double v = servo_speed(w, g.top, stress - top, g.area0, 0.5, v_max);   // lab/lab_tests.hpp, gain 0.5
         w.walls[g.top].velocity = Vec3(0.0, 0.0, -v);
         advance(w);
     }
