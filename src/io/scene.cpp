@@ -48,6 +48,9 @@ std::optional<std::vector<std::pair<BallId, BallId>>> ball_pairs(TomlReader& r, 
 
 const auto positive = [](double v) { return v > 0.0 ? std::string() : std::string("must be > 0"); };
 const auto non_negative = [](double v) { return v >= 0.0 ? std::string() : std::string("must be >= 0"); };
+const auto servo_gain = [](double a) {   // lab/lab_tests.hpp servo_speed()
+    return a > 0.0 && a < 1.0 ? std::string() : std::string("must be in (0, 1): the servo is stable below 1");
+};
 
 std::string index_path(const char* key, std::size_t i) { return std::string(key) + "[" + std::to_string(i) + "]"; }
 
@@ -541,9 +544,7 @@ void read_servos(TomlReader& r, const toml::table& root, Scene& s)
         const std::optional<int> k = wall_ref(r, t, path, w);
         servo.stress = r.number(t, path, "stress", true, "Pa", non_negative).value_or(0.0);
         servo.max_speed = r.number(t, path, "max_speed", true, "m/s", positive).value_or(0.0);
-        if (auto v = r.number(t, path, "gain", false, "-", [](double a) {
-                return a > 0.0 && a < 1.0 ? std::string() : std::string("must be in (0, 1): the servo is stable below 1");
-            }))
+        if (auto v = r.number(t, path, "gain", false, "-", servo_gain))
             servo.gain = *v;
         if (auto v = r.number(t, path, "ramp_time", false, "s", non_negative)) servo.ramp_time = *v;
         servo.ramp_from = servo.stress;   // no ramp before the first change
@@ -728,10 +729,7 @@ void read_tests(TomlReader& r, const toml::table& root, Scene& s)
             c.stress = r.number(t, path, "stress", true, "Pa", positive).value_or(0.0);
             c.ramp_time = r.number(t, path, "ramp_time", true, "s", positive).value_or(0.0);
             c.duration = r.number(t, path, "duration", true, "s", positive).value_or(0.0);
-            if (auto v = r.number(t, path, "gain", false, "-", [](double a) {
-                    return a > 0.0 && a < 1.0 ? std::string() : std::string("must be in (0, 1): the servo is stable below 1");
-                }))
-                c.gain = *v;
+            if (auto v = r.number(t, path, "gain", false, "-", servo_gain)) c.gain = *v;
             if (auto v = r.number(t, path, "max_speed", false, "m/s", positive)) c.max_speed = *v;
             if (auto v = r.integer(t, path, "record_every", false, 1)) c.record_every = static_cast<int>(*v);
         } else {

@@ -17,51 +17,8 @@
 namespace adem {
 namespace {
 
-// A small specimen of the PTF dense design grading above 4.75 mm (about 65 balls; loose at
-// 0.50, compacted by the seating servo).
-const std::string small_scene = R"(
-[scene]
-name = "small"
-[run]
-seed = 3
-[materials.aggregate]
-density = 2650.0
-contact_modulus = 1.0e9
-stiffness_ratio = 2.0
-friction = 0.5
-[specimen]
-material = "aggregate"
-diameter = 0.03
-height = 0.03
-solid_fraction = 0.50
-[specimen.grading]
-sieve = [0.0125, 0.0095, 0.00475, 0.00236]
-passing = [100.0, 90.0, 64.0, 41.0]
-cutoff = 0.00475
-[contacts]
-ball_ball = "linear"
-[bonds]
-law = "parallel_bond"
-modulus = 1.0e9
-stiffness_ratio = 2.0
-radius_multiplier = 0.5
-gap_tolerance = 1.0e-4
-tensile_strength = { distribution = "constant", value = 1.0e12 }
-shear_strength = { distribution = "constant", value = 1.0e12 }
-[[test]]
-kind = "uniaxial"
-strain_rate = 1.0
-target_strain = 2.0e-4
-record_every = 10
-[[test]]
-kind = "creep"
-stress = 2.0e4
-ramp_time = 5.0e-4
-duration = 1.0e-3
-record_every = 10
-[output]
-directory = "out"
-)";
+// A small specimen of the PTF dense design grading above 4.75 mm (tests/support/scene_support.hpp).
+const std::string small_scene = test::small_specimen_scene();
 
 // The summary table through the program's own CSV reader (io/csv.hpp): test.quantity -> value.
 std::map<std::string, double> read_summary(const std::filesystem::path& csv)

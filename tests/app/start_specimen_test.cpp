@@ -18,41 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The small specimen of tests/app/lab_scene_test.cpp (about 60 balls, parallel bonds), made only.
-const std::string specimen_scene = R"(
-[scene]
-name = "small"
-[run]
-seed = 3
-[materials.aggregate]
-density = 2650.0
-contact_modulus = 1.0e9
-stiffness_ratio = 2.0
-friction = 0.5
-[specimen]
-material = "aggregate"
-diameter = 0.03
-height = 0.03
-solid_fraction = 0.50
-[specimen.grading]
-sieve = [0.0125, 0.0095, 0.00475, 0.00236]
-passing = [100.0, 90.0, 64.0, 41.0]
-cutoff = 0.00475
-[contacts]
-ball_ball = "linear"
-[bonds]
-law = "parallel_bond"
-modulus = 1.0e9
-stiffness_ratio = 2.0
-radius_multiplier = 0.5
-gap_tolerance = 1.0e-4
-tensile_strength = { distribution = "constant", value = 1.0e12 }
-shear_strength = { distribution = "constant", value = 1.0e12 }
-[[test]]
-kind = "none"
-[output]
-directory = "out"
-)";
+// The small specimen of tests/support/scene_support.hpp, made only (no test).
+std::string specimen_scene()
+{
+    std::string text = test::small_specimen_scene();
+    text.erase(text.find("[[test]]"), text.find("[output]") - text.find("[[test]]"));
+    return text.replace(text.find("[output]"), 8, "[[test]]\nkind = \"none\"\n[output]");
+}
 
 // The shipped scene with the specimen made here; the rest as shipped.
 std::string shipped_on(const std::string& specimen)
@@ -67,7 +39,7 @@ std::string shipped_on(const std::string& specimen)
 
 fs::path made_specimen(const fs::path& dir)
 {
-    std::ofstream(dir / "small.toml") << specimen_scene;
+    std::ofstream(dir / "small.toml") << specimen_scene();
     const test::CliResult r = test::run_cli("run -q small.toml", dir);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return dir / "out" / "small_specimen.h5";
