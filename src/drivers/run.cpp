@@ -64,7 +64,7 @@ std::vector<HistoryColumn> history_columns(const Scene& s)
     for (const WallServo& servo : s.servos) {
         const std::string n = "servo." + s.world.walls[servo.wall].name;
         c.push_back({n + ".stress", "Pa", "normal force of the balls on the servo wall over its area, compression positive"});
-        c.push_back({n + ".target_stress", "Pa", "the stress the servo holds now ([[servo]], [[schedule]] stress)"});
+        c.push_back({n + ".target_stress", "Pa", "the target stress of the servo now, along its ramp ([[servo]], [[schedule]] stress)"});
     }
     for (BallId i : s.output.track_balls) {
         const std::string b = "ball." + std::to_string(i);
