@@ -83,7 +83,8 @@ int check_command(const std::string& path, const std::vector<std::string>& sets)
         std::cout << "scene " << scene.name << " is valid: specimen " << p.mould_diameter_m << " m x "
                   << p.mould_height_m << " m at solid fraction " << p.solid_fraction << ", seed " << p.seed << ", "
                   << (scene.specimen->bonds ? "bonded" : "unbonded") << ", " << scene.tests.size()
-                  << " test(s); the specimen is made at run time\n";
+                  << " test(s); the specimen is made at run time\n  " << adem::preparation_notes(*scene.specimen)
+                  << '\n';
         return 0;
     }
     adem::prepare_scene(scene);
@@ -97,7 +98,7 @@ int check_command(const std::string& path, const std::vector<std::string>& sets)
 }
 
 int study_command(const std::string& path, const std::vector<std::string>& sets, const std::string& output_dir, bool quick,
-                  bool quiet)
+                  bool quiet, bool keep_going)
 {
     const adem::Study study = adem::read_study(path, quick, sets);   // every variant validated before any run
     adem::RunOptions options;
@@ -106,10 +107,11 @@ int study_command(const std::string& path, const std::vector<std::string>& sets,
     options.verbose = !quiet;
     if (!quiet) std::cout << "study " << study.name << (quick ? " (quick)" : "") << ": " << study.parameter << ", "
                           << study.variants.size() << " variant(s)\n";
-    const adem::StudyResult r = adem::run_study(study, options);
+    const adem::StudyResult r = adem::run_study(study, options, keep_going);
     if (!quiet) {
-        std::cout << "done in " << r.wall_seconds << " s; " << r.rows.size() << " rows:\n  " << r.csv.string() << "\n  "
-                  << r.h5.string() << "\n";
+        std::cout << "done in " << r.wall_seconds << " s; " << r.rows.size() << " rows";
+        if (r.failed > 0) std::cout << " (" << r.failed << " variant(s) failed: status = failed, with the error, in the table)";
+        std::cout << ":\n  " << r.csv.string() << "\n  " << r.h5.string() << "\n";
         for (const auto& f : r.figures) std::cout << "  " << f.string() << "\n";
     }
     return 0;
@@ -208,6 +210,10 @@ int main(int argc, char** argv)
     study->add_option("--set", sets, set_help + " (of the study's base scene)")->expected(1)->take_all();
     study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
     study->add_flag("-q,--quiet", quiet, "print nothing but errors");
+    bool keep_going = false;
+    study->add_flag("--keep-going", keep_going,
+                    "record a variant that fails (status = failed and its error in the table) and go on; without it "
+                    "the study stops at the first failure, naming the variant");
 
     std::string verify_only, verify_dir, verify_data, verify_source;
     bool verify_full = false;
@@ -256,7 +262,7 @@ int main(int argc, char** argv)
     try {
         if (*run) return run_command(scene_path, sets, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path, sets);
-        if (*study) return study_command(study_path, sets, study_dir, quick, quiet);
+        if (*study) return study_command(study_path, sets, study_dir, quick, quiet, keep_going);
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {

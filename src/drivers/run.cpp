@@ -1,5 +1,6 @@
 #include "drivers/run.hpp"
 
+#include "core/progress.hpp"
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/output_files.hpp"
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -66,6 +66,11 @@ std::vector<HistoryColumn> history_columns(const Scene& s)
         add_vector(c, "wall." + wall.name + ".force", "N", "force the balls exert on wall " + wall.name);
         add_vector(c, "wall." + wall.name + ".position", "m", "reference point of wall " + wall.name);
     }
+    for (const WallServo& servo : s.servos) {
+        const std::string n = "servo." + s.world.walls[servo.wall].name;
+        c.push_back({n + ".stress", "Pa", "normal force of the balls on the servo wall over its area, compression positive"});
+        c.push_back({n + ".target_stress", "Pa", "the target stress of the servo now, along its ramp ([[servo]], [[schedule]] stress)"});
+    }
     for (BallId i : s.output.track_balls) {
         const std::string b = "ball." + std::to_string(i);
         add_vector(c, b + ".position", "m", "centre of ball " + std::to_string(i));
@@ -110,6 +115,8 @@ std::vector<double> history_row(const Scene& s, const World& w)
         put(row, wall.force);
         put(row, wall.point);
     }
+    for (const WallServo& servo : s.servos)
+        row.insert(row.end(), {wall_stress(w, servo), servo_target(servo, w.time, 0.0)});
     for (BallId i : s.output.track_balls) {
         const Ball& b = w.balls[i];
         const Eigen::AngleAxisd aa(b.orientation);
@@ -238,6 +245,7 @@ CheckpointInfo::RunProgress restore_run(Scene& s, const std::filesystem::path& f
         refuse("step " + std::to_string(p.step), "a step before the scene's last, " + std::to_string(s.steps));
     s.world = std::move(w);
     s.schedule.next = p.schedule_next;
+    for (std::size_t j = 0; j < s.schedule.next; ++j) retarget(s.servos, s.schedule.changes[j], s.world.settings.dt);
     return p;
 }
 
@@ -259,7 +267,10 @@ bool records_history(const Scene& s, std::int64_t k) { return k % s.output.histo
 void step_scene(Scene& s, std::int64_t first, const std::function<void(std::int64_t)>& after_step)
 {
     for (std::int64_t k = first; k <= s.steps; ++k) {
+        const std::size_t before = s.schedule.next;
         apply_due(s.schedule, s.world);   // changes due at t^{k-1}: motion over the coming step
+        for (std::size_t j = before; j < s.schedule.next; ++j) retarget(s.servos, s.schedule.changes[j], s.world.settings.dt);
+        for (const WallServo& servo : s.servos) drive_servo(s.world, servo);   // servo walls' motion over it
         advance(s.world);
         after_step(k);
     }
@@ -320,7 +331,7 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
     const std::int64_t first = resumed ? resumed->step + 1 : 1;
 
     const auto start = clock::now();
-    auto last_print = start;
+    ProgressLine progress(options.progress ? &std::cerr : nullptr, "run", first - 1);
     step_scene(s, first, [&](std::int64_t k) {
         if (records_history(s, k)) writer.add_history_row(history_row(s, w));
         if ((s.output.snapshot_every > 0 && k % s.output.snapshot_every == 0) || k == s.steps)
@@ -332,16 +343,9 @@ RunSummary run_scene(Scene& s, const RunOptions& options)
             writer.save_checkpoint(w, checkpoint_path(s, options), info);
             run_files::checkpoint(checkpoint_path(s, options), k);
         }
-        if (options.progress && clock::now() - last_print > std::chrono::milliseconds(500)) {
-            last_print = clock::now();
-            const double elapsed = std::chrono::duration<double>(last_print - start).count();
-            const double rate = static_cast<double>(k - first + 1) / elapsed;
-            std::fprintf(stderr, "\rstep %lld/%lld  t = %.4g s  %.3g steps/s  %.0f s left   ",
-                         static_cast<long long>(k), static_cast<long long>(s.steps), w.time, rate,
-                         (s.steps - k) / rate);
-        }
+        progress.update(k, s.steps, w.time, static_cast<double>(k - first + 1) / static_cast<double>(s.steps - first + 1));
     });
-    if (options.progress) std::fprintf(stderr, "\r%*s\r", 70, "");
+    progress.clear();
     writer.finish(w.breakages);
     summary.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
     summary.steps = s.steps;

@@ -2,6 +2,7 @@
 // (see lab_tests.hpp).
 #include "lab/lab_tests.hpp"
 
+#include "core/progress.hpp"
 #include "engine/step.hpp"
 
 #include <gsl/gsl_fit.h>
@@ -9,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace adem {
@@ -36,20 +38,13 @@ LabRecord record_of(const World& w, const SpecimenGauges& g, int phase)
     return r;
 }
 
-// One progress line every half second.
-struct ProgressLine {
-    std::ostream* out;
-    clock_type::time_point start = clock_type::now(), last = start;
-    void print(const World& w, const char* what, double done_fraction, double strain)
-    {
-        if (!out || clock_type::now() - last < std::chrono::milliseconds(500)) return;
-        last = clock_type::now();
-        const double elapsed = std::chrono::duration<double>(last - start).count();
-        const double left = done_fraction > 0.0 ? elapsed * (1.0 - done_fraction) / done_fraction : 0.0;
-        *out << what << ": step " << w.step << ", t = " << w.time << " s, strain " << strain << ", "
-             << static_cast<double>(w.step) / elapsed << " steps/s, about " << std::lround(left) << " s left\n";
-    }
-};
+std::string strain_text(double strain)
+{
+    std::ostringstream s;
+    s.precision(3);
+    s << "strain " << strain;
+    return s.str();
+}
 
 void count_modes(const World& w, std::size_t& tension, std::size_t& shear)
 {
@@ -62,6 +57,47 @@ void count_modes(const World& w, std::size_t& tension, std::size_t& shear)
 
 }  // namespace
 
+double servo_speed(const World& w, int k, double error, double area, double gain, double max_speed)
+{
+    const double k_platen = platen_stiffness(w, k);   // theory.md §1.1 springs of the wall pairs
+    const double speed = k_platen > 0.0 ? gain * area * error / (k_platen * w.settings.dt) : max_speed;
+    return std::clamp(speed, -max_speed, max_speed);
+}
+
+double wall_stress(const World& w, const WallServo& s)
+{
+    return -w.walls[s.wall].force.dot(w.walls[s.wall].direction) / s.area;
+}
+
+double servo_target(const WallServo& s, double t, double dt)
+{
+    if (s.ramp_time <= 0.0) return s.stress;
+    const double ramp = std::clamp((t + dt - s.ramp_start) / s.ramp_time, 0.0, 1.0);
+    return s.ramp_from + (s.stress - s.ramp_from) * ramp;
+}
+
+void drive_servo(World& w, const WallServo& s)
+{
+    if (!s.active) return;
+    const double error = servo_target(s, w.time, w.settings.dt) - wall_stress(w, s);
+    const double speed = servo_speed(w, s.wall, error, s.area, s.gain, s.max_speed);
+    w.walls[s.wall].velocity = speed * w.walls[s.wall].direction;
+}
+
+void retarget(std::vector<WallServo>& servos, const ScheduledChange& c, double dt)
+{
+    for (WallServo& s : servos) {
+        if (s.wall != c.wall) continue;
+        if (c.stress) {
+            s.ramp_from = s.active ? servo_target(s, c.time, dt) : s.stress;
+            s.ramp_start = c.time;
+            s.stress = *c.stress;
+            s.active = true;
+        }
+        if (c.velocity) s.active = false;
+    }
+}
+
 double fitted_slope(const std::vector<double>& x, const std::vector<double>& y)
 {
     if (x.size() < 2 || x.size() != y.size()) throw std::invalid_argument("fitted_slope: need two or more points");
@@ -70,8 +106,8 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y)
     return c1;
 }
 
-UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress,
-                            const std::function<void(const World&)>& at_turn)
+UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* progress, const WorldObserver& at_turn,
+                            const WorldObserver& after_step)
 {
     if (!(spec.strain_rate > 0.0) || !(spec.target_strain > 0.0) || spec.record_every < 1)
         throw std::invalid_argument("run_uniaxial: strain_rate and target_strain must be > 0, record_every >= 1");
@@ -84,10 +120,11 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
     UniaxialResult out;
     out.records.push_back(record_of(w, g, 0));
     int phase = 0;
-    ProgressLine line{progress};
+    ProgressLine line(progress, "uniaxial");
     const double t_total = (spec.unload ? 2.0 : 1.0) * spec.target_strain / spec.strain_rate;
     for (std::int64_t k = 1; k <= spec.max_steps; ++k) {
         advance(w);
+        if (after_step) after_step(w);
         const double eps = axial_strain(w, g);
         const bool record = k % spec.record_every == 0;
         if (phase == 0 && eps >= spec.target_strain) {
@@ -104,7 +141,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
             break;
         }
         if (record) out.records.push_back(record_of(w, g, phase));
-        line.print(w, "uniaxial", w.time / t_total, eps);
+        line.update(w.step, 0, w.time, w.time / t_total, strain_text(eps));
         if (k == spec.max_steps) throw std::runtime_error("run_uniaxial: max_steps reached before the test ended");
     }
     for (Wall& wall : w.walls) wall.velocity = Vec3::Zero();
@@ -142,7 +179,7 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
     return out;
 }
 
-CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
+CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress, const WorldObserver& after_step)
 {
     if (!(spec.stress > 0.0) || !(spec.ramp_time > 0.0) || !(spec.duration > 0.0) || !(spec.gain > 0.0 && spec.gain < 1.0))
         throw std::invalid_argument("run_creep: stress, ramp_time, duration must be > 0 and gain in (0, 1)");
@@ -162,19 +199,17 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
         out.records.push_back(r);
     };
     rec(0, 0.0);
-    ProgressLine line{progress};
+    ProgressLine line(progress, "creep");
     double err2 = 0.0;
     std::size_t hold_steps = 0;
     for (std::int64_t k = 1; k <= spec.max_steps && w.time < t_end - 0.5 * w.settings.dt; ++k) {
-        // Servo: the platen's contact stiffness now (theory.md §1.1 springs of the wall pairs).
-        const double k_platen = platen_stiffness(w, g.top);
         const double ramp = std::min(1.0, (w.time + w.settings.dt - (t0 - spec.ramp_time)) / spec.ramp_time);
         const double target = sigma_0 + (spec.stress - sigma_0) * ramp;
         const double error = target - platen_stress(w, g, g.top);
-        double speed = k_platen > 0.0 ? spec.gain * g.area0 * error / (k_platen * w.settings.dt) : max_speed;
-        speed = std::clamp(speed, -max_speed, max_speed);
+        const double speed = servo_speed(w, g.top, error, g.area0, spec.gain, max_speed);
         w.walls[g.top].velocity = Vec3(0.0, 0.0, -speed);   // positive speed compresses
         advance(w);
+        if (after_step) after_step(w);
         const int phase = w.time >= t0 - 0.5 * w.settings.dt ? 1 : 0;
         if (phase == 1) {
             const double e = (platen_stress(w, g, g.top) - spec.stress) / spec.stress;
@@ -184,7 +219,8 @@ CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress)
             if (out.strain_at_hold_start == 0.0) out.strain_at_hold_start = axial_strain(w, g);
         }
         if (k % spec.record_every == 0) rec(phase, target);
-        line.print(w, "creep", (w.time - (t0 - spec.ramp_time)) / (t_end - (t0 - spec.ramp_time)), axial_strain(w, g));
+        line.update(w.step, 0, w.time, (w.time - (t0 - spec.ramp_time)) / (t_end - (t0 - spec.ramp_time)),
+                    strain_text(axial_strain(w, g)));
     }
     if (w.time < t_end - 0.5 * w.settings.dt) throw std::runtime_error("run_creep: max_steps reached before the test ended");
     rec(1, spec.stress);

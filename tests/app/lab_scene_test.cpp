@@ -10,57 +10,15 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
 namespace adem {
 namespace {
 
-// A small specimen of the PTF dense design grading above 4.75 mm (about 65 balls; loose at
-// 0.50, compacted by the seating servo).
-const std::string small_scene = R"(
-[scene]
-name = "small"
-[run]
-seed = 3
-[materials.aggregate]
-density = 2650.0
-contact_modulus = 1.0e9
-stiffness_ratio = 2.0
-friction = 0.5
-[specimen]
-material = "aggregate"
-diameter = 0.03
-height = 0.03
-solid_fraction = 0.50
-[specimen.grading]
-sieve = [0.0125, 0.0095, 0.00475, 0.00236]
-passing = [100.0, 90.0, 64.0, 41.0]
-cutoff = 0.00475
-[contacts]
-ball_ball = "linear"
-[bonds]
-law = "parallel_bond"
-modulus = 1.0e9
-stiffness_ratio = 2.0
-radius_multiplier = 0.5
-gap_tolerance = 1.0e-4
-tensile_strength = { distribution = "constant", value = 1.0e12 }
-shear_strength = { distribution = "constant", value = 1.0e12 }
-[[test]]
-kind = "uniaxial"
-strain_rate = 1.0
-target_strain = 2.0e-4
-record_every = 10
-[[test]]
-kind = "creep"
-stress = 2.0e4
-ramp_time = 5.0e-4
-duration = 1.0e-3
-record_every = 10
-[output]
-directory = "out"
-)";
+// A small specimen of the PTF dense design grading above 4.75 mm (tests/support/scene_support.hpp).
+const std::string small_scene = test::small_specimen_scene();
 
 // The summary table through the program's own CSV reader (io/csv.hpp): test.quantity -> value.
 std::map<std::string, double> read_summary(const std::filesystem::path& csv)
@@ -81,6 +39,15 @@ TEST(LabScene, MakesTestsAndReusesTheSpecimen)
     std::ofstream(dir / "small.toml") << small_scene;
     const test::CliResult first = test::run_cli("run small.toml", dir);
     ASSERT_EQ(first.exit_code, 0) << first.output;
+    // Loose at 0.50: nothing touches after growth, and the report says so rather than print
+    // a bare "ratio 0" and "from 0 Pa" that read like a failure.
+    EXPECT_NE(first.output.find("unbalanced ratio 0: no contact touches after growth"), std::string::npos) << first.output;
+    EXPECT_NE(first.output.find("seated from 0 Pa (the top platen touched no particle after packing)"), std::string::npos)
+        << first.output;
+    const test::CliResult checked = test::run_cli("check small.toml", dir);
+    EXPECT_EQ(checked.exit_code, 0) << checked.output;
+    EXPECT_NE(checked.output.find("unbalanced ratio 0 (no contact touches after growth)"), std::string::npos)
+        << checked.output;
     for (const char* f : {"small_specimen.h5", "small_uniaxial.h5", "small_uniaxial.csv", "small_uniaxial.xdmf",
                           "small_uniaxial.png", "small_creep.h5", "small_creep.csv", "small_creep.png",
                           "small_summary.csv"})
@@ -125,6 +92,38 @@ TEST(LabScene, MakesTestsAndReusesTheSpecimen)
     const test::CliResult refused = test::run_cli("run changed.toml", dir);
     EXPECT_EQ(refused.exit_code, 2) << refused.output;
     EXPECT_NE(refused.output.find("specimen.file"), std::string::npos) << refused.output;
+}
+
+// How many snapshots an XDMF index lists (one "step N" grid each, io/xdmf.hpp).
+std::size_t snapshot_count(const std::filesystem::path& xdmf)
+{
+    std::ifstream in(xdmf);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t n = 0;
+    for (auto at = text.find("<Grid Name=\"step "); at != std::string::npos; at = text.find("<Grid Name=\"step ", at + 1)) ++n;
+    return n;
+}
+
+TEST(LabScene, SnapshotEveryIsHonouredByEachTest)
+{
+    const auto dir = test::scratch_dir("lab_scene_snapshots");
+    std::string text = small_scene;
+    text.replace(text.find("[output]\n"), 9, "[output]\nsnapshot_every = 100\n");
+    std::ofstream(dir / "small.toml") << text;
+    const test::CliResult r = test::run_cli("run small.toml", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto a = read_summary(dir / "out" / "small_summary.csv");
+    // Creep: the start (step 0), every 100th step and the end.
+    const auto creep_steps = static_cast<std::size_t>(a.at("creep.steps"));
+    ASSERT_GT(creep_steps, 300u);
+    const std::size_t creep_expected = 1 + creep_steps / 100 + (creep_steps % 100 != 0);
+    EXPECT_EQ(snapshot_count(dir / "out" / "small_creep.xdmf"), creep_expected);
+    // Uniaxial: the same, and the turn to unloading when it is not a multiple of 100.
+    const auto uniaxial_steps = static_cast<std::size_t>(a.at("uniaxial.steps"));
+    const std::size_t uniaxial_at_least = 1 + uniaxial_steps / 100 + (uniaxial_steps % 100 != 0);
+    const std::size_t uniaxial_count = snapshot_count(dir / "out" / "small_uniaxial.xdmf");
+    EXPECT_GE(uniaxial_count, uniaxial_at_least);
+    EXPECT_LE(uniaxial_count, uniaxial_at_least + 1);
 }
 
 using test::problems_of;
