@@ -1,10 +1,10 @@
 // drivers/lab_run.cpp -- see lab_run.hpp.
 #include "drivers/lab_run.hpp"
 
+#include "drivers/lab_figures.hpp"
 #include "engine/step.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv.hpp"
-#include "io/plots.hpp"
 
 #include <charconv>
 #include <chrono>
@@ -93,34 +93,12 @@ World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary&
     return w;
 }
 
-// The test's figure: stress-strain (loading and unloading, radial strain beside) for a
-// uniaxial test, axial strain against time for creep; bonds broken on a second axis.
-std::filesystem::path plot_test(const fs::path& png, const Scene& s, const LabTest& test,
-                                const std::vector<LabRecord>& records)
+// The test's figure (drivers/lab_figures.hpp); a test with no record draws none and says so.
+void plot_test(const fs::path& png, const Scene& s, const LabTest& test, const std::vector<LabRecord>& records,
+               std::vector<fs::path>& files)
 {
-    PlotSpec p;
-    if (test.kind == LabTest::Kind::uniaxial) {
-        p.title = s.name + ": uniaxial test at " + format_number(test.uniaxial.strain_rate) + " /s";
-        p.x_label = "strain [-]";
-        p.y_label = "axial stress [MPa]";
-        p.y_scale = 1e-6;
-        PlotSeries load{"loading (axial strain)", {}}, unload{"unloading (axial strain)", {}}, radial{"radial strain", {}};
-        for (const LabRecord& r : records) {
-            (r.phase == 0 ? load : unload).points.emplace_back(r.axial_strain, r.stress);
-            radial.points.emplace_back(-r.radial_strain, r.stress);
-        }
-        radial.title = "radial strain (plotted negative)";
-        p.series = {load, unload, radial};
-    } else {
-        p.title = s.name + ": creep at " + format_number(test.creep.stress * 1e-3) + " kPa";
-        p.x_label = "time from the end of the ramp [s]";
-        p.y_label = "axial strain [-]";
-        PlotSeries strain{"axial strain", {}};
-        for (const LabRecord& r : records) strain.points.emplace_back(r.time, r.axial_strain);
-        p.series = {strain};
-    }
-    plot_lines(png, p);
-    return png;
+    if (plot_lines(png, lab_test_figure(s, test, records))) files.push_back(png);
+    else std::cerr << "no figure " << png.filename().string() << ": test " << test.name << " recorded no row\n";
 }
 
 }  // namespace
@@ -180,7 +158,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         writer.add_snapshot(snapshot_of(w));
         writer.finish(lab_history(records), w.breakages);
         summary.files.insert(summary.files.end(), {writer.h5_path(), writer.csv_path(), writer.xdmf_path()});
-        summary.files.push_back(plot_test(dir / (s.output.stem + "_" + test.name + ".png"), s, test, records));
+        plot_test(dir / (s.output.stem + "_" + test.name + ".png"), s, test, records, summary.files);
         if (verbose) {
             std::cout << "test " << t << ":";
             for (const LabSummaryRow& r : rows)

@@ -129,6 +129,14 @@ std::vector<CurveSource> first_seed_curves(const Study& st, const fs::path& stud
     return out;
 }
 
+// Draws one overlay; a figure without a point is not written, and the reason is printed.
+bool draw(const fs::path& png, const PlotSpec& spec, const std::string& why_empty)
+{
+    if (plot_lines(png, spec)) return true;
+    std::cerr << "paper: no " << png.filename().string() << ": " << why_empty << "\n";
+    return false;
+}
+
 }  // namespace
 
 void write_figures_md(const fs::path& path, const std::vector<PaperFigure>& figures, bool quick)
@@ -176,7 +184,7 @@ PaperResult run_paper(const PaperOptions& options)
             const std::string name = "study_" + st.name + (first ? "" : "_" + q.substr(q.find('_') + 1)) + ".png";
             copy_figure(from, dir / name);
             const std::string test = q.substr(0, q.find('_')), quantity = q.substr(q.find('_') + 1);
-            result.figures.push_back({name, test + " " + quantity + " against " + st.parameter + " (each seed and their mean)",
+            result.figures.push_back({name, test + " " + quantity + " against " + st.parameter + " (mean ± standard deviation over seeds)",
                                       "study " + st.name + ", studies/" + stem + ".csv"});
         }
         if (st.name == "loading_speed") loading = &st;
@@ -186,16 +194,20 @@ PaperResult run_paper(const PaperOptions& options)
     if (loading) {
         const std::string stem = loading->name + (loading->quick ? "_quick" : "");
         const std::vector<CurveSource> c = first_seed_curves(*loading, studies_out, "uniaxial", "", " /s", 1.0);
-        plot_lines(dir / "stress_strain_speeds.png", stress_strain_overlay(c));
-        result.figures.push_back({"stress_strain_speeds.png",
-                                  "axial stress against axial strain, loading then unloading, one curve per strain rate",
-                                  "study loading_speed, first seed: studies/" + stem + "/value_*_seed_*/*_uniaxial.csv"});
+        const std::string source = "study loading_speed, first seed: studies/" + stem + "/value_*_seed_*/*_uniaxial.csv";
+        PlotSpec ss = stress_strain_overlay(c);
+        ss.note = time_scaling_note(loading->variants.front().scene.time_scale);
+        if (draw(dir / "stress_strain_speeds.png", ss, "the uniaxial histories have no row"))
+            result.figures.push_back({"stress_strain_speeds.png",
+                                      "axial stress against axial strain, loading then unloading, one curve per strain rate",
+                                      source});
         PlotSpec b = breakage_overlay(c);
-        plot_lines(dir / "breakage_over_time.png", b);
-        result.figures.push_back({"breakage_over_time.png",
-                                  "broken bonds against axial strain (not time: the rates differ tenfold), one curve per "
-                                  "strain rate",
-                                  "study loading_speed, first seed: studies/" + stem + "/value_*_seed_*/*_uniaxial.csv"});
+        b.note = ss.note;
+        if (draw(dir / "breakage_over_time.png", b, "the uniaxial histories have no row"))
+            result.figures.push_back({"breakage_over_time.png",
+                                      "broken bonds against axial strain (not time: the rates differ tenfold), one curve "
+                                      "per strain rate",
+                                      source});
     } else {
         std::cerr << "paper: no loading_speed study in " << options.studies_dir.string()
                   << ": no stress_strain_speeds.png, breakage_over_time.png\n";
@@ -203,9 +215,11 @@ PaperResult run_paper(const PaperOptions& options)
     if (creep) {
         const std::string stem = creep->name + (creep->quick ? "_quick" : "");
         PlotSpec p = creep_overlay(first_seed_curves(*creep, studies_out, "creep", "", " kPa", 1e-3));
-        plot_lines(dir / "creep_curves.png", p);
-        result.figures.push_back({"creep_curves.png", "axial strain against time under each creep stress (ramp, then held)",
-                                  "study creep_stress, first seed: studies/" + stem + "/value_*_seed_*/*_creep.csv"});
+        p.note = time_scaling_note(creep->variants.front().scene.time_scale);
+        if (draw(dir / "creep_curves.png", p, "the creep histories have no row"))
+            result.figures.push_back({"creep_curves.png",
+                                      "axial strain against time under each creep stress (ramp, then held)",
+                                      "study creep_stress, first seed: studies/" + stem + "/value_*_seed_*/*_creep.csv"});
     } else {
         std::cerr << "paper: no creep_stress study in " << options.studies_dir.string() << ": no creep_curves.png\n";
     }

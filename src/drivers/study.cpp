@@ -1,18 +1,15 @@
 // drivers/study.cpp -- see study.hpp.
 #include "drivers/study.hpp"
 
+#include "drivers/lab_figures.hpp"
 #include "drivers/lab_run.hpp"
 #include "io/csv.hpp"
-#include "io/plots.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <map>
-#include <set>
-#include <sstream>
 
 namespace adem {
 
@@ -56,80 +53,15 @@ std::vector<LabSummaryRow> load_specimen_rows(const fs::path& path)
     return rows;
 }
 
-// One figure per quantity of interest present in the table.
+// One figure per quantity of interest present in the table (drivers/lab_figures.hpp).
 std::vector<fs::path> plot_study(const fs::path& dir, const std::string& stem, const Study& study,
                                  const std::vector<StudyRow>& rows)
 {
     std::vector<fs::path> out;
-    const bool numeric = std::all_of(study.variants.begin(), study.variants.end(),
-                                     [](const StudyVariant& v) { return v.value_number.has_value(); });
-    std::string x_label;   // the keys set to each value: "specimen.diameter = specimen.height"
-    for (char c : study.parameter) x_label += c == '+' ? std::string(" = ") : std::string(1, c);
-    double x_scale = 1.0;
-    bool log_x = false;
-    if (numeric && !study.variants.empty()) {   // the unit the scene reader read the key in
-        std::set<std::string> units;
-        std::stringstream keys(study.parameter);
-        for (std::string key; std::getline(keys, key, '+');) {
-            const auto& known = study.variants.front().scene.key_units;
-            const auto u = known.find(key);
-            units.insert(u == known.end() ? "-" : u->second);
-        }
-        std::string unit = units.size() == 1 ? *units.begin() : "-";
-        if (unit == "Pa") { unit = "MPa"; x_scale = 1e-6; }
-        else if (unit == "m") { unit = "mm"; x_scale = 1e3; }
-        x_label += " [" + unit + "]";
-        // Values spanning a decade or more (a geometric series of moduli, viscosities) on a log axis.
-        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
-        for (const StudyVariant& v : study.variants) lo = std::min(lo, *v.value_number), hi = std::max(hi, *v.value_number);
-        log_x = lo > 0.0 && hi >= 10.0 * lo;
-    }
-    if (!numeric) {
-        x_label += " (";
-        std::set<std::size_t> done;
-        for (const StudyVariant& v : study.variants)
-            if (done.insert(v.value_index).second)
-                x_label += (done.size() > 1 ? ", " : "") + std::to_string(v.value_index) + " = " + v.value_label;
-        x_label += ")";
-    }
-    std::vector<std::pair<std::string, std::string>> keys;   // (test, quantity), in table order
-    for (const StudyRow& r : rows)
-        if ((r.quantity == "youngs_modulus" || r.quantity == "poisson_ratio" || r.quantity == "peak_stress" ||
-             r.quantity == "strain_at_end" || r.quantity == "broken_tension") &&
-            std::find(keys.begin(), keys.end(), std::pair{r.test, r.quantity}) == keys.end())
-            keys.emplace_back(r.test, r.quantity);
-    for (const auto& [test, quantity] : keys) {
-        std::map<std::uint64_t, PlotSeries> per_seed;
-        std::map<double, std::pair<double, int>> sum;   // x -> (sum, count)
-        std::string unit;
-        for (const StudyRow& r : rows) {
-            if (r.test != test || r.quantity != quantity) continue;
-            unit = r.unit;
-            std::size_t index = 0;
-            for (const StudyVariant& v : study.variants)
-                if (v.value_text == r.parameter_value) index = v.value_index;
-            const double x = numeric ? *r.parameter_number : static_cast<double>(index);
-            PlotSeries& s = per_seed[r.seed];
-            s.title = "seed " + std::to_string(r.seed);
-            s.style = "points pointsize 1.5";
-            s.points.emplace_back(x, r.value);
-            sum[x].first += r.value;
-            sum[x].second += 1;
-        }
-        PlotSpec p;
-        p.title = study.name + ": " + test + " " + quantity;
-        p.x_label = x_label;
-        p.x_scale = x_scale;
-        p.log_x = log_x;
-        p.y_scale = unit == "Pa" ? 1e-6 : 1.0;
-        p.y_label = quantity + " [" + (unit == "Pa" ? std::string("MPa") : unit) + "]";
-        PlotSeries mean{"mean over seeds", {}, "linespoints pointtype 7"};
-        for (const auto& [x, sc] : sum) mean.points.emplace_back(x, sc.first / sc.second);
-        p.series.push_back(mean);
-        for (auto& [seed, s] : per_seed) p.series.push_back(s);
-        const fs::path png = dir / (stem + "_" + test + "_" + quantity + ".png");
-        plot_lines(png, p);
-        out.push_back(png);
+    for (const StudyFigure& f : study_figures(study, rows)) {
+        const fs::path png = dir / (stem + "_" + f.test + "_" + f.quantity + ".png");
+        if (plot_lines(png, f.spec)) out.push_back(png);
+        else std::cerr << "no figure " << png.filename().string() << ": no finite " << f.quantity << " in the table\n";
     }
     return out;
 }

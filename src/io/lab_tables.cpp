@@ -299,7 +299,7 @@ void plot_alignment(const std::filesystem::path& png, const LabCurve& measured, 
     const double y1 = std::max(a.measured_peak, a.simulated_peak);
     r.points = {{a.x_begin, y0}, {a.x_begin, y1}, {a.x_end, y1}, {a.x_end, y0}};
     spec.series = {m, s, r};
-    plot_lines(png, spec);
+    if (!plot_lines(png, spec)) throw std::invalid_argument("plot_alignment: no point to draw in " + png.string());
 }
 
 }  // namespace adem

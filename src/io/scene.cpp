@@ -678,9 +678,10 @@ Scene parse_scene(const std::string& text, const std::string& path)
         r.problem("test", "", "needs a [specimen] table (the [[test]]s run on a prepared specimen)");
     }
     if (const toml::table* t = r.table(root, "", "scene", true)) {
-        r.known_keys(*t, "scene", {"name", "description"});
+        r.known_keys(*t, "scene", {"name", "description", "time_scale"});
         s.name = r.text(*t, "scene", "name", true).value_or("");
         s.description = r.text(*t, "scene", "description", false).value_or("");
+        s.time_scale = r.number(*t, "scene", "time_scale", false, "-", positive).value_or(1.0);
         if (s.name.empty() && t->get("name")) r.problem("scene.name", "\"\"", "must not be empty");
         if (s.name.find('/') != std::string::npos) r.problem("scene.name", "\"" + s.name + "\"", "must not contain '/'");
     }
@@ -725,7 +726,9 @@ std::string scene_reference()
 {
     return R"(Scene file reference (TOML). SI units. Unknown keys are errors.
 
-[scene]            name (string, required: output file stem), description
+[scene]            name (string, required: output file stem), description, time_scale [-] (default 1:
+                   simulated times are laboratory times x time_scale, viscosities scaled alike; figures
+                   state the laboratory equivalent)
 [run]              steps (int >= 1) | duration [s]     -- exactly one
                    dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (theory.md §7.3)
                    seed (int, strength draws), local_damping alpha_d in [0, 1) (default 0),

@@ -43,6 +43,9 @@ struct Scene {
     std::string text;          // the file's text, stored in the output
     std::string name;
     std::string description;
+    // scene.time_scale: simulated times are laboratory times x time_scale (viscosities and loading
+    // times scaled together, theory.md §14.3); figures state the laboratory equivalent. 1: not scaled.
+    double time_scale = 1.0;
     std::uint64_t seed = 1;
     std::int64_t steps = 0;                 // run.steps; from run.duration once dt is known (prepare_scene())
     std::optional<double> duration;         // run.duration [s]

@@ -11,8 +11,8 @@ void figure(const CaseContext& ctx, CaseResult& r, const std::string& file, cons
 {
     const auto png = ctx.output_dir / file;
     try {
-        plot_lines(png, spec);
-        r.figures.push_back(png);
+        if (plot_lines(png, spec)) r.figures.push_back(png);
+        else r.summary += (r.summary.empty() ? "" : " ") + std::string("(figure ") + file + " not drawn: no series has a point)";
     } catch (const std::exception& e) {
         r.summary += (r.summary.empty() ? "" : " ") + std::string("(figure ") + file + " not drawn: " + e.what() + ")";
     }

@@ -14,7 +14,8 @@ namespace adem::verify {
 using Points = std::vector<std::pair<double, double>>;   // (x, y)
 
 // Draws ctx.output_dir/FILE (a .png) and lists it among the case's figures. Without
-// gnuplot the figure is noted in the summary instead: a missing plot is not a failed check.
+// gnuplot, or with no point in any series, the figure is noted in the summary instead (with
+// the reason): a missing plot is not a failed check.
 void figure(const CaseContext& ctx, CaseResult& r, const std::string& file, const PlotSpec& spec);
 
 PlotSeries series(std::string title, Points points, std::string style = "lines");
