@@ -270,7 +270,6 @@ void plot_pareto(const fs::path& png, const std::vector<Row>& rows, const std::s
     p.x_label = "CPU seconds of both tests, one thread [s]";
     p.y_label = "worst |relative error| of peak stress, E, creep strain [-]";
     p.log_x = p.log_y = true;
-    p.key = "bottom left";
     std::vector<std::string> tricks;
     for (const Row& r : rows)
         if (!r.is_reference && std::find(tricks.begin(), tricks.end(), r.trick) == tricks.end()) tricks.push_back(r.trick);
@@ -288,7 +287,7 @@ void plot_pareto(const fs::path& png, const std::vector<Row>& rows, const std::s
             p.series.push_back(s);
             break;
         }
-    plot_lines(png, p);
+    if (!plot_lines(png, p)) std::cerr << "no figure " << png.string() << ": no setting measured a CPU time\n";
 }
 
 // The cheapest (fewest steps) setting of a trick whose worst error is below `bound`.

@@ -17,7 +17,8 @@
 //                       (strings; parameter_number and value doubles, NaN = not a number;
 //                       seed int64), the study file's text as attribute study_text
 //   DIR/STEM_TEST_QUANTITY.png  youngs_modulus, poisson_ratio, peak_stress, strain_at_end, broken_tension
-//                       against the parameter value: each seed's points and their mean
+//                       against the parameter: the mean over seeds, error bars of one standard
+//                       deviation, n in the legend (drivers/lab_figures.hpp)
 // Tables are written .partial and renamed when complete.
 #pragma once
 #include "drivers/run.hpp"

@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace adem {
 
@@ -33,7 +34,7 @@ std::string number(double v)   // shortest text that reads back to v, independen
 // plot area is about 780 x 480 px, a legend line about 17 px high, a character about 7 px
 // wide and a line sample with its gap about 8 characters.
 constexpr double plot_width_px = 780.0, plot_height_px = 480.0, key_line_px = 17.0, char_px = 7.0;
-constexpr int key_sample_chars = 8;
+constexpr int key_sample_chars = 18;   // the line sample, gaps and the box's border (measured on a drawn legend)
 
 bool draws_line(const PlotSeries& s)
 {
@@ -67,6 +68,33 @@ std::vector<std::vector<std::pair<double, double>>> plotted(const PlotSpec& spec
     return out;
 }
 
+// The axes' extent: the data's extent widened by a twentieth on each side (to whole decades on
+// a log axis); the script sets it, so the legend's box is placed in the frame gnuplot draws.
+Frame frame_of(const PlotSpec& spec)
+{
+    Frame f;
+    f.log_x = spec.log_x, f.log_y = spec.log_y;
+    f.x0 = f.y0 = std::numeric_limits<double>::infinity();
+    f.x1 = f.y1 = -std::numeric_limits<double>::infinity();
+    for (const auto& p : plotted(spec))
+        for (auto [x, y] : p) {
+            if ((f.log_x && x <= 0.0) || (f.log_y && y <= 0.0) || !std::isfinite(x) || !std::isfinite(y)) continue;
+            const double a = f.log_x ? std::log10(x) : x, b = f.log_y ? std::log10(y) : y;
+            f.x0 = std::min(f.x0, a), f.x1 = std::max(f.x1, a), f.y0 = std::min(f.y0, b), f.y1 = std::max(f.y1, b);
+        }
+    if (!std::isfinite(f.x0)) return Frame{};
+    for (auto [lo, hi, log] : {std::tuple{&f.x0, &f.x1, f.log_x}, std::tuple{&f.y0, &f.y1, f.log_y}}) {
+        if (log) {   // whole decades, so that at least two labelled ticks show, none on a point
+            *lo = std::floor(*lo - 0.05), *hi = std::ceil(*hi + 0.05);
+            continue;
+        }
+        const double pad = *hi > *lo ? 0.05 * (*hi - *lo) : std::max(0.5, 0.1 * std::abs(*lo));
+        *lo -= pad, *hi += pad;
+    }
+    if (!spec.x_categories.empty()) f.x0 = -0.5, f.x1 = static_cast<double>(spec.x_categories.size()) - 0.5;
+    return f;
+}
+
 }  // namespace
 
 bool has_data(const PlotSpec& spec)
@@ -77,24 +105,14 @@ bool has_data(const PlotSpec& spec)
 std::string legend_position(const PlotSpec& spec)
 {
     if (spec.key != "auto") return spec.key;
+    if (!has_data(spec)) return "top left";
     const auto pts = plotted(spec);
-    Frame f;
-    f.log_x = spec.log_x, f.log_y = spec.log_y;
-    f.x0 = f.y0 = std::numeric_limits<double>::infinity();
-    f.x1 = f.y1 = -std::numeric_limits<double>::infinity();
-    for (const auto& p : pts)
-        for (auto [x, y] : p) {
-            if ((f.log_x && x <= 0.0) || (f.log_y && y <= 0.0)) continue;
-            const double a = f.log_x ? std::log10(x) : x, b = f.log_y ? std::log10(y) : y;
-            f.x0 = std::min(f.x0, a), f.x1 = std::max(f.x1, a), f.y0 = std::min(f.y0, b), f.y1 = std::max(f.y1, b);
-        }
-    if (!std::isfinite(f.x0)) return "top left";
-    if (!spec.x_categories.empty()) f.x0 = -0.5, f.x1 = static_cast<double>(spec.x_categories.size()) - 0.5;
+    const Frame f = frame_of(spec);
     // The legend box as a fraction of the axes, with a margin of one legend line.
     std::size_t longest = 0, lines = 0;
     for (const PlotSeries& s : spec.series)
         if (!s.points.empty()) longest = std::max(longest, s.title.size()), ++lines;
-    const double w = std::min(1.0, (static_cast<double>(longest + key_sample_chars) * char_px + key_line_px) / plot_width_px);
+    const double w = std::min(1.0, static_cast<double>(longest + key_sample_chars) * char_px / plot_width_px);
     const double h = std::min(1.0, (static_cast<double>(lines) + 1.0) * key_line_px / plot_height_px);
     struct Corner {
         const char* name;
@@ -147,6 +165,10 @@ std::string gnuplot_script(const PlotSpec& spec, const std::filesystem::path& ou
         g << "set logscale " << axis << " 10\nset m" << axis << "tics 10\n";
         g << "set format " << axis << (plain ? " \"%g\"\n" : " \"%.0te%T\"\n");
     }
+    const Frame f = frame_of(spec);
+    auto axis_value = [](double a, bool log) { return number(log ? std::pow(10.0, a) : a); };
+    if (!categorical) g << "set xrange [" << axis_value(f.x0, f.log_x) << ":" << axis_value(f.x1, f.log_x) << "]\n";
+    g << "set yrange [" << axis_value(f.y0, f.log_y) << ":" << axis_value(f.y1, f.log_y) << "]\n";
     if (categorical) {
         g << "set xrange [-0.5:" << number(static_cast<double>(spec.x_categories.size()) - 0.5) << "]\n";
         g << "set xtics (";
@@ -298,7 +320,7 @@ std::string time_scaling_note(double time_scale)
 {
     if (time_scale == 1.0) return "";
     const std::string k = number(1.0 / time_scale);
-    return "time-scaled (scene.time_scale = " + number(time_scale) + "): laboratory time = simulated time × " + k +
+    return "time-scaled by " + number(time_scale) + ": laboratory time = simulated time × " + k +
            ", laboratory rate = simulated rate / " + k;
 }
 

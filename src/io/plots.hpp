@@ -68,8 +68,8 @@ std::string axis_label(const Quantity& q, double scale = 1.0);
 // The scale that shows a quantity in readable units on a linear axis (Pa: MPa, m: mm), else 1.
 double readable_scale(const std::string& unit);
 
-// The note of a time-scaled run (Scene::time_scale = s != 1): "time-scaled: laboratory time =
-// simulated time x 1/s (rates / 1/s)"; "" when s is 1.
+// The note of a time-scaled run (Scene::time_scale = s != 1): "time-scaled by s: laboratory
+// time = simulated time x 1/s, laboratory rate = simulated rate / 1/s"; "" when s is 1.
 std::string time_scaling_note(double time_scale);
 
 }  // namespace adem

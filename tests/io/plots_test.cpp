@@ -132,9 +132,11 @@ TEST(Plots, LegendGoesWhereTheDataAreNot)
     EXPECT_EQ(legend_position(p), "top left");   // the diagonal leaves the top left free
     p.series[0].points = {{0.0, 1.0}, {1.0, 0.0}};
     EXPECT_EQ(legend_position(p), "top right");  // falling: the top left is taken
-    // a line crossing the top-left box between two points outside it still counts
-    p.series[0].points = {{0.0, 0.0}, {0.2, 2.0}, {1.0, 0.0}};
-    EXPECT_EQ(legend_position(p), "top right");
+    // a line crossing the (ten lines tall) top-left box between two points outside it still counts
+    PlotSpec tall = p;
+    tall.series[0].points = {{0.0, 0.5}, {0.5, 1.0}, {1.0, 0.0}};
+    for (int k = 0; k < 9; ++k) tall.series.push_back({"point", {{1.0, 0.0}}, "points"});
+    EXPECT_EQ(legend_position(tall), "top right");
     p.series[0] = {"corners", {{0.0, 0.0}, {0.0, 1.0}, {1.0, 0.0}, {1.0, 1.0}}, "points"};
     EXPECT_EQ(legend_position(p), "below");     // every corner holds data
     EXPECT_NE(gnuplot_script(p, "out.png").find("set key below"), std::string::npos);

@@ -69,7 +69,7 @@ CaseResult burgers_a_stability(const CaseContext& ctx)
                 std::sort(want.data(), want.data() + 2);
                 worst = std::max(worst, (got - want).cwiseAbs().maxCoeff());
                 largest = std::max(largest, got.cwiseAbs().maxCoeff());
-                const double x1 = std::log10(r.r1 * dt), x2 = std::log10(r.r2 * dt);
+                const double x1 = r.r1 * dt, x2 = r.r2 * dt;
                 const double w1 = (1 - 0.5 * r.r1 * dt) / (1 + 0.5 * r.r1 * dt);
                 const bool first_is_r1 = std::abs(got(0) - w1) < std::abs(got(1) - w1);
                 law.emplace_back(x1, first_is_r1 ? got(0) : got(1));
@@ -78,7 +78,7 @@ CaseResult burgers_a_stability(const CaseContext& ctx)
             }
     for (int k = 0; k <= 300; ++k) {
         const double x = -8.0 + 18.0 * k / 300.0, rd = std::pow(10.0, x);
-        formula.emplace_back(x, (1 - 0.5 * rd) / (1 + 0.5 * rd));
+        formula.emplace_back(rd, (1 - 0.5 * rd) / (1 + 0.5 * rd));
     }
 
     // ## Comparison
@@ -97,12 +97,13 @@ CaseResult burgers_a_stability(const CaseContext& ctx)
 
     // ## The figure
     //
-    // rho against log10(r dt): the formula falls from +1 through 0 at r dt = 2 towards -1, and
+    // rho against r dt (log axis): the formula falls from +1 through 0 at r dt = 2 towards -1, and
     // every eigenvalue of the law sits on it.
     figure(ctx, res, "eigenvalues.png",
            {"C5.7 eigenvalues of the trapezoidal channel update, tau/dt 1e-4..1e6, tau_k/tau_m 1e-3..1e3, K_k/K_m 0.1..10",
-            "log10(r dt) [-]", "rho [-]",
-            {series("(1 - r dt/2)/(1 + r dt/2)", formula), series("law's update matrix", law, "points pt 6 ps 0.8")}});
+            "r dt [-]", "rho [-]",
+            {series("(1 - r dt/2)/(1 + r dt/2)", formula), series("law's update matrix", law, "points pt 6 ps 0.8")},
+            1.0, 1.0, true});
     res.summary = std::to_string(sets) + " sets: eigenvalue error " + fmt(worst) + ", max |rho| = 1 - " + fmt(1.0 - largest);
     return res;
 }

@@ -163,23 +163,20 @@ CaseResult burgers_convergence(const CaseContext& ctx)
 
     // ## The figure
     //
-    // log10 of each error against log10 dt: the three smooth histories are parallel to the
+    // Each error against dt on log axes: the three smooth histories are parallel to the
     // slope-2 guide, the jump to the slope-1 guide.
-    auto loglog = [](const Ladder& l) {
-        Points pts;
-        for (std::size_t i = 0; i < l.dt.size(); ++i) pts.emplace_back(std::log10(l.dt[i]), std::log10(l.error[i]));
-        return pts;
-    };
-    auto guide = [](const Ladder& l, double slope) {
-        const double x0 = std::log10(l.dt.front()), x1 = std::log10(l.dt.back()), y0 = std::log10(l.error.front()) + 0.3;
-        return Points{{x0, y0}, {x1, y0 + slope * (x1 - x0)}};
+    auto loglog = [](const Ladder& l) { return zip(l.dt, l.error); };
+    auto guide = [](const Ladder& l, double slope) {   // through twice the first error
+        const double x0 = l.dt.front(), x1 = l.dt.back(), y0 = 2.0 * l.error.front();
+        return Points{{x0, y0}, {x1, y0 * std::pow(x1 / x0, slope)}};
     };
     figure(ctx, res, "order.png",
-           {"C5.5 / C5.6 max error of the trapezoidal channel vs dt (mastic, 0-3 s)", "log10 dt [s]",
-            "log10 max error (normalised) [-]",
+           {"C5.5 / C5.6 max error of the trapezoidal channel vs dt (mastic, 0-3 s)", "time step dt [s]",
+            "max error (normalised) [-]",
             {series(ramp.name, loglog(ramp), "linespoints pt 7"), series(creep.name, loglog(creep), "linespoints pt 5"),
              series(relax.name, loglog(relax), "linespoints pt 9"), series("slope 2", guide(relax, 2.0), "lines dt 2"),
-             series(jump.name, loglog(jump), "linespoints pt 13"), series("slope 1", guide(jump, 1.0), "lines dt 3")}});
+             series(jump.name, loglog(jump), "linespoints pt 13"), series("slope 1", guide(jump, 1.0), "lines dt 3")},
+            1.0, 1.0, true, true});
     res.summary = "orders >= " + fmt(min_order, 4) + " (C5.5), step as one increment " + fmt(q_jump, 4) +
                   " (C5.6); one step = trapezoid to " + fmt(rule);
     return res;

@@ -130,12 +130,13 @@ CaseResult burgers_mass_stability(const CaseContext& ctx)
     double rho = 0.0, rho3 = 0.0, map = 0.0;
     int runs = 0;
     PlotSpec plot{"C7.4 spectral radius of a mass on a Burger's channel (engine map), over tau_m/dt and tau_k/dt",
-                  "log10(tau_m / dt) (+ small offset per tau_k/dt)", "log10(1 - spectral radius of the (v, P, u_k) block) [-]", {}};
+                  "tau_m / dt [-] (x 10^(small offset) per tau_k/dt)", "1 - spectral radius of the (v, P, u_k) block [-]", {},
+                  1.0, 1.0, true, true};
 
     // ## The grid
     //
-    // Every beta, tau_m/dt, tau_k/dt and stiffness ratio; the plot keeps log10(1 - rho) of the
-    // (v, P, u_k) block, exactly 1 shown as 1e-17.
+    // Every beta, tau_m/dt, tau_k/dt and stiffness ratio; the plot keeps 1 - rho of the
+    // (v, P, u_k) block (log axes), exactly 1 shown as 1e-17.
     for (double beta : grid.betas) {
         Points pts;
         for (double tm : grid.taus)
@@ -143,8 +144,8 @@ CaseResult burgers_mass_stability(const CaseContext& ctx)
                 for (double ratio : grid.k_ratios) {
                     const StabilityRun r = mass_on_channel(beta, tm, grid.taus[ik], ratio, grid.steps);
                     rho = std::max(rho, r.rho), rho3 = std::max(rho3, r.rho3), map = std::max(map, r.map_error);
-                    pts.emplace_back(std::log10(tm) + 0.08 * (ik - 0.5 * (grid.taus.size() - 1.0)),
-                                     std::log10(std::max(1.0 - r.rho3, 1e-17)));
+                    pts.emplace_back(tm * std::pow(10.0, 0.08 * (ik - 0.5 * (grid.taus.size() - 1.0))),
+                                     std::max(1.0 - r.rho3, 1e-17));
                     ++runs;
                 }
         plot.series.push_back(series("dt = " + fmt(beta) + " sqrt(m/K_m)", pts, "points pt 7 ps 0.8"));
@@ -174,7 +175,7 @@ CaseResult burgers_mass_stability(const CaseContext& ctx)
 
     // ## The figure
     //
-    // log10(1 - rho) of the block against log10(tau_m/dt), one colour per beta: every point at
+    // 1 - rho of the block against tau_m/dt on log axes, one colour per beta: every point at
     // or below rho = 1; short and long times sit near 1 (ringing dashpots, undamped springs).
     figure(ctx, res, "spectral_radius.png", plot);
     res.summary = std::to_string(runs) + " runs: max spectral radius 1 " + (rho >= 1.0 ? "+ " : "- ") + fmt(std::abs(rho - 1.0)) +

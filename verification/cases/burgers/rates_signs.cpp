@@ -63,7 +63,7 @@ CaseResult burgers_rates_signs(const CaseContext& ctx)
         rate_order += !(r.r1 < 1.0 / tk && 1.0 / tk < r.r2);
         min_gap1 = std::min(min_gap1, 1.0 - r.r1 * tk);
         min_gap2 = std::min(min_gap2, r.r2 * tk - 1.0);
-        r_tau.emplace_back(std::log10(r.r1 * tk), std::log10(r.r2 * tk));
+        r_tau.emplace_back(r.r1 * tk, r.r2 * tk);
         const oracle::RelaxationSpectrum s = oracle::relaxation_spectrum(c);
         amplitudes += !(s.a1 > 0.0 && s.a2 > 0.0);
         double prev = inf;
@@ -93,19 +93,20 @@ CaseResult burgers_rates_signs(const CaseContext& ctx)
 
     // ## The figure
     //
-    // log10(r tau_k) of both rates for every set, sorted by the slow one: the slow rates lie
-    // below the zero line, the fast ones above it, and the closest approaches are visible.
+    // r tau_k of both rates (log axis) for every set, sorted by the slow one: the slow rates lie
+    // below the line r tau_k = 1, the fast ones above it, and the closest approaches are visible.
     std::sort(r_tau.begin(), r_tau.end());
     Points p1, p2, zero;
     for (std::size_t i = 0; i < r_tau.size(); ++i) {
         p1.emplace_back(i, r_tau[i].first);
         p2.emplace_back(i, r_tau[i].second);
     }
-    zero = {{0.0, 0.0}, {sets - 1.0, 0.0}};
+    zero = {{0.0, 1.0}, {sets - 1.0, 1.0}};
     figure(ctx, res, "rates.png", {"C5.2b relaxation rates of " + std::to_string(sets) + " random channels (constants 1e-3..1e3)",
-                                   "parameter set (sorted by r1 tau_k)", "log10(r tau_k) [-]",
+                                   "parameter set (sorted by r1 tau_k)", "r tau_k [-]",
                                    {series("r1 tau_k (slow)", p1, "points pt 7 ps 0.6"),
-                                    series("r2 tau_k (fast)", p2, "points pt 5 ps 0.6"), series("r = 1/tau_k", zero)}});
+                                    series("r2 tau_k (fast)", p2, "points pt 5 ps 0.6"), series("r = 1/tau_k", zero)},
+                                   1.0, 1.0, false, true});
     res.summary = std::to_string(sets) + " sets: min 1 - r1 tau_k = " + fmt(min_gap1) + ", min r2 tau_k - 1 = " + fmt(min_gap2) +
                   "; no sign violation";
     return res;

@@ -44,7 +44,7 @@ CaseResult elastic_convergence_order(const CaseContext& ctx)
         for (int k = 0; k < n; ++k) advance(o.w);
         const double exact = v0 / o.omega * std::sin(o.omega * n * o.w.settings.dt);   // v(0) = v0 at x = 0
         e.push_back(std::abs(o.w.balls[1].position.x() - o.rest - exact) / (v0 / o.omega));
-        errs.emplace_back(std::log10(wdt), std::log10(e.back()));
+        errs.emplace_back(wdt, e.back());
     }
 
     // ## Comparison
@@ -59,10 +59,10 @@ CaseResult elastic_convergence_order(const CaseContext& ctx)
     r.checks.push_back(relative_check("error at omega dt = 0.0125 vs (omega dt)^2 |sin(wT)/8 + wT cos(wT)/24|", lead,
                                       e.back(), 0.01));
     Points slope;
-    for (const auto& pt : errs) slope.emplace_back(pt.first, std::log10(e.back()) + 2.0 * (pt.first - std::log10(wdt)));
+    for (const auto& pt : errs) slope.emplace_back(pt.first, e.back() * std::pow(pt.first / wdt, 2.0));
     figure(ctx, r, "convergence.png",
-           {"Leapfrog convergence at omega T = 10", "log10(omega dt)", "log10(|x - x_exact| / amplitude)",
-            {series("engine", errs, "linespoints pt 7"), series("slope 2", slope, "lines dt 2")}, 1.0, 1.0});
+           {"Leapfrog convergence at omega T = 10", "omega dt [-]", "|x - x_exact| / amplitude [-]",
+            {series("engine", errs, "linespoints pt 7"), series("slope 2", slope, "lines dt 2")}, 1.0, 1.0, true, true});
     r.summary = "Error of x(T) at omega dt = 0.2, 0.1, 0.05, 0.025, 0.0125: order " + format_number(order) + ".";
     return r;
 }

@@ -78,7 +78,7 @@ CaseResult elastic_stability_limit(const CaseContext& ctx)
                 break;
             }
             largest = std::max(largest, disp);
-            if (n % 10 == 0) amp.emplace_back(n, std::log10(std::max(disp, 1e-300)));
+            if (n % 10 == 0 && disp > 0.0) amp.emplace_back(n, disp);
         }
 
         // ## Comparison
@@ -96,7 +96,7 @@ CaseResult elastic_stability_limit(const CaseContext& ctx)
         curves.push_back(series(format_number(fraction) + " x 2/omega_max", amp));
     }
     figure(ctx, r, "stability.png",
-           {"Free ball on one bond: all modes excited", "step", "log10(|u| / (|v0|/omega_max))", curves, 1.0, 1.0});
+           {"Free ball on one bond: all modes excited", "step", "|u| / (|v0|/omega_max) [-]", curves, 1.0, 1.0, false, true});
     r.summary = "omega_max from the 6-DOF stiffness of the ball on one bond (axial, twist, shear-rotation blocks).";
     return r;
 }
