@@ -85,7 +85,7 @@ Frame frame_of(const PlotSpec& spec)
     if (!std::isfinite(f.x0)) return Frame{};
     for (auto [lo, hi, log] : {std::tuple{&f.x0, &f.x1, f.log_x}, std::tuple{&f.y0, &f.y1, f.log_y}}) {
         if (log) {   // whole decades, so that at least two labelled ticks show, none on a point
-            *lo = std::floor(*lo - 0.05), *hi = std::ceil(*hi + 0.05);
+            *lo = std::floor(*lo - 0.1), *hi = std::ceil(*hi + 0.1);
             continue;
         }
         const double pad = *hi > *lo ? 0.05 * (*hi - *lo) : std::max(0.5, 0.1 * std::abs(*lo));
@@ -153,7 +153,16 @@ std::string gnuplot_script(const PlotSpec& spec, const std::filesystem::path& ou
     g << "set xlabel " << quoted(spec.x_label) << "\nset ylabel " << quoted(spec.y_label) << "\n";
     g << "set grid\n";
     const std::string key = legend_position(spec);
-    g << "set key " << (key == "below" ? "below center horizontal" : key) << " box opaque\n";
+    if (key == "below") {   // under the x label: gnuplot leaves the legend's rows no room of their own
+        std::size_t longest = 0, lines = 0;
+        for (const PlotSeries& s : spec.series)
+            if (!s.points.empty()) longest = std::max(longest, s.title.size()), ++lines;
+        const std::size_t column_px = static_cast<std::size_t>(static_cast<double>(longest + key_sample_chars) * char_px);
+        const std::size_t columns = std::max<std::size_t>(1, 860 / std::max<std::size_t>(1, column_px));
+        g << "set key below center horizontal box opaque\nset bmargin " << 4 + (lines + columns - 1) / columns << "\n";
+    } else {
+        g << "set key " << key << " box opaque\n";
+    }
     // Log axes: decades labelled 1e7, 1e8 ... (plain numbers between 0.001 and 10000), minor ticks between.
     const auto pts = plotted(spec);
     for (const auto& [on, axis] : {std::pair{spec.log_x, 'x'}, std::pair{spec.log_y, 'y'}}) {

@@ -42,7 +42,7 @@ struct PlotSpec {
 
 // The legend position "auto" resolves to for this figure: the first of top left, top right,
 // bottom right, bottom left whose legend box holds no plotted point, line or error bar, else
-// "below" (under the plot, outside the axes).
+// "below" (under the x label, the bottom margin widened to hold it).
 std::string legend_position(const PlotSpec& spec);
 
 // The gnuplot commands (terminal, labels, axes, legend, plot command, inline data) that draw

@@ -139,7 +139,8 @@ TEST(Plots, LegendGoesWhereTheDataAreNot)
     EXPECT_EQ(legend_position(tall), "top right");
     p.series[0] = {"corners", {{0.0, 0.0}, {0.0, 1.0}, {1.0, 0.0}, {1.0, 1.0}}, "points"};
     EXPECT_EQ(legend_position(p), "below");     // every corner holds data
-    EXPECT_NE(gnuplot_script(p, "out.png").find("set key below"), std::string::npos);
+    EXPECT_NE(gnuplot_script(p, "out.png").find("set key below center horizontal box opaque\nset bmargin 5\n"),
+              std::string::npos);   // one legend row under the x label
     // the main job's uniaxial figure: the radial curve (negative strain) rises to the top left
     const Scene s = read_scene(test::source_path("paper/scenes/dense_graded.toml").string());
     std::vector<LabRecord> rec;

@@ -10,11 +10,19 @@ namespace adem::verify {
 void figure(const CaseContext& ctx, CaseResult& r, const std::string& file, const PlotSpec& spec)
 {
     const auto png = ctx.output_dir / file;
+    auto not_drawn = [&](const std::string& why) {   // appended piece by piece (GCC 12 -Wrestrict false alarm)
+        if (!r.summary.empty()) r.summary += ' ';
+        r.summary += "(figure ";
+        r.summary += file;
+        r.summary += " not drawn: ";
+        r.summary += why;
+        r.summary += ')';
+    };
     try {
         if (plot_lines(png, spec)) r.figures.push_back(png);
-        else r.summary += (r.summary.empty() ? "" : " ") + std::string("(figure ") + file + " not drawn: no series has a point)";
+        else not_drawn("no series has a point");
     } catch (const std::exception& e) {
-        r.summary += (r.summary.empty() ? "" : " ") + std::string("(figure ") + file + " not drawn: " + e.what() + ")";
+        not_drawn(e.what());
     }
 }
 

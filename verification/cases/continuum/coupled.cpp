@@ -259,7 +259,7 @@ CaseResult coupled_at(const CaseContext& ctx, const CoupledSize& size)
     p.series.push_back(series("continuum fitted to loading and unloading (CVODE)", zip(t_all, s_fit), "lines"));
     p.series.push_back(series("continuum fitted to loading alone (CVODE)", zip(t_all, s_load), "lines dt 3"));
     p.series.push_back(series("continuum, affine prediction (CVODE)", zip(t_all, s_aff), "lines dt 2"));
-    p.key = "bottom left";
+    p.note = time_scaling_note(scene.time_scale);
     figure(ctx, r, "coupled_uniaxial.png", p);
     PlotSpec q{"Coupled check: creep under " + format("%.0f", cs.stress * 1e-3) + " kPa (ramp " + format("%.0f", tr * 1e3) + " ms)",
                "time from the start of the ramp [ms]", "axial strain [1e-3]", {}, 1e3, 1e3};
@@ -267,6 +267,7 @@ CaseResult coupled_at(const CaseContext& ctx, const CoupledSize& size)
     q.series.push_back(series("predicted by the fit to loading and unloading (CVODE)", zip(creep.t, e_fit), "lines"));
     q.series.push_back(series("predicted by the fit to loading alone (CVODE)", zip(creep.t, e_load), "lines dt 3"));
     q.series.push_back(series("continuum, affine prediction (CVODE)", zip(creep.t, e_aff), "lines dt 2"));
+    q.note = p.note;
     figure(ctx, r, "coupled_creep.png", q);
     return r;
 }

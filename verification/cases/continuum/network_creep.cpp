@@ -73,6 +73,7 @@ constexpr double net_tau_m = 2e-2;      // eta1 / E1 [s]
 constexpr double net_tau_k = 5e-3;      // eta2 / E2 [s]
 constexpr double bond_ratio = 2.5;      // n_b [-]
 constexpr double bond_lambda = 0.5;     // radius multiplier [-]
+constexpr double mastic_time_scale = 1e-2;   // the scene's scene.time_scale: the times above stand for 100 x longer [-]
 constexpr double unbreakable = 1e12;    // bond strengths [Pa]
 
 // The mixed network: a random half of the bonds elastic (the coarse level suffices, its
@@ -288,6 +289,7 @@ CaseResult network_creep_at(const CaseContext& ctx, const NetworkCreepSize& size
     std::vector<double> uf, um;
     for (std::size_t i = 0; i < fine.t.size(); ++i) uf.push_back(fine.u[i] / fine.scale);
     for (std::size_t i = 0; i < mixed.t.size(); ++i) um.push_back(mixed.u[i] / mixed.scale);
+    p.note = time_scaling_note(mastic_time_scale);
     p.series.push_back(series("micro shape K_m J * dS (one bond's normal channel)", zip(fine.t, fine.shape), "lines"));
     p.series.push_back(series("DEM, Burger's bonds only (/ fitted scale)", zip(fine.t, uf), "lines dt 2"));
     p.series.push_back(series("DEM, half the bonds elastic (/ fitted scale)", zip(mixed.t, um), "lines"));
