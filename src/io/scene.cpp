@@ -973,10 +973,11 @@ Scene scene_of(const toml::table& root, const std::string& text, const std::stri
         r.problem("test", "", "needs a [specimen] table (the [[test]]s run on a prepared specimen)");
     }
     if (const toml::table* t = r.table(root, "", "scene", true)) {
-        r.known_keys(*t, "scene", {"name", "description"});
+        r.known_keys(*t, "scene", {"name", "description", "time_scale"});
         const auto name = r.text(*t, "scene", "name", true);
         s.name = name.value_or("");
         s.description = r.text(*t, "scene", "description", false).value_or("");
+        s.time_scale = r.number(*t, "scene", "time_scale", false, "-", positive).value_or(1.0);
         if (const std::string why = file_name_rule(s.name); name && !why.empty())
             r.problem("scene.name", quoted_text(s.name), why);
     }
@@ -984,9 +985,9 @@ Scene scene_of(const toml::table& root, const std::string& text, const std::stri
     if (from_specimen) {   // the saved World first: [run] and [output] read on top of it
         const bool loaded = read_start(r, root, s);
         const RunInput run = read_run(r, root, s, false, true);
-        if (loaded && r.ok()) read_output(r, root, s);
-        if (loaded && r.ok()) read_servos(r, root, s);
-        if (loaded && r.ok()) read_schedule(r, root, s, {});
+        read_output(r, root, s, loaded, loaded);      // ball and bond ids refer to the saved World
+        if (loaded) read_servos(r, root, s);          // walls by name: the saved World's
+        if (loaded) read_schedule(r, root, s, {});
         r.finish();
         s.key_units = r.units();
         s.steps = run.steps.value_or(0);
@@ -1112,7 +1113,9 @@ that become file names (scene.name, output.stem, [[test]] name) are one file nam
 at most 200 bytes (output.stem + "_" + test name too), not "." or "..", without '/', '\',
 ':', NUL or control characters. `run --set KEY=VALUE` changes any key (path as in messages).
 
-[scene]            name (string, required: output file stem), description
+[scene]            name (string, required: output file stem), description, time_scale [-] (default 1:
+                   simulated times are laboratory times x time_scale, viscosities scaled alike; figures
+                   state the laboratory equivalent)
 [run]              steps (int >= 1) | duration [s]     -- exactly one
                    dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (theory.md §7.3),
                                                           <= 1 unless allow_unstable_dt

@@ -5,9 +5,11 @@
 #include "io/hdf5_file.hpp"
 #include "io/scene.hpp"
 #include "io/study_file.hpp"
+#include "io/text_file.hpp"
 #include "support/cli.hpp"
 #include "support/scene_support.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -227,6 +229,15 @@ TEST(InputOverlap, EveryShippedSceneChecks)
     for (const char* folder : {"verification/scenes", "paper/scenes"})
         for (const auto& e : fs::directory_iterator(test::source_path(folder))) {
             const test::CliResult r = test::run_cli("check " + test::quoted(e.path()), dir);
+            if (read_input_file(e.path()).find("\n[start]\n") != std::string::npos) {
+                // A scene that starts from a saved specimen (results/..._specimen.h5 of the main
+                // job) checks in a fresh directory with that file as its one problem.
+                EXPECT_EQ(r.exit_code, 2) << e.path() << "\n" << r.output;
+                EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+                EXPECT_NE(r.output.find("start.specimen"), std::string::npos) << r.output;
+                EXPECT_NE(r.output.find("no such file"), std::string::npos) << r.output;
+                continue;
+            }
             EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.output;
         }
 }

@@ -183,8 +183,9 @@ TEST(InputFuzz, EveryKeyOfTheShippedScenesRefusesHostileValuesWithOneLine)
         leaves(base, "", keys);
         for (const std::string& key : keys) {
             const std::string last = key.substr(key.rfind('.') + 1);
-            if (!key.starts_with("materials."))
+            if (!key.starts_with("materials.")) {
                 EXPECT_NE(reference.find(last), std::string::npos) << key << " is not in scene-help";
+            }
             const std::string entry = key.substr(0, key.rfind('.'));
             for (const char* value : hostile) {
                 const toml::table v = toml::parse(std::string("v = ") + value);
@@ -198,7 +199,9 @@ TEST(InputFuzz, EveryKeyOfTheShippedScenesRefusesHostileValuesWithOneLine)
                 const bool number = old && (old->is_integer() || old->is_floating_point());
                 const bool wrong_type = value[0] == '"' || value[0] == '{' || value[0] == '[';
                 const bool non_finite = std::string(value).find("inf") != std::string::npos || std::string(value) == "nan";
-                if (number && (wrong_type || non_finite)) EXPECT_FALSE(o.accepted) << what;
+                if (number && (wrong_type || non_finite)) {
+                    EXPECT_FALSE(o.accepted) << what;
+                }
                 if (o.accepted) continue;
                 std::string all;
                 for (const Problem& p : o.problems) all += " | " + p.field + " = " + p.value + ": " + p.allowed;
