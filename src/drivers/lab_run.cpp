@@ -52,6 +52,39 @@ void write_summary(const fs::path& path, const std::vector<LabSummaryRow>& rows)
     write_csv(path, {"test", "quantity", "value", "unit"}, cells);
 }
 
+// A test's length in steps is known only once the specimen's time step is. Each [[test]]
+// that would take more than its max_steps (lab/lab_tests.hpp) is refused here, naming its
+// key, before any test runs: not run for hours until max_steps stops it. Upper bounds: a
+// uniaxial test loads over target_strain / (strain_rate dt) steps and unloads over at
+// most as many; a creep test takes (ramp_time + duration) / dt.
+void check_test_lengths(const Scene& s, double dt)
+{
+    std::vector<Problem> problems;
+    const auto refuse = [&](const std::string& key, double value, const std::string& how, double steps,
+                            std::int64_t max_steps) {
+        if (steps <= static_cast<double>(max_steps)) return;   // NaN and inf are refused too
+        problems.push_back({key, format_number(value),
+                            how + " at the specimen's dt = " + format_number(dt) + " s takes about " +
+                                format_number(steps) + " steps; a test may take at most " +
+                                format_number(static_cast<double>(max_steps))});
+    };
+    for (std::size_t i = 0; i < s.tests.size(); ++i) {
+        const LabTest& t = s.tests[i];
+        const std::string path = "test[" + std::to_string(i) + "]";
+        if (t.kind == LabTest::Kind::uniaxial) {
+            const UniaxialSpec& u = t.uniaxial;
+            const double steps = (u.unload ? 2.0 : 1.0) * u.target_strain / (u.strain_rate * dt);
+            refuse(path + ".strain_rate", u.strain_rate, "with target_strain = " + format_number(u.target_strain),
+                   steps, u.max_steps);
+        } else if (t.kind == LabTest::Kind::creep) {
+            const CreepSpec& c = t.creep;
+            refuse(path + ".duration", c.duration, "with ramp_time = " + format_number(c.ramp_time) + " s",
+                   (c.ramp_time + c.duration) / dt, c.max_steps);
+        }
+    }
+    if (!problems.empty()) throw InputError(s.path, std::move(problems));
+}
+
 World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary& summary, std::vector<LabSummaryRow>& rows,
                             bool verbose, bool progress)
 {
@@ -124,6 +157,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
                                                : fs::path(s.specimen_file);
     const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose, options.progress);
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
+    check_test_lengths(s, specimen.settings.dt);
 
     std::map<std::string, std::string> provenance = {
         {"scene_path", s.path}, {"scene_name", s.name}, {"seed", std::to_string(s.seed)},

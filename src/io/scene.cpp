@@ -1106,7 +1106,8 @@ std::string scene_reference()
     return R"(Scene file reference (TOML). SI units. Unknown keys are errors, and so are keys a table
 ignores in the mode it is in (axis/below/above beside ids, any key beside bonds.law = "none").
 Limits, checked before anything is built: an integer key holds at most 2147483647 (steps
-10000000000, seeds 2^63 - 1); a run at most 1e10 steps (run.steps, or run.duration / dt); a
+10000000000, seeds 2^63 - 1); a run at most 1e10 steps (run.steps, or run.duration / dt), a
+[[test]] at most 1e8 (checked once the specimen's dt is known, before any test runs); a
 scene at most 2e6 balls (about 4 kB each, measured: about 8 GB), counted before they are made
 (a [specimen]: an upper bound, each grading interval filled with its smallest size). Names
 that become file names (scene.name, output.stem, [[test]] name) are one file name: non-empty,

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -124,6 +125,25 @@ TEST(LabScene, SnapshotEveryIsHonouredByEachTest)
     const std::size_t uniaxial_count = snapshot_count(dir / "out" / "small_uniaxial.xdmf");
     EXPECT_GE(uniaxial_count, uniaxial_at_least);
     EXPECT_LE(uniaxial_count, uniaxial_at_least + 1);
+}
+
+// A [[test]] whose length in steps is known only once the specimen's time step is: a
+// creep hold of 1e300 s, or a uniaxial strain rate of 1e-300 /s, is refused before any test
+// runs (exit 2, one line per test naming its key), not run until max_steps ends it.
+TEST(LabScene, ATestOfTooManyStepsIsRefusedBeforeAnyTestRuns)
+{
+    const auto dir = test::scratch_dir("lab_scene_test_length");
+    std::string text = small_scene;
+    text.replace(text.find("duration = 1.0e-3"), 17, "duration = 1.0e300");
+    text.replace(text.find("strain_rate = 1.0"), 17, "strain_rate = 1.0e-300");
+    std::ofstream(dir / "small.toml") << text;
+    const test::CliResult r = test::run_cli("run -q small.toml", dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("test[0].strain_rate"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("test[1].duration"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 2) << r.output;
+    for (const char* f : {"small_uniaxial.h5", "small_uniaxial.csv", "small_creep.h5", "small_summary.csv"})
+        EXPECT_FALSE(std::filesystem::exists(dir / "out" / f)) << f;
 }
 
 using test::problems_of;
