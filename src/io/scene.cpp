@@ -1114,9 +1114,10 @@ that become file names (scene.name, output.stem, [[test]] name) are one file nam
 at most 200 bytes (output.stem + "_" + test name too), not "." or "..", without '/', '\',
 ':', NUL or control characters. `run --set KEY=VALUE` changes any key (path as in messages).
 
-[scene]            name (string, required: output file stem), description, time_scale [-] (default 1:
-                   simulated times are laboratory times x time_scale, viscosities scaled alike; figures
-                   state the laboratory equivalent)
+[scene]            name (string, required: output file stem), description, time_scale [-] (default 1):
+                   declares the time scaling the scene's own constants carry (simulated times are
+                   laboratory times x time_scale, viscosities scaled alike); the program scales nothing
+                   by it, figures state the laboratory equivalent
 [run]              steps (int >= 1) | duration [s]     -- exactly one
                    dt [s] | dt_safety [-]              -- exactly one; dt_safety x estimated limit (theory.md §7.3),
                                                           <= 1 unless allow_unstable_dt
