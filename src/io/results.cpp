@@ -460,15 +460,17 @@ void ResultWriter::add_history_row(const std::vector<double>& row)
 {
     Impl& m = *impl_;
     require(m.history_begun && !m.finished, "add_history_row before begin_history or after finish");
-    require(row.size() == m.columns.size(), "history row " + std::to_string(m.history_rows) + " has "
-                                                + std::to_string(row.size()) + " values for "
-                                                + std::to_string(m.columns.size()) + " columns");
-    const std::int64_t step = m.step_column < row.size() && std::isfinite(row[m.step_column])
-                                  ? static_cast<std::int64_t>(row[m.step_column])
-                                  : m.history_rows;
-    for (std::size_t j = 0; j < row.size(); ++j)
+    if (row.size() != m.columns.size())   // the message is built only when it is needed: this runs every step
+        require(false, "history row " + std::to_string(m.history_rows) + " has " + std::to_string(row.size())
+                           + " values for " + std::to_string(m.columns.size()) + " columns");
+    for (std::size_t j = 0; j < row.size(); ++j) {
+        if (std::isfinite(row[j])) continue;
+        const std::int64_t step = m.step_column < row.size() && std::isfinite(row[m.step_column])
+                                      ? static_cast<std::int64_t>(row[m.step_column])
+                                      : m.history_rows;
         check_finite(row[j], step, "history column " + m.columns[j].name
                                        + (m.step_column < row.size() ? "" : " (row " + std::to_string(m.history_rows) + ")"));
+    }
     m.csv_row(row.data());
     m.rows_sum.add(row.data(), row.size() * sizeof(double));
     m.rows_out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(double)));
