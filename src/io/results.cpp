@@ -16,6 +16,8 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <limits>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -54,7 +56,77 @@ Snapshot snapshot_of(const World& w)
             s.bond_tau_max.push_back(Law::tau_max(bond.params, bond.state));
         }
     });
+    for_each_contact_set(w, [&](const auto& set) {   // the force network: contacts that touch
+        using Law = typename LawOf<typename std::decay_t<decltype(set)>::value_type>::type;
+        for (const auto& c : set) {
+            const Ball& a = w.balls[c.a];
+            const Ball& b = w.balls[c.b];
+            const double overlap = a.radius + b.radius - (b.position - a.position).norm();   // theory.md §0.2
+            if (!(overlap > 0.0)) continue;
+            const ContactForce f = Law::force(c.params, c.state, overlap);
+            s.contact_pair.emplace_back(c.a, c.b);
+            s.contact_force_n.push_back(f.normal);
+            s.contact_force_s.push_back(f.shear);
+        }
+    });
+    for (std::size_t k = 0; k < w.walls.size(); ++k) {
+        const Wall& x = w.walls[k];
+        s.wall_name.push_back(x.name);
+        s.wall_kind.push_back(x.kind == Wall::Kind::plane ? 0 : 1);
+        s.wall_point.push_back(x.point);
+        s.wall_direction.push_back(x.direction);
+        s.wall_radius.push_back(x.kind == Wall::Kind::plane ? 0.0 : x.radius);
+        s.wall_velocity.push_back(x.velocity);
+        s.wall_force.push_back(x.force);
+        add_wall_surface(s, static_cast<int>(k), x, s.position, s.radius);
+    }
+    s.breakages = w.breakages.size();
     return s;
+}
+
+void add_wall_surface(Snapshot& s, int wall, const Wall& w, const std::vector<Vec3>& centres,
+                      const std::vector<double>& radii, int segments)
+{
+    if (centres.empty()) return;
+    const Vec3 e = w.direction.normalized();
+    const Vec3 e1 = e.unitOrthogonal();
+    const Vec3 e2 = e.cross(e1);   // e1 x e2 = e
+    const auto base = static_cast<int>(s.wall_vertex.size());
+    const auto extent = [&](const Vec3& axis, double& lo, double& hi) {   // of the balls, along axis
+        lo = std::numeric_limits<double>::infinity();
+        hi = -lo;
+        for (std::size_t i = 0; i < centres.size(); ++i) {
+            const double t = (centres[i] - w.point).dot(axis);
+            lo = std::min(lo, t - radii[i]);
+            hi = std::max(hi, t + radii[i]);
+        }
+        const double margin = 0.05 * (hi - lo);
+        lo -= margin;
+        hi += margin;
+    };
+    if (w.kind == Wall::Kind::plane) {   // corners counter-clockwise about e, which points to the balls
+        double a0, a1, b0, b1;
+        extent(e1, a0, a1);
+        extent(e2, b0, b1);
+        for (const auto& [a, b] : {std::pair{a0, b0}, {a1, b0}, {a1, b1}, {a0, b1}})
+            s.wall_vertex.push_back(w.point + a * e1 + b * e2);
+        s.wall_quad.push_back({base, base + 1, base + 2, base + 3});
+        s.quad_wall.push_back(wall);
+        return;
+    }
+    double z0, z1;   // the tube: vertex 2j at (theta_j, z0), 2j+1 at (theta_j, z1)
+    extent(e, z0, z1);
+    for (int j = 0; j < segments; ++j) {
+        const double theta = 2.0 * std::numbers::pi * j / segments;
+        const Vec3 radial = w.radius * (std::cos(theta) * e1 + std::sin(theta) * e2);
+        s.wall_vertex.push_back(w.point + radial + z0 * e);
+        s.wall_vertex.push_back(w.point + radial + z1 * e);
+    }
+    for (int j = 0; j < segments; ++j) {   // counter-clockwise seen from the axis (inside)
+        const int here = base + 2 * j, next = base + 2 * ((j + 1) % segments);
+        s.wall_quad.push_back({here, here + 1, next + 1, next});
+        s.quad_wall.push_back(wall);
+    }
 }
 
 namespace {
@@ -113,10 +185,30 @@ void check_snapshot(const Snapshot& s)
                 && s.bond_moment_s.size() == m && s.bond_sigma_max.size() == m
                 && s.bond_tau_max.size() == m,
             "snapshot of step " + std::to_string(s.step) + ": bond arrays differ in length");
-    for (const auto& [a, b] : s.bond_pair)
-        require(a >= 0 && b >= 0 && static_cast<std::size_t>(a) < n && static_cast<std::size_t>(b) < n,
-                "snapshot of step " + std::to_string(s.step) + ": bond (" + std::to_string(a) + ", "
-                    + std::to_string(b) + ") names a ball outside 0.." + std::to_string(n));
+    const std::string of = "snapshot of step " + std::to_string(s.step) + ": ";
+    const auto check_pairs = [&](const std::vector<std::pair<BallId, BallId>>& pairs, const char* what) {
+        for (const auto& [a, b] : pairs)
+            require(a >= 0 && b >= 0 && static_cast<std::size_t>(a) < n && static_cast<std::size_t>(b) < n,
+                    of + what + " (" + std::to_string(a) + ", " + std::to_string(b) + ") names a ball outside 0.."
+                        + std::to_string(n));
+    };
+    check_pairs(s.bond_pair, "bond");
+    const std::size_t c = s.contact_pair.size();
+    require(s.contact_force_n.size() == c && s.contact_force_s.size() == c, of + "contact arrays differ in length");
+    check_pairs(s.contact_pair, "contact");
+    const std::size_t w = s.wall_name.size();
+    require(s.wall_kind.size() == w && s.wall_point.size() == w && s.wall_direction.size() == w
+                && s.wall_radius.size() == w && s.wall_velocity.size() == w && s.wall_force.size() == w,
+            of + "wall arrays differ in length");
+    require(s.quad_wall.size() == s.wall_quad.size(), of + "wall quads and their walls differ in length");
+    for (std::size_t q = 0; q < s.wall_quad.size(); ++q) {
+        require(s.quad_wall[q] >= 0 && static_cast<std::size_t>(s.quad_wall[q]) < w,
+                of + "wall quad " + std::to_string(q) + " names a wall outside 0.." + std::to_string(w));
+        for (int v : s.wall_quad[q])
+            require(v >= 0 && static_cast<std::size_t>(v) < s.wall_vertex.size(),
+                    of + "wall quad " + std::to_string(q) + " names a vertex outside 0.."
+                        + std::to_string(s.wall_vertex.size()));
+    }
 }
 
 // Names become HDF5 link names and CSV header fields.
@@ -167,6 +259,20 @@ void check_snapshot_finite(const Snapshot& s)
         check_finite(s.bond_sigma_max[k], s.step, "the snapshot's sigma_max" + bond);
         check_finite(s.bond_tau_max[k], s.step, "the snapshot's tau_max" + bond);
     }
+    for (std::size_t k = 0; k < s.contact_pair.size(); ++k) {
+        const std::string contact = " of contact " + std::to_string(s.contact_pair[k].first) + "-"
+                                    + std::to_string(s.contact_pair[k].second);
+        check_finite(s.contact_force_n[k], s.step, "the snapshot's force_n" + contact);
+        check_finite(s.contact_force_s[k], s.step, "the snapshot's force_s" + contact);
+    }
+    for (std::size_t k = 0; k < s.wall_name.size(); ++k) {
+        const std::string wall = " of wall " + s.wall_name[k];
+        check_finite(s.wall_point[k], s.step, "the snapshot's point" + wall);
+        check_finite(s.wall_velocity[k], s.step, "the snapshot's velocity" + wall);
+        check_finite(s.wall_force[k], s.step, "the snapshot's force" + wall);
+    }
+    for (std::size_t k = 0; k < s.wall_vertex.size(); ++k)
+        check_finite(s.wall_vertex[k], s.step, "the snapshot's wall vertex " + std::to_string(k));
 }
 
 // An identifier of one run, written into its files: the time, the process and a clock tick.
@@ -335,9 +441,53 @@ void ResultWriter::add_snapshot(const Snapshot& s)
     put(d, "tau_max", s.bond_tau_max, "Pa", "largest shear stress on the bond rim (seed Eq. 7)");
     bonds.close("H5Gclose", "/snapshots/" + name + "/bonds");
 
+    const std::size_t c = s.contact_pair.size();
+    h5::Id contacts = h5::create_group(snap.get(), "contacts");
+    const hid_t t = contacts.get();
+    std::vector<std::int32_t> contact_pair;
+    contact_pair.reserve(2 * c);
+    for (const auto& [a, bb] : s.contact_pair) contact_pair.insert(contact_pair.end(), {a, bb});
+    h5::write_dataset<std::int32_t>(t, "pair", contact_pair, {c, 2}, "-");
+    h5::write_meaning(t, "pair", "ball ids (a, b) of each ball-ball contact that touches (overlap > 0), a < b; "
+                                 "its normal n points from a to b");
+    put(t, "force_n", s.contact_force_n, "N", "normal contact force on ball a, compression positive");
+    put3(t, "force_s", s.contact_force_s, "N", "shear contact force on ball a, in the contact plane");
+    contacts.close("H5Gclose", "/snapshots/" + name + "/contacts");
+
+    const std::size_t q = s.wall_quad.size();
+    h5::Id walls = h5::create_group(snap.get(), "walls");
+    const hid_t g = walls.get();
+    h5::write_strings(g, "name", s.wall_name, "-");
+    h5::write_meaning(g, "name", "name of each wall, in wall order (wall index 0..W-1)");
+    std::vector<std::int32_t> kind(s.wall_kind.begin(), s.wall_kind.end());
+    put(g, "kind", kind, "-", "0: plane (platen), 1: inside of a cylinder (mould)");
+    put3(g, "point", s.wall_point, "m", "plane: a point on it; cylinder: a point on its axis");
+    put3(g, "direction", s.wall_direction, "-", "plane: unit normal towards the balls; cylinder: unit axis");
+    put(g, "radius", s.wall_radius, "m", "cylinder: inner radius; plane: 0");
+    put3(g, "velocity", s.wall_velocity, "m/s", "prescribed translation velocity of the wall");
+    put3(g, "force", s.wall_force, "N", "force the balls exert on the wall (its reaction), last step");
+    put3(g, "vertices", s.wall_vertex, "m", "vertices of the surface drawn for the walls (not part of the model: "
+                                           "a plane is infinite, drawn over the balls' extent)");
+    std::vector<std::int32_t> quads, quad_wall(s.quad_wall.begin(), s.quad_wall.end());
+    std::vector<Vec3> quad_force, quad_velocity;
+    quads.reserve(4 * q);
+    for (std::size_t k = 0; k < q; ++k) {
+        quads.insert(quads.end(), s.wall_quad[k].begin(), s.wall_quad[k].end());
+        quad_force.push_back(s.wall_force[static_cast<std::size_t>(s.quad_wall[k])]);
+        quad_velocity.push_back(s.wall_velocity[static_cast<std::size_t>(s.quad_wall[k])]);
+    }
+    h5::write_dataset<std::int32_t>(g, "quads", quads, {q, 4}, "-");
+    h5::write_meaning(g, "quads", "vertex rows of each quadrilateral of the drawn surface, counter-clockwise seen "
+                                  "from the balls (the XDMF connectivity)");
+    put(g, "quad_wall", quad_wall, "-", "wall index of each quadrilateral");
+    put3(g, "quad_force", quad_force, "N", "force on the quadrilateral's wall (the whole wall's, repeated per facet)");
+    put3(g, "quad_velocity", quad_velocity, "m/s", "velocity of the quadrilateral's wall");
+    walls.close("H5Gclose", "/snapshots/" + name + "/walls");
+    h5::write_attribute(snap.get(), "breakages", static_cast<std::int64_t>(s.breakages));
+
     snap.close("H5Gclose", "/snapshots/" + name);
     impl_->flush();
-    impl_->written.push_back({s.step, s.time, n, m});
+    impl_->written.push_back({s.step, s.time, n, m, c, s.wall_vertex.size(), q, s.breakages});
 }
 
 void ResultWriter::begin_history(const std::vector<HistoryColumn>& columns)
@@ -427,6 +577,15 @@ void ResultWriter::resume(const fs::path& checkpoint, const CheckpointInfo::RunP
             x.time = h5::read_double_attribute(snap.get(), "time");
             x.balls = static_cast<std::size_t>(h5::dataset_info(snap.get(), "balls/radius").dims.at(0));
             x.bonds = static_cast<std::size_t>(h5::dataset_info(snap.get(), "bonds/force_n").dims.at(0));
+            const auto rows = [&](const char* set) {   // a snapshot of an older build may lack the group
+                return h5::exists(snap.get(), set) ? static_cast<std::size_t>(h5::dataset_info(snap.get(), set).dims.at(0))
+                                                   : std::size_t{0};
+            };
+            x.contacts = rows("contacts/force_n");
+            x.wall_vertices = rows("walls/vertices");
+            x.wall_quads = rows("walls/quads");
+            if (h5::has_attribute(snap.get(), "breakages"))
+                x.breakages = static_cast<std::size_t>(h5::read_int_attribute(snap.get(), "breakages"));
             m.steps.insert(x.step);
             m.written.push_back(x);
         }
@@ -549,6 +708,9 @@ void ResultWriter::finish(const std::vector<Breakage>& breakages)
     put(g, "mode", mode, "-", "0 none, 1 tension, 2 shear, 3 both");
     put(g, "sigma_max", sigma, "Pa", "largest tensile rim stress at breakage, tension positive");
     put(g, "tau_max", tau, "Pa", "largest shear rim stress at breakage");
+    std::vector<std::int32_t> id(k);
+    for (std::size_t i = 0; i < k; ++i) id[i] = static_cast<std::int32_t>(i);
+    put(g, "id", id, "-", "row 0..K-1 (the XDMF vertex connectivity of the broken bonds)");
     brk.close("H5Gclose", "/breakages");
 
     {
@@ -558,7 +720,7 @@ void ResultWriter::finish(const std::vector<Breakage>& breakages)
     }
     m.snapshots.close("H5Gclose", "/snapshots");
     h5::close_file(m.file, partial_path(h5_path()));
-    write_xdmf(partial_path(xdmf_path()), h5_path().filename().string(), m.written);
+    write_xdmf(partial_path(xdmf_path()), h5_path().filename().string(), m.written, k);
 
     // NAME.h5 last: the set is complete once NAME.h5 is there, and it names its CSV by checksum.
     for (const fs::path& p : {csv_path(), xdmf_path(), h5_path()}) fs::rename(partial_path(p), p);

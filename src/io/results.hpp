@@ -16,8 +16,15 @@
 //       id (N, 0..N-1: the XDMF vertex connectivity)
 //       bonds/pair (M x 2, ball ids), force_n (M) [N], force_s (M x 3) [N],
 //       moment_n (M) [N m], moment_s (M x 3) [N m], sigma_max (M) [Pa], tau_max (M) [Pa]
+//       contacts/pair (C x 2), force_n (C) [N], force_s (C x 3) [N]: the ball-ball contacts
+//           that touch (the contact force network)
+//       walls/name (W), kind (W: 0 plane, 1 cylinder), point, direction (W x 3), radius (W) [m],
+//           velocity (W x 3) [m/s], force (W x 3) [N]; the surface drawn for ParaView:
+//           vertices (P x 3) [m], quads (Q x 4), quad_wall (Q), quad_force (Q x 3) [N],
+//           quad_velocity (Q x 3) [m/s]
+//       attribute breakages: how many rows of /breakages had happened by this step
 //   /breakages/step, time, a, b, point (K x 3), mode (0 none,1 tension,2 shear,3 both),
-//       sigma_max, tau_max
+//       sigma_max, tau_max, id (0..K-1: the XDMF vertex connectivity)
 // Types: doubles IEEE f64 LE; ids, pair, fixed i32; step i64; mode u8. Every dataset
 // with a unit carries a "units" string attribute. Strings are variable-length UTF-8.
 // /snapshots and /history keep link creation order (column order of the CSV).
@@ -28,6 +35,7 @@
 #include "io/history.hpp"
 #include "world/world.hpp"
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -46,7 +54,27 @@ struct Snapshot {
     std::vector<std::pair<BallId, BallId>> bond_pair;
     std::vector<double> bond_force_n, bond_moment_n, bond_sigma_max, bond_tau_max;
     std::vector<Vec3> bond_force_s, bond_moment_s;
+    // The ball-ball contacts that touch (U_n > 0), every contact law.
+    std::vector<std::pair<BallId, BallId>> contact_pair;
+    std::vector<double> contact_force_n;      // on a, compression positive [N]
+    std::vector<Vec3> contact_force_s;        // on a, in the contact plane [N]
+    // The walls, and a surface of quadrilaterals drawing each (wall_surface()).
+    std::vector<std::string> wall_name;
+    std::vector<int> wall_kind;               // 0 plane, 1 cylinder
+    std::vector<Vec3> wall_point, wall_direction, wall_velocity, wall_force;   // [m], [-], [m/s], [N]
+    std::vector<double> wall_radius;          // [m]
+    std::vector<Vec3> wall_vertex;            // [m]
+    std::vector<std::array<int, 4>> wall_quad;   // vertex rows, counter-clockwise seen from the balls
+    std::vector<int> quad_wall;               // the wall of each quad
+    std::size_t breakages = 0;                // entries of the breakage log by this step
 };
+
+// The surface ParaView draws for wall w of a world holding these ball centres and radii:
+// a plane is the rectangle of the plane covering every ball's shadow on it (5 % margin), a
+// cylinder the tube over the balls' axial extent in `segments` facets. Appends vertices and
+// quads to the snapshot's wall surface; nothing when there are no balls.
+void add_wall_surface(Snapshot& s, int wall, const Wall& w, const std::vector<Vec3>& centres,
+                      const std::vector<double>& radii, int segments = 48);
 
 // Takes a snapshot of the world now; velocities and spins are the synchronous v^n
 // (the stored half-step values before prepare()).

@@ -30,66 +30,123 @@ struct Writer {
     std::ostream& out;
     std::string h5;      // escaped file name
     std::string group;   // "/snapshots/<step>"
+    std::size_t breakage_rows = 0;
 
-    // rows x cols of Float/8 or Int/4; cols == 0: a 1-D dataset.
-    void data_item(const std::string& indent, const std::string& dataset, std::size_t rows,
-                   std::size_t cols, bool integer)
+    // rows x cols of Float/8, Int/4, Int/8 or UChar/1; cols == 0: a 1-D dataset.
+    // `dataset` is under `group` unless it starts with '/'.
+    void data_item(const std::string& indent, const std::string& dataset, std::size_t rows, std::size_t cols,
+                   const char* type = "Float", int precision = 8)
     {
         out << indent << "<DataItem Dimensions=\"" << rows;
         if (cols) out << ' ' << cols;
-        out << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\""
-            << (integer ? 4 : 8) << "\" Format=\"HDF\">" << h5 << ':' << group << '/' << dataset
-            << "</DataItem>\n";
+        out << "\" NumberType=\"" << type << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5 << ':'
+            << (dataset.front() == '/' ? dataset : group + '/' + dataset) << "</DataItem>\n";
     }
 
-    void attribute(const std::string& name, const std::string& set, const char* center, std::size_t rows,
-                   std::size_t cols, bool integer = false)
+    // The first `rows` rows of /breakages/<name> (of breakage_rows), as an XDMF HyperSlab:
+    // start, stride and count per dimension.
+    void breakage_item(const std::string& indent, const std::string& name, std::size_t rows, std::size_t cols,
+                       const char* type, int precision)
+    {
+        out << indent << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << rows;
+        if (cols) out << ' ' << cols;
+        out << "\" Type=\"HyperSlab\">\n"
+            << indent << "  <DataItem Dimensions=\"3 " << (cols ? 2 : 1) << "\" Format=\"XML\">"
+            << (cols ? "0 0 1 1 " : "0 1 ") << rows << (cols ? " " + std::to_string(cols) : std::string()) << "</DataItem>\n";
+        data_item(indent + "  ", "/breakages/" + name, breakage_rows, cols, type, precision);
+        out << indent << "</DataItem>\n";
+    }
+
+    void attribute(const std::string& name, const std::string& dataset, const char* center, std::size_t rows,
+                   std::size_t cols, const char* type = "Float", int precision = 8)
     {
         const std::string in = "          ";
         out << in << "<Attribute Name=\"" << name << "\" AttributeType=\"" << (cols ? "Vector" : "Scalar")
             << "\" Center=\"" << center << "\">\n";
-        data_item(in + "  ", set + "/" + name, rows, cols, integer);
+        data_item(in + "  ", dataset, rows, cols, type, precision);
         out << in << "</Attribute>\n";
     }
 
-    void geometry(std::size_t n)
+    void geometry(const std::string& dataset, std::size_t n)
     {
         out << "          <Geometry GeometryType=\"XYZ\">\n";
-        data_item("            ", "balls/position", n, 3, false);
+        data_item("            ", dataset, n, 3);
         out << "          </Geometry>\n";
+    }
+
+    void topology(const char* type, std::size_t elements, int per, const std::string& dataset, std::size_t cols)
+    {
+        out << "          <Topology TopologyType=\"" << type << "\" NumberOfElements=\"" << elements
+            << "\" NodesPerElement=\"" << per << "\">\n";
+        data_item("            ", dataset, elements, cols, "Int", 4);
+        out << "          </Topology>\n";
     }
 
     void balls(std::size_t n)
     {
-        out << "        <Grid Name=\"balls\" GridType=\"Uniform\">\n"
-            << "          <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
-            << "\" NodesPerElement=\"1\">\n";
-        data_item("            ", "balls/id", n, 0, true);
-        out << "          </Topology>\n";
-        geometry(n);
-        attribute("radius", "balls", "Node", n, 0);
-        attribute("velocity", "balls", "Node", n, 3);
-        attribute("spin", "balls", "Node", n, 3);
-        attribute("force", "balls", "Node", n, 3);
-        attribute("fixed", "balls", "Node", n, 0, true);
-        attribute("id", "balls", "Node", n, 0, true);
+        out << "        <Grid Name=\"balls\" GridType=\"Uniform\">\n";
+        topology("Polyvertex", n, 1, "balls/id", 0);
+        geometry("balls/position", n);
+        attribute("radius", "balls/radius", "Node", n, 0);
+        attribute("velocity", "balls/velocity", "Node", n, 3);
+        attribute("spin", "balls/spin", "Node", n, 3);
+        attribute("force", "balls/force", "Node", n, 3);
+        attribute("fixed", "balls/fixed", "Node", n, 0, "Int", 4);
+        attribute("id", "balls/id", "Node", n, 0, "Int", 4);
         out << "        </Grid>\n";
     }
 
     void bonds(std::size_t n, std::size_t m)
     {
-        out << "        <Grid Name=\"bonds\" GridType=\"Uniform\">\n"
-            << "          <Topology TopologyType=\"Polyline\" NumberOfElements=\"" << m
-            << "\" NodesPerElement=\"2\">\n";
-        data_item("            ", "bonds/pair", m, 2, true);
-        out << "          </Topology>\n";
-        geometry(n);
-        attribute("force_n", "bonds", "Cell", m, 0);
-        attribute("force_s", "bonds", "Cell", m, 3);
-        attribute("moment_n", "bonds", "Cell", m, 0);
-        attribute("moment_s", "bonds", "Cell", m, 3);
-        attribute("sigma_max", "bonds", "Cell", m, 0);
-        attribute("tau_max", "bonds", "Cell", m, 0);
+        out << "        <Grid Name=\"bonds\" GridType=\"Uniform\">\n";
+        topology("Polyline", m, 2, "bonds/pair", 2);
+        geometry("balls/position", n);
+        for (const char* a : {"force_n", "moment_n", "sigma_max", "tau_max"})
+            attribute(a, std::string("bonds/") + a, "Cell", m, 0);
+        for (const char* a : {"force_s", "moment_s"}) attribute(a, std::string("bonds/") + a, "Cell", m, 3);
+        out << "        </Grid>\n";
+    }
+
+    void contacts(std::size_t n, std::size_t c)
+    {
+        out << "        <Grid Name=\"contacts\" GridType=\"Uniform\">\n";
+        topology("Polyline", c, 2, "contacts/pair", 2);
+        geometry("balls/position", n);
+        attribute("force_n", "contacts/force_n", "Cell", c, 0);
+        attribute("force_s", "contacts/force_s", "Cell", c, 3);
+        out << "        </Grid>\n";
+    }
+
+    void walls(std::size_t p, std::size_t q)
+    {
+        out << "        <Grid Name=\"walls\" GridType=\"Uniform\">\n";
+        topology("Quadrilateral", q, 4, "walls/quads", 4);
+        geometry("walls/vertices", p);
+        attribute("wall", "walls/quad_wall", "Cell", q, 0, "Int", 4);
+        attribute("force", "walls/quad_force", "Cell", q, 3);
+        attribute("velocity", "walls/quad_velocity", "Cell", q, 3);
+        out << "        </Grid>\n";
+    }
+
+    void broken(std::size_t k)
+    {
+        const std::string in = "          ";
+        out << "        <Grid Name=\"broken\" GridType=\"Uniform\">\n"
+            << in << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << k << "\" NodesPerElement=\"1\">\n";
+        breakage_item(in + "  ", "id", k, 0, "Int", 4);
+        out << in << "</Topology>\n" << in << "<Geometry GeometryType=\"XYZ\">\n";
+        breakage_item(in + "  ", "point", k, 3, "Float", 8);
+        out << in << "</Geometry>\n";
+        const auto scalar = [&](const char* name, const char* type, int precision) {
+            out << in << "<Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+            breakage_item(in + "  ", name, k, 0, type, precision);
+            out << in << "</Attribute>\n";
+        };
+        scalar("mode", "UChar", 1);
+        scalar("step", "Int", 8);
+        scalar("time", "Float", 8);
+        scalar("sigma_max", "Float", 8);
+        scalar("tau_max", "Float", 8);
         out << "        </Grid>\n";
     }
 };
@@ -97,7 +154,7 @@ struct Writer {
 }  // namespace
 
 void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
-                const std::vector<XdmfSnapshot>& snapshots)
+                const std::vector<XdmfSnapshot>& snapshots, std::size_t breakage_rows)
 {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing");
@@ -105,15 +162,21 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
         << "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"3.0\">\n"
         << "  <Domain>\n"
         << "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    Writer w{out, xml_escaped(h5_name), {}};
+    Writer w{out, xml_escaped(h5_name), {}, breakage_rows};
     for (const XdmfSnapshot& s : snapshots) {
+        if (s.breakages > breakage_rows)
+            throw std::logic_error("snapshot of step " + std::to_string(s.step) + " counts " +
+                                   std::to_string(s.breakages) + " breakages of " + std::to_string(breakage_rows));
         w.group = "/snapshots/" + std::to_string(s.step);
         out << "      <Grid Name=\"step " << s.step << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
             << "        <Time Value=\"" << full_precision(s.time) << "\"/>\n";
         if (s.balls > 0) {
             w.balls(s.balls);
             if (s.bonds > 0) w.bonds(s.balls, s.bonds);
+            if (s.contacts > 0) w.contacts(s.balls, s.contacts);
         }
+        if (s.wall_quads > 0) w.walls(s.wall_vertices, s.wall_quads);
+        if (s.breakages > 0) w.broken(s.breakages);
         out << "      </Grid>\n";
     }
     out << "    </Grid>\n  </Domain>\n</Xdmf>\n";

@@ -2,13 +2,20 @@
 // of NAME.h5 (private to io/).
 //
 // One temporal collection; per snapshot a spatial collection carrying <Time>
-// with two uniform grids over the same points (the ball centres):
-//   balls  Polyvertex, one vertex cell per ball (connectivity balls/id);
-//          node attributes radius, velocity, spin, force, fixed, id
-//   bonds  Polyline of 2 nodes per bond (connectivity bonds/pair);
-//          cell attributes force_n, force_s, moment_n, moment_s, sigma_max, tau_max
-// An empty set (no balls, no bonds) gets no grid. Heavy data are referenced as
-// "NAME.h5:/snapshots/<step>/...", relative to the XDMF file's directory.
+// with up to five uniform grids:
+//   balls     Polyvertex over the ball centres, one vertex cell per ball (connectivity
+//             balls/id); node attributes radius, velocity, spin, force, fixed, id
+//   bonds     Polyline of 2 nodes per intact bond over the ball centres (bonds/pair);
+//             cell attributes force_n, force_s, moment_n, moment_s, sigma_max, tau_max
+//   contacts  Polyline of 2 nodes per touching ball-ball contact (contacts/pair): the
+//             contact force network; cell attributes force_n, force_s
+//   walls     Quadrilateral cells over walls/vertices (walls/quads); cell attributes
+//             wall (quad_wall), force (quad_force), velocity (quad_velocity)
+//   broken    Polyvertex at the contact points of the bonds broken by this step: the
+//             first `breakages` rows of /breakages (HyperSlab DataItems of point, id,
+//             mode, step, time, sigma_max, tau_max)
+// An empty set gets no grid. Heavy data are referenced as "NAME.h5:/snapshots/<step>/..."
+// and "NAME.h5:/breakages/...", relative to the XDMF file's directory.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -23,11 +30,15 @@ struct XdmfSnapshot {
     double time = 0.0;         // [s]
     std::size_t balls = 0;     // N
     std::size_t bonds = 0;     // M
+    std::size_t contacts = 0;        // C, touching ball-ball contacts
+    std::size_t wall_vertices = 0;   // P
+    std::size_t wall_quads = 0;      // Q
+    std::size_t breakages = 0;       // rows of /breakages by this step
 };
 
-// h5_name: the HDF5 file as the XDMF names it (its final file name).
-// Throws std::runtime_error naming the path when it cannot be written.
+// h5_name: the HDF5 file as the XDMF names it (its final file name); breakage_rows: the
+// length of /breakages. Throws std::runtime_error naming the path when it cannot be written.
 void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
-                const std::vector<XdmfSnapshot>& snapshots);
+                const std::vector<XdmfSnapshot>& snapshots, std::size_t breakage_rows);
 
 }  // namespace adem

@@ -51,6 +51,12 @@ struct BurgersContact {
     {
         return {p.normal.k_maxwell, p.shear.k_maxwell, 0.0, 0.0};
     }
+    // The force of the last update: both channels store their force (the overlap is in the state).
+    static ContactForce force(const Params&, const State& s, double overlap)
+    {
+        if (overlap <= 0.0 || s.normal_dir.isZero()) return {};
+        return {s.normal.force, s.shear.force};
+    }
     static double stored_energy(const Params& p, const State& s)
     {
         return BurgersChannel::stored_energy(p.normal, s.normal.force * s.normal.force, s.normal.u_kelvin * s.normal.u_kelvin)

@@ -40,11 +40,20 @@ concept Law = requires(const typename L::Params& p, const typename L::State& s, 
     { r.couple_on_a } -> std::convertible_to<Vec3>;
 };
 
+// The force a contact carries, as its last update left it (output: the force network).
+struct ContactForce {
+    double normal = 0.0;              // F_n on a, compression positive [N]
+    Vec3 shear = Vec3::Zero();        // F_s on a, in the contact plane [N]
+};
+
 // A contact law acts only while its bodies touch:
 //   active       the bodies touch and the loads apply (false: no load, no memory)
+// and it reports the force of a stored state at the overlap U_n [m] of its last update.
 template <class L>
-concept ContactLaw = Law<L> && requires(const typename L::Result& r) {
+concept ContactLaw = Law<L> && requires(const typename L::Params& p, const typename L::State& s,
+                                        const typename L::Result& r, double overlap) {
     { r.active } -> std::convertible_to<bool>;
+    { L::force(p, s, overlap) } -> std::same_as<ContactForce>;
 };
 
 // A bond law carries load until it breaks (seed Eqs. 6-7, theory.md §2.3):

@@ -34,6 +34,12 @@ struct LinearContact {
     static Result update(const Params& p, const State& s, const ContactGeometry& g, double dt);
     static std::vector<Problem> check(const Params& p);
     static PairStiffness stiffness(const Params& p) { return {p.k_n, p.k_s, 0.0, 0.0}; }
+    // The force of the last update: F_n = K_n U_n (total form) and the stored F_s.
+    static ContactForce force(const Params& p, const State& s, double overlap)
+    {
+        if (overlap <= 0.0) return {};
+        return {p.k_n * overlap, s.shear_force};
+    }
     static double stored_energy(const Params& p, const State& s, double overlap);
     static double stored_energy(const Params& p, const State& s) { return stored_energy(p, s, 0.0); }
 };

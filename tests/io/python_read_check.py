@@ -4,8 +4,9 @@
 #   python_read_check.py NAME.h5 NAME.csv [SUMMARY.csv]
 # Checks, as a user's script would see them:
 #   - NAME.h5: the scene text (root attribute 'scene'), /provenance attributes, /history/<column> 1-D doubles each
-#     with a "units" attribute, /snapshots/<step>/balls/position N x 3 with radius N,
-#     /breakages datasets of equal length;
+#     with a "units" attribute, /snapshots/<step>/balls/position N x 3 with radius N, the contact
+#     network (pair C x 2 naming balls, force_n C, force_s C x 3), the walls (names, forces, quads
+#     naming their vertices), the breakages attribute within the log, /breakages datasets of equal length;
 #   - NAME.csv: header "name [unit]" per column, parsed by the csv module;
 #   - the CSV and the HDF5 history are the same numbers (the CSV has 17 significant
 #     digits, so float() of its text is the stored double exactly) with the same units;
@@ -97,13 +98,26 @@ def main(h5_path, csv_path, summary_path=None):
         snaps = f["snapshots"]
         if len(snaps) == 0:
             problems.append("/snapshots is empty")
-        for step, g in snaps.items():
-            pos, rad = g["balls/position"], g["balls/radius"]
-            if pos.ndim != 2 or pos.shape[1] != 3 or rad.shape != (pos.shape[0],):
-                problems.append(f"/snapshots/{step}: position {pos.shape}, radius {rad.shape}")
         lengths = {name: d.shape[0] for name, d in f["breakages"].items()}
         if len(set(lengths.values())) > 1:
             problems.append(f"/breakages: columns of different lengths {lengths}")
+        for step, g in snaps.items():
+            pos, rad = g["balls/position"], g["balls/radius"]
+            n = pos.shape[0]
+            if pos.ndim != 2 or pos.shape[1] != 3 or rad.shape != (n,):
+                problems.append(f"/snapshots/{step}: position {pos.shape}, radius {rad.shape}")
+            pair, fn, fs = g["contacts/pair"], g["contacts/force_n"], g["contacts/force_s"]
+            c = pair.shape[0]
+            if pair.shape != (c, 2) or fn.shape != (c,) or fs.shape != (c, 3) or (c and not (0 <= pair[()].min() and pair[()].max() < n)):
+                problems.append(f"/snapshots/{step}/contacts: pair {pair.shape}, force_n {fn.shape}, force_s {fs.shape}")
+            quads, vertices = g["walls/quads"], g["walls/vertices"]
+            names = g["walls/name"].asstr()[()] if len(g["walls/name"]) else []
+            if quads.shape[0] and (quads.shape[1] != 4 or quads[()].min() < 0 or quads[()].max() >= vertices.shape[0]):
+                problems.append(f"/snapshots/{step}/walls: quads {quads.shape} for {vertices.shape[0]} vertices")
+            if len(names) != g["walls/force"].shape[0]:
+                problems.append(f"/snapshots/{step}/walls: {len(names)} names, {g['walls/force'].shape[0]} forces")
+            if not 0 <= g.attrs["breakages"] <= max(lengths.values(), default=0):
+                problems.append(f"/snapshots/{step}: breakages attribute {g.attrs['breakages']} outside the log")
 
     with open(csv_path, newline="") as fh:
         rows = list(csv.reader(row for row in fh if not row.startswith("#")))

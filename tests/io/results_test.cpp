@@ -8,6 +8,7 @@
 #include "io/results.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_files.hpp"
+#include "support/burgers_support.hpp"
 
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
@@ -256,6 +257,135 @@ TEST(OutputSnapshot, WorldBeforePrepareHasZeroForces)
     EXPECT_EQ(s.force[0], Vec3::Zero());
 }
 
+// A cube of eight overlapping balls (1 % of the radius), shaken and held together by inward
+// loads, with a platen below and a mould around, neither touched.
+World contact_world(BallBallLaw law, bool bonded = false)
+{
+    World w;
+    w.materials.push_back({"stone", 2650.0, 1.0e8, 2.0, 0.5});
+    const double r = 1.0e-3, d = 1.98e-3;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    for (int i = 0; i < 8; ++i) {
+        w.balls.push_back(make_ball(Vec3((i & 1) * d, ((i >> 1) & 1) * d, ((i >> 2) & 1) * d), r, 2650.0, 0));
+        w.balls.back().velocity = Vec3(u(rng), u(rng), u(rng));
+        w.balls.back().spin = Vec3(u(rng), u(rng), u(rng)) * 100.0;
+    }
+    w.ball_ball_law = law;
+    if (law == BallBallLaw::burgers)
+        w.burgers_contact = {test::burgers_from_times(2.0e5, 1.0e-3, 2.0e-4, 0.5).params(), 2.0};
+    Wall platen;
+    platen.name = "bottom_platen";
+    platen.point = Vec3(0, 0, -1.5 * r);   // half a radius below the lowest balls, moving away
+    platen.direction = Vec3(0, 0, 1);
+    platen.velocity = Vec3(0, 0, -1.0e-3);
+    Wall mould;
+    mould.name = "mould";
+    mould.kind = Wall::Kind::cylinder;
+    mould.point = Vec3(0.5 * d, 0.5 * d, 0);
+    mould.direction = Vec3(0, 0, 1);
+    mould.radius = 3.0e-3;
+    w.walls = {platen, mould};
+    const Vec3 centre(0.5 * d, 0.5 * d, 0.5 * d);
+    for (Ball& b : w.balls) b.applied_force = -2.0 * (b.position - centre).normalized();   // holds it together [N]
+    w.settings.skin = 1.0e-3;   // the face diagonals (gap 0.8 mm) are candidates that do not touch
+    if (bonded) {
+        BondSpec spec;
+        spec.modulus = 1.0e8;
+        spec.stiffness_ratio = 2.5;
+        spec.radius_multiplier = 1.0;
+        spec.tensile.value = 1.0e9;   // nothing breaks
+        spec.shear.value = 1.0e9;
+        bond_pairs(w, spec, {{0, 1}, {2, 3}});
+    }
+    w.settings.dt_safety = 0.2;
+    prepare(w);
+    return w;
+}
+
+// The force network balances each ball (Newton's third law, stage 4 of theory.md §7.1): the
+// contact forces of the snapshot, F = -F_n n + F_s on a and -F on b, sum to each ball's
+// contact force when nothing else acts on it (no bonds, and the balls stay off the walls,
+// which the test checks).
+TEST(OutputSnapshot, ContactForceNetworkBalancesEveryBallBothLaws)
+{
+    for (const BallBallLaw law : {BallBallLaw::linear, BallBallLaw::burgers}) {
+        World w = contact_world(law);
+        std::size_t touched = 0, parted = 0;
+        for (int k = 0; k < 30; ++k) {
+            advance_steps(w, 5);
+            for (const Wall& x : w.walls) ASSERT_EQ(x.force, Vec3::Zero()) << "a ball touched " << x.name;
+            const Snapshot s = snapshot_of(w);
+            std::vector<Vec3> sum(w.balls.size(), Vec3::Zero());
+            for (std::size_t c = 0; c < s.contact_pair.size(); ++c) {
+                const auto [a, b] = s.contact_pair[c];
+                const Vec3 n = (s.position[b] - s.position[a]).normalized();
+                EXPECT_LT(std::abs(s.contact_force_s[c].dot(n)), 1e-9 * s.contact_force_s[c].norm() + 1e-300)
+                    << "shear force out of the contact plane";
+                const Vec3 f = -s.contact_force_n[c] * n + s.contact_force_s[c];
+                sum[a] += f;
+                sum[b] -= f;
+            }
+            touched += s.contact_pair.size();
+            parted += w.contact_candidates() - s.contact_pair.size();
+            double scale = 0.0;   // the largest contact force: the rounding of the sums is relative to it
+            for (double f : s.contact_force_n) scale = std::max(scale, std::abs(f));
+            for (std::size_t i = 0; i < w.balls.size(); ++i)
+                EXPECT_LE((sum[i] - s.force[i]).norm(), 1e-12 * scale) << "ball " << i << ", step " << s.step;
+        }
+        EXPECT_GT(touched, 150u);   // the network is not empty (of 12 cube edges x 30 snapshots, ~200 touch) ...
+        EXPECT_GT(parted, 300u);    // ... and the candidates that do not touch are left out
+    }
+}
+
+// The drawn walls: a platen's rectangle lies in its plane, covers every ball's shadow and
+// faces the balls; a mould's tube lies at its radius, spans the balls' height and faces its axis.
+TEST(OutputSnapshot, WallSurfacesLieOnTheWallsCoverTheBallsAndFaceThem)
+{
+    World w = contact_world(BallBallLaw::linear);
+    advance_steps(w, 10);
+    const Snapshot s = snapshot_of(w);
+    ASSERT_EQ(s.wall_name, (std::vector<std::string>{"bottom_platen", "mould"}));
+    EXPECT_EQ(s.wall_kind, (std::vector<int>{0, 1}));
+    EXPECT_EQ(s.wall_point[0], w.walls[0].point);
+    EXPECT_EQ(s.wall_velocity[0], w.walls[0].velocity);
+    EXPECT_EQ(s.wall_radius, (std::vector<double>{0.0, 3.0e-3}));
+    ASSERT_EQ(s.wall_quad.size(), 1u + 48u);
+    const double r = 1.0e-3;
+    for (std::size_t q = 0; q < s.wall_quad.size(); ++q) {
+        const Wall& x = w.walls[static_cast<std::size_t>(s.quad_wall[q])];
+        const auto& v = s.wall_quad[q];
+        const Vec3 facing = (s.wall_vertex[v[1]] - s.wall_vertex[v[0]]).cross(s.wall_vertex[v[2]] - s.wall_vertex[v[1]]);
+        Vec3 centre = Vec3::Zero();
+        for (int i : v) centre += 0.25 * s.wall_vertex[i];
+        if (x.kind == Wall::Kind::plane) {
+            for (int i : v) EXPECT_NEAR((s.wall_vertex[i] - x.point).dot(x.direction), 0.0, 1e-15);
+            EXPECT_GT(facing.normalized().dot(x.direction), 1.0 - 1e-12);   // towards the balls
+            for (const Vec3& c : s.position) {   // every ball's shadow inside the rectangle, with its radius
+                const Vec3 e1 = s.wall_vertex[v[1]] - s.wall_vertex[v[0]], e2 = s.wall_vertex[v[3]] - s.wall_vertex[v[0]];
+                const double a = (c - s.wall_vertex[v[0]]).dot(e1) / e1.norm();
+                const double b = (c - s.wall_vertex[v[0]]).dot(e2) / e2.norm();
+                EXPECT_GE(a, r);
+                EXPECT_LE(a, e1.norm() - r);
+                EXPECT_GE(b, r);
+                EXPECT_LE(b, e2.norm() - r);
+            }
+        } else {
+            for (int i : v) {
+                const Vec3 rel = s.wall_vertex[i] - x.point;
+                EXPECT_NEAR((rel - rel.dot(x.direction) * x.direction).norm(), x.radius, 1e-15);
+                for (const Vec3& c : s.position) {   // spans the balls' height
+                    if (i == v[0]) EXPECT_LE(rel.dot(x.direction), (c - x.point).dot(x.direction) - r);
+                    if (i == v[1]) EXPECT_GE(rel.dot(x.direction), (c - x.point).dot(x.direction) + r);
+                }
+            }
+            Vec3 inward = x.point - centre;
+            inward -= inward.dot(x.direction) * x.direction;
+            EXPECT_GT(facing.normalized().dot(inward.normalized()), 0.99);   // towards the axis (48 facets)
+        }
+    }
+}
+
 // ---------------------------------------------------------------- HDF5
 
 TEST(OutputHdf5, SnapshotsRoundTripBitwise)
@@ -495,10 +625,34 @@ std::string trimmed(std::string s)
 }
 
 // One DataItem: opens the dataset it names and checks Dimensions, NumberType and
-// Precision against what HDF5 holds (XDMF 3: Format="HDF", "file:/path").
-// Returns the dataset's dims.
+// Precision against what HDF5 holds (XDMF 3: Format="HDF", "file:/path"). A HyperSlab
+// item (ItemType="HyperSlab": a 3 x rank XML item of start, stride, count, then the HDF
+// item) must take the first rows of its dataset, all columns. Returns the dims it declares.
 std::vector<hsize_t> check_data_item(const pt::ptree& item, const fs::path& xdmf_dir, std::set<std::string>& seen)
 {
+    if (item.get<std::string>("<xmlattr>.ItemType", "") == "HyperSlab") {
+        std::vector<const pt::ptree*> parts;
+        for (const auto& [t, c] : item)
+            if (t == "DataItem") parts.push_back(&c);
+        EXPECT_EQ(parts.size(), 2u);
+        if (parts.size() != 2) return {};
+        EXPECT_EQ(attr(*parts[0], "Format"), "XML");
+        const std::vector<std::size_t> slab = numbers_of(parts[0]->data());
+        const std::vector<hsize_t> whole = check_data_item(*parts[1], xdmf_dir, seen);
+        const std::size_t rank = whole.size();
+        EXPECT_EQ(numbers_of(attr(*parts[0], "Dimensions")), (std::vector<std::size_t>{3, rank}));
+        EXPECT_EQ(slab.size(), 3 * rank);
+        if (slab.size() != 3 * rank || rank == 0) return {};
+        const std::vector<std::size_t> declared = numbers_of(attr(item, "Dimensions"));
+        for (std::size_t d = 0; d < rank; ++d) {
+            EXPECT_EQ(slab[d], 0u);              // start
+            EXPECT_EQ(slab[rank + d], 1u);       // stride
+            EXPECT_EQ(slab[2 * rank + d], d < declared.size() ? declared[d] : 0u);   // count
+            if (d > 0) EXPECT_EQ(slab[2 * rank + d], whole[d]);                     // every column
+        }
+        EXPECT_LE(slab[2 * rank], whole[0]);
+        return std::vector<hsize_t>(declared.begin(), declared.end());
+    }
     EXPECT_EQ(attr(item, "Format"), "HDF");
     const std::string ref = trimmed(item.data());
     const auto colon = ref.find(':');
@@ -517,32 +671,74 @@ std::vector<hsize_t> check_data_item(const pt::ptree& item, const fs::path& xdmf
     const std::vector<std::size_t> declared = numbers_of(attr(item, "Dimensions"));
     EXPECT_EQ(std::vector<hsize_t>(declared.begin(), declared.end()), dims) << ref;
     Handle type{H5Dget_type(set.id), H5Tclose};
-    const bool is_float = H5Tget_class(type.id) == H5T_FLOAT;
-    EXPECT_EQ(attr(item, "NumberType"), is_float ? "Float" : "Int") << ref;
-    EXPECT_EQ(attr(item, "Precision"), std::to_string(H5Tget_size(type.id))) << ref;
+    const std::size_t size = H5Tget_size(type.id);
+    const char* number = H5Tget_class(type.id) == H5T_FLOAT          ? "Float"
+                         : size == 1 && H5Tget_sign(type.id) == H5T_SGN_NONE ? "UChar"
+                                                                           : "Int";
+    EXPECT_EQ(attr(item, "NumberType"), number) << ref;
+    EXPECT_EQ(attr(item, "Precision"), std::to_string(size)) << ref;
     return dims;
+}
+
+// What each grid of a snapshot must be: its topology, points, cells and attributes.
+struct GridShape {
+    std::string topology;
+    std::size_t per = 0, elements = 0, points = 0;
+    std::string center;
+    std::set<std::string> attributes;
+};
+
+std::map<std::string, GridShape> expected_grids(const Snapshot& s)
+{
+    std::map<std::string, GridShape> out;
+    const std::size_t n = s.position.size();
+    out["balls"] = {"Polyvertex", 1, n, n, "Node", {"radius", "velocity", "spin", "force", "fixed", "id"}};
+    if (!s.bond_pair.empty())
+        out["bonds"] = {"Polyline", 2, s.bond_pair.size(), n, "Cell",
+                        {"force_n", "force_s", "moment_n", "moment_s", "sigma_max", "tau_max"}};
+    if (!s.contact_pair.empty())
+        out["contacts"] = {"Polyline", 2, s.contact_pair.size(), n, "Cell", {"force_n", "force_s"}};
+    if (!s.wall_quad.empty())
+        out["walls"] = {"Quadrilateral", 4, s.wall_quad.size(), s.wall_vertex.size(), "Cell", {"wall", "force", "velocity"}};
+    if (s.breakages > 0)
+        out["broken"] = {"Polyvertex", 1, s.breakages, s.breakages, "Node",
+                         {"mode", "step", "time", "sigma_max", "tau_max"}};
+    return out;
 }
 
 TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
 {
     OutputDir dir;
-    World w = small_bonded_world();
+    World w = contact_world(BallBallLaw::linear, /*bonded=*/true);
     std::vector<Snapshot> taken;
+    std::vector<Breakage> log(3);   // a breakage log of three, the snapshots seeing 0, 1, 3 and 3 of it
+    for (std::size_t k = 0; k < log.size(); ++k) {
+        log[k].step = static_cast<std::int64_t>(k);
+        log[k].point = Vec3(1e-3 * k, 0, 0);
+        log[k].mode = BreakMode::tension;
+    }
+    const std::size_t seen_breaks[] = {0, 1, 3, 3};
     {
         ResultWriter writer(dir.path() / "out", "run", "", {});
         for (int k = 0; k < 3; ++k) {
             taken.push_back(snapshot_of(w));
+            taken.back().breakages = seen_breaks[k];
             writer.add_snapshot(taken.back());
             advance_steps(w, 7);
         }
-        Snapshot no_bonds = snapshot_of(w);   // every bond gone: no bonds grid
-        no_bonds.bond_pair.clear();
-        no_bonds.bond_force_n.clear(), no_bonds.bond_force_s.clear(), no_bonds.bond_moment_n.clear();
-        no_bonds.bond_moment_s.clear(), no_bonds.bond_sigma_max.clear(), no_bonds.bond_tau_max.clear();
-        taken.push_back(no_bonds);
-        writer.add_snapshot(no_bonds);
-        writer.finish({}, {});
+        Snapshot bare = snapshot_of(w);   // every bond, contact and wall gone: only balls and the broken
+        bare.bond_pair.clear();
+        bare.bond_force_n.clear(), bare.bond_force_s.clear(), bare.bond_moment_n.clear();
+        bare.bond_moment_s.clear(), bare.bond_sigma_max.clear(), bare.bond_tau_max.clear();
+        bare.contact_pair.clear(), bare.contact_force_n.clear(), bare.contact_force_s.clear();
+        bare.wall_vertex.clear(), bare.wall_quad.clear(), bare.quad_wall.clear();
+        bare.breakages = seen_breaks[3];
+        taken.push_back(bare);
+        writer.add_snapshot(bare);
+        writer.finish(log);
     }
+    ASSERT_FALSE(taken[0].contact_pair.empty());   // the test sees a real network and real walls
+    ASSERT_FALSE(taken[0].wall_quad.empty());
     const fs::path xdmf = dir.path() / "out" / "run.xdmf";
     pt::ptree doc;
     ASSERT_NO_THROW(pt::read_xml(xdmf.string(), doc)) << "not well-formed XML";
@@ -562,46 +758,47 @@ TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
         char* end = nullptr;
         const std::string tv = attr(step.get_child("Time"), "Value");
         EXPECT_TRUE(same_bits(std::strtod(tv.c_str(), &end), s.time)) << tv;   // 17 digits: exact
-        std::map<std::string, const pt::ptree*> grids;
-        for (const auto& [t, g] : step)
-            if (t == "Grid") grids[attr(g, "Name")] = &g;
-        ASSERT_EQ(grids.count("balls"), 1u);
-        EXPECT_EQ(grids.count("bonds"), s.bond_pair.empty() ? 0u : 1u);
-        for (const auto& [name, g] : grids) {
-            const pt::ptree& topo = g->get_child("Topology");
-            const std::size_t elements = std::stoul(attr(topo, "NumberOfElements"));
-            const std::size_t per = std::stoul(attr(topo, "NodesPerElement"));
-            EXPECT_EQ(attr(topo, "TopologyType"), name == "balls" ? "Polyvertex" : "Polyline");
-            EXPECT_EQ(per, name == "balls" ? 1u : 2u);
-            EXPECT_EQ(elements, name == "balls" ? s.position.size() : s.bond_pair.size());
+        const std::map<std::string, GridShape> expected = expected_grids(s);
+        std::set<std::string> names_of_grids;
+        for (const auto& [t, g] : step) {
+            if (t != "Grid") continue;
+            const std::string name = attr(g, "Name");
+            names_of_grids.insert(name);
+            ASSERT_EQ(expected.count(name), 1u) << "unexpected grid " << name << " at step " << s.step;
+            const GridShape& e = expected.at(name);
+            const pt::ptree& topo = g.get_child("Topology");
+            EXPECT_EQ(attr(topo, "TopologyType"), e.topology) << name;
+            EXPECT_EQ(std::stoul(attr(topo, "NodesPerElement")), e.per) << name;
+            EXPECT_EQ(std::stoul(attr(topo, "NumberOfElements")), e.elements) << name;
             const auto conn = check_data_item(topo.get_child("DataItem"), xdmf.parent_path(), seen);
-            ASSERT_FALSE(conn.empty());
-            EXPECT_EQ(conn[0] * (conn.size() > 1 ? conn[1] : 1), elements * per);   // Xdmf3: cells = size / per
-            EXPECT_EQ(attr(g->get_child("Geometry"), "GeometryType"), "XYZ");
-            const auto points = check_data_item(g->get_child("Geometry.DataItem"), xdmf.parent_path(), seen);
-            ASSERT_EQ(points, (std::vector<hsize_t>{s.position.size(), 3}));
+            ASSERT_FALSE(conn.empty()) << name;
+            EXPECT_EQ(conn[0] * (conn.size() > 1 ? conn[1] : 1), e.elements * e.per) << name;   // cells = size / per
+            EXPECT_EQ(attr(g.get_child("Geometry"), "GeometryType"), "XYZ");
+            const auto points = check_data_item(g.get_child("Geometry.DataItem"), xdmf.parent_path(), seen);
+            EXPECT_EQ(points, (std::vector<hsize_t>{e.points, 3})) << name;
             std::set<std::string> names;
-            for (const auto& [t, a] : *g) {
-                if (t != "Attribute") continue;
+            for (const auto& [ta, a] : g) {
+                if (ta != "Attribute") continue;
                 names.insert(attr(a, "Name"));
                 const auto dims = check_data_item(a.get_child("DataItem"), xdmf.parent_path(), seen);
                 ASSERT_FALSE(dims.empty());
-                const std::string center = attr(a, "Center");
-                EXPECT_EQ(dims[0], center == "Node" ? points[0] : elements) << attr(a, "Name");
+                EXPECT_EQ(attr(a, "Center"), e.center) << name;
+                EXPECT_EQ(dims[0], e.center == "Node" ? e.points : e.elements) << name << "/" << attr(a, "Name");
                 EXPECT_EQ(attr(a, "AttributeType"), dims.size() == 2 && dims[1] == 3 ? "Vector" : "Scalar");
-                EXPECT_EQ(center, name == "balls" ? "Node" : "Cell");
             }
-            const std::set<std::string> expected =
-                name == "balls" ? std::set<std::string>{"radius", "velocity", "spin", "force", "fixed", "id"}
-                                : std::set<std::string>{"force_n", "force_s", "moment_n", "moment_s", "sigma_max", "tau_max"};
-            EXPECT_EQ(names, expected);
+            EXPECT_EQ(names, e.attributes) << name;
         }
+        std::set<std::string> wanted;
+        for (const auto& [name, e] : expected) wanted.insert(name);
+        EXPECT_EQ(names_of_grids, wanted) << "step " << s.step;
     }
     EXPECT_EQ(k, taken.size());
-    // distinct datasets: 7 of balls (id, position, radius, velocity, spin, force, fixed) and
-    // 7 of bonds (pair, force_n, force_s, moment_n, moment_s, sigma_max, tau_max) per snapshot;
-    // the last one has no bonds
-    EXPECT_EQ(seen.size(), 3u * 14u + 7u);
+    // distinct datasets per snapshot with everything: 7 of balls (id, position, radius,
+    // velocity, spin, force, fixed), 7 of bonds (pair, 4 scalars, 2 vectors), 3 of contacts
+    // (pair, force_n, force_s), 5 of walls (vertices, quads, quad_wall, quad_force,
+    // quad_velocity); the bare one has 7. And 7 of /breakages (id, point, mode, step, time,
+    // sigma_max, tau_max), shared.
+    EXPECT_EQ(seen.size(), 3u * 22u + 7u + 7u);
 }
 
 // ---------------------------------------------------------------- files
