@@ -248,6 +248,9 @@ int main(int argc, char** argv)
     paper->add_flag("-q,--quiet", paper_options.quiet, "print only the figure list");
 
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
+    bool keys_only = false;
+    scene_help->add_flag("--keys", keys_only, "print the keys only, one table per line (TABLE: KEY KEY ...): "
+                                              "the list the reader checks scene files against");
 
     // Command-line misuse: one line, exit 2 (as bad input); --help and --version exit 0.
     try {
@@ -266,7 +269,15 @@ int main(int argc, char** argv)
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {
-            std::cout << adem::scene_reference();
+            if (!keys_only) {
+                std::cout << adem::scene_reference();
+                return 0;
+            }
+            for (const adem::SceneTable& t : adem::scene_schema()) {
+                std::cout << (t.table.empty() ? "(top level)" : t.table) << ":";
+                for (const std::string& k : t.keys) std::cout << ' ' << k;
+                std::cout << '\n';
+            }
             return 0;
         }
     } catch (const adem::InputError& e) {

@@ -24,6 +24,57 @@
 
 namespace adem {
 
+const std::vector<SceneTable>& scene_schema()
+{
+    static const std::vector<SceneTable> schema = {
+        {"", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts", "bonds", "output",
+              "schedule", "specimen", "test", "start", "servo"}},
+        {"scene", {"name", "description", "time_scale"}},
+        {"run", {"steps", "duration", "dt", "dt_safety", "seed", "local_damping", "gravity", "allow_unstable_dt",
+                 "threads", "skin", "energy_check_every", "allow_initial_overlap"}},
+        {"materials.NAME", {"density", "contact_modulus", "stiffness_ratio", "friction"}},
+        {"balls[]", {"position", "radius", "material", "velocity", "spin", "fixed", "force", "moment"}},
+        {"generate[] kind=hcp", {"kind", "material", "radius", "box_min", "box_max"}},
+        {"generate[] kind=fcc", {"kind", "material", "radius", "lattice_constant", "cells", "origin"}},
+        {"generate[] kind=chain", {"kind", "material", "radius", "count", "origin"}},
+        {"boundary[]", {"ids", "axis", "below", "above", "fixed", "velocity", "spin", "force", "moment"}},
+        {"walls[] kind=plane", {"kind", "name", "point", "normal", "velocity", "stiffness_n", "stiffness_s", "friction"}},
+        {"walls[] kind=cylinder",
+         {"kind", "name", "point", "axis", "radius", "velocity", "stiffness_n", "stiffness_s", "friction"}},
+        {"contacts", {"ball_ball", "ball_wall", "burgers"}},
+        {"contacts.burgers", {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"}},
+        {"bonds law=parallel_bond", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
+                                     "tensile_strength", "shear_strength"}},
+        {"bonds law=burgers_bond", {"law", "maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity",
+                                    "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs", "tensile_strength",
+                                    "shear_strength"}},
+        {"bonds law=none", {"law"}},
+        {"strength distribution=constant", {"distribution", "value"}},
+        {"strength distribution=normal", {"distribution", "mean", "std"}},
+        {"strength distribution=weibull", {"distribution", "shape", "scale"}},
+        {"output", {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds"}},
+        {"schedule[]", {"at", "boundary", "wall", "velocity", "spin", "force", "moment", "stress"}},
+        {"start", {"specimen"}},
+        {"servo[]", {"wall", "stress", "area", "gain", "max_speed", "ramp_time"}},
+        {"specimen", {"material", "diameter", "height", "solid_fraction", "seed", "equilibrium_ratio", "settle_ratio",
+                      "seating_stress", "remove_mould", "wall_friction", "friction_during_packing", "file", "grading",
+                      "clumps"}},
+        {"specimen.clumps", {"fraction", "aspect_ratio"}},
+        {"specimen.grading", {"sieve", "passing", "cutoff", "source"}},
+        {"test[] kind=uniaxial", {"kind", "name", "strain_rate", "target_strain", "unload", "record_every", "fit_fraction"}},
+        {"test[] kind=creep", {"kind", "name", "stress", "ramp_time", "duration", "gain", "max_speed", "record_every"}},
+        {"test[] kind=none", {"kind", "name"}},
+    };
+    return schema;
+}
+
+const std::vector<std::string>& schema_keys(const std::string& table)
+{
+    for (const SceneTable& t : scene_schema())
+        if (t.table == table) return t.keys;
+    throw InvariantError("scene_schema() names no table \"" + table + "\"");
+}
+
 namespace {
 
 // A list of ball pairs [[a, b], ...] with distinct ids in [0, n); nullopt (and a problem) when malformed.
@@ -69,8 +120,7 @@ RunInput read_run(TomlReader& r, const toml::table& root, Scene& s, bool lab, bo
     RunInput in;
     const toml::table* t = r.table(root, "", "run", !lab);
     if (!t) return in;
-    r.known_keys(*t, "run", {"steps", "duration", "dt", "dt_safety", "seed", "local_damping", "gravity",
-                             "allow_unstable_dt", "threads", "skin", "energy_check_every", "allow_initial_overlap"});
+    r.known_keys(*t, "run", schema_keys("run"));
     Settings& st = s.world.settings;
     in.steps = r.integer(*t, "run", "steps", false, 1, max_run_steps);
     in.duration = r.number(*t, "run", "duration", false, "s", positive);
@@ -130,7 +180,7 @@ std::map<std::string, int> read_materials(TomlReader& r, const toml::table& root
             r.problem(path, node_text(v), "must be a table [materials.NAME]");
             continue;
         }
-        r.known_keys(*m, path, {"density", "contact_modulus", "stiffness_ratio", "friction"});
+        r.known_keys(*m, path, schema_keys("materials.NAME"));
         Material mat;
         mat.name = std::string(k.str());
         mat.density = r.number(*m, path, "density", true, "kg/m^3", positive).value_or(0.0);
@@ -140,7 +190,7 @@ std::map<std::string, int> read_materials(TomlReader& r, const toml::table& root
         index[mat.name] = static_cast<int>(w.materials.size());
         w.materials.push_back(mat);
     }
-    if (w.materials.empty()) r.problem("materials", "{}", "must name at least one material");
+    if (w.materials.empty() && !r.reported("materials")) r.problem("materials", "{}", "must name at least one material");
     return index;
 }
 
@@ -151,6 +201,7 @@ std::optional<int> material_ref(TomlReader& r, const toml::table& t, const std::
     if (!name) return std::nullopt;
     auto it = materials.find(*name);
     if (it != materials.end()) return it->second;
+    if (r.reported("materials")) return std::nullopt;   // the materials themselves were reported
     std::string list;
     for (const auto& [k, v] : materials) list += (list.empty() ? "" : ", ") + k;
     r.problem(TomlReader::join(path, "material"), "\"" + *name + "\"", "unknown material; defined: " + list);
@@ -206,7 +257,7 @@ BallSources read_balls(TomlReader& r, const toml::table& root, World& w, const s
     for (std::size_t i = 0; i < balls.size(); ++i) {
         const toml::table& t = *balls[i];
         const std::string path = index_path("balls", i);
-        r.known_keys(t, path, {"position", "radius", "material", "velocity", "spin", "fixed", "force", "moment"});
+        r.known_keys(t, path, schema_keys("balls[]"));
         auto x = r.vector3(t, path, "position", true, "m");
         auto radius = r.number(t, path, "radius", true, "m", positive);
         auto mat = material_ref(r, t, path, materials);
@@ -230,7 +281,7 @@ BallSources read_balls(TomlReader& r, const toml::table& root, World& w, const s
         if (!kind) continue;
         sources.emplace_back(static_cast<BallId>(w.balls.size()), path);
         if (*kind == "hcp") {
-            r.known_keys(t, path, {"kind", "material", "radius", "box_min", "box_max"});
+            r.known_keys(t, path, schema_keys("generate[] kind=hcp"));
             auto mat = material_ref(r, t, path, materials);
             auto radius = r.number(t, path, "radius", true, "m", positive);
             auto lo = r.vector3(t, path, "box_min", true, "m");
@@ -245,7 +296,7 @@ BallSources read_balls(TomlReader& r, const toml::table& root, World& w, const s
                 continue;
             for (const Vec3& x : hcp_lattice(*radius, *lo, *hi)) add_ball(w, x, *radius, *mat);
         } else if (*kind == "fcc") {
-            r.known_keys(t, path, {"kind", "material", "radius", "lattice_constant", "cells", "origin"});
+            r.known_keys(t, path, schema_keys("generate[] kind=fcc"));
             auto mat = material_ref(r, t, path, materials);
             auto radius = r.number(t, path, "radius", true, "m", positive);
             auto a = r.number(t, path, "lattice_constant", true, "m", positive);
@@ -260,7 +311,7 @@ BallSources read_balls(TomlReader& r, const toml::table& root, World& w, const s
             const Eigen::Vector3i n = cells->cast<int>();
             for (const Vec3& x : fcc_lattice(*a, n, origin.value_or(Vec3::Zero()))) add_ball(w, x, *radius, *mat);
         } else {
-            r.known_keys(t, path, {"kind", "material", "radius", "count", "origin"});
+            r.known_keys(t, path, schema_keys("generate[] kind=chain"));
             auto mat = material_ref(r, t, path, materials);
             auto radius = r.number(t, path, "radius", true, "m", positive);
             auto count = r.integer(t, path, "count", true, 2, max_balls);
@@ -271,7 +322,8 @@ BallSources read_balls(TomlReader& r, const toml::table& root, World& w, const s
                 add_ball(w, x, *radius, *mat);
         }
     }
-    if (balls.empty() && gens.empty()) r.problem("balls", "", "the scene has no balls: add [[balls]] or [[generate]]");
+    if (balls.empty() && gens.empty() && !r.reported("balls") && !r.reported("generate"))
+        r.problem("balls", "", "the scene has no balls: add [[balls]] or [[generate]]");
     return sources;
 }
 
@@ -379,7 +431,7 @@ std::vector<std::vector<BallId>> read_boundaries(TomlReader& r, const toml::tabl
     for (std::size_t i = 0; i < bounds.size(); ++i) {
         const toml::table& t = *bounds[i];
         const std::string path = index_path("boundary", i);
-        r.known_keys(t, path, {"ids", "axis", "below", "above", "fixed", "velocity", "spin", "force", "moment"});
+        r.known_keys(t, path, schema_keys("boundary[]"));
         std::vector<BallId>& chosen = selections.emplace_back();
         if (const toml::node* ids = t.get("ids")) {
             for (const char* key : {"axis", "below", "above"})
@@ -454,7 +506,7 @@ void read_walls(TomlReader& r, const toml::table& root, World& w)
         if (wall.name.empty() || wall.name.find_first_of("/,\" []") != std::string::npos)
             r.problem(path + ".name", "\"" + wall.name + "\"", "must be non-empty without '/', ',', '\"', '[', ']' or spaces");
         if (*kind == "plane") {
-            r.known_keys(t, path, {"kind", "name", "point", "normal", "velocity", "stiffness_n", "stiffness_s", "friction"});
+            r.known_keys(t, path, schema_keys("walls[] kind=plane"));
             wall.kind = Wall::Kind::plane;
             auto p = r.vector3(t, path, "point", true, "m");
             auto n = r.vector3(t, path, "normal", true, "-");
@@ -464,7 +516,7 @@ void read_walls(TomlReader& r, const toml::table& root, World& w)
                 else wall.direction = n->normalized();
             }
         } else {
-            r.known_keys(t, path, {"kind", "name", "point", "axis", "radius", "velocity", "stiffness_n", "stiffness_s", "friction"});
+            r.known_keys(t, path, schema_keys("walls[] kind=cylinder"));
             wall.kind = Wall::Kind::cylinder;
             auto p = r.vector3(t, path, "point", true, "m");
             auto a = r.vector3(t, path, "axis", true, "-");
@@ -495,16 +547,16 @@ std::optional<StrengthDistribution> read_strength(TomlReader& r, const toml::tab
     auto kind = r.choice(*t, path, "distribution", true, {"constant", "normal", "weibull"});
     if (!kind) return std::nullopt;
     if (*kind == "constant") {
-        r.known_keys(*t, path, {"distribution", "value"});
+        r.known_keys(*t, path, schema_keys("strength distribution=constant"));
         d.kind = StrengthDistribution::Kind::constant;
         d.value = r.number(*t, path, "value", true, "Pa", positive).value_or(0.0);
     } else if (*kind == "normal") {
-        r.known_keys(*t, path, {"distribution", "mean", "std"});
+        r.known_keys(*t, path, schema_keys("strength distribution=normal"));
         d.kind = StrengthDistribution::Kind::normal;
         d.mean = r.number(*t, path, "mean", true, "Pa", positive).value_or(0.0);
         d.std = r.number(*t, path, "std", true, "Pa", positive).value_or(0.0);
     } else {
-        r.known_keys(*t, path, {"distribution", "shape", "scale"});
+        r.known_keys(*t, path, schema_keys("strength distribution=weibull"));
         d.kind = StrengthDistribution::Kind::weibull;
         d.shape = r.number(*t, path, "shape", true, "-", positive).value_or(0.0);
         d.scale = r.number(*t, path, "scale", true, "Pa", positive).value_or(0.0);
@@ -518,7 +570,7 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
 {
     World& w = s.world;
     if (const toml::table* t = r.table(root, "", "contacts", true)) {
-        r.known_keys(*t, "contacts", {"ball_ball", "ball_wall", "burgers"});
+        r.known_keys(*t, "contacts", schema_keys("contacts"));
         const auto ball_ball = r.choice(*t, "contacts", "ball_ball", true, {"linear", "burgers", "none"});
         if (ball_ball)
             w.ball_ball_law = *ball_ball == "linear" ? BallBallLaw::linear
@@ -527,7 +579,7 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
         if (const toml::table* b = r.table(*t, "contacts", "burgers", burgers)) {
             // Per-contact constants of the point contact's normal channel (theory.md §5, §6.2).
             const std::string path = "contacts.burgers";
-            r.known_keys(*b, path, {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"});
+            r.known_keys(*b, path, schema_keys("contacts.burgers"));
             if (!burgers && ball_ball)
                 r.problem(path, "", "is used only with contacts.ball_ball = \"burgers\"");
             BurgersContactSpec& c = w.burgers_contact;
@@ -541,7 +593,7 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
         else if (!t->get("ball_wall")) w.ball_wall_law = !w.walls.empty();
     }
     const toml::table* t = r.table(root, "", "bonds", false);
-    if (!t) return true;
+    if (!t) return !r.reported("bonds");
     const std::size_t before = r.count();
     auto law = r.choice(*t, "bonds", "law", true, {"parallel_bond", "burgers_bond", "none"});
     if (law && *law == "none")
@@ -552,14 +604,11 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
     BondSpec spec;
     spec.seed = s.seed;
     if (*law == "parallel_bond") {
-        r.known_keys(*t, "bonds", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
-                                   "tensile_strength", "shear_strength"});
+        r.known_keys(*t, "bonds", schema_keys("bonds law=parallel_bond"));
         spec.law = BondSpec::Law::parallel_bond;
         spec.modulus = r.number(*t, "bonds", "modulus", true, "Pa", positive).value_or(0.0);
     } else {
-        r.known_keys(*t, "bonds", {"law", "maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity",
-                                   "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs", "tensile_strength",
-                                   "shear_strength"});
+        r.known_keys(*t, "bonds", schema_keys("bonds law=burgers_bond"));
         spec.law = BondSpec::Law::burgers_bond;   // theory.md §6: mastic moduli -> per-area fibres
         spec.burgers.maxwell_modulus = r.number(*t, "bonds", "maxwell_modulus", true, "Pa", positive).value_or(0.0);
         spec.burgers.maxwell_viscosity = r.number(*t, "bonds", "maxwell_viscosity", true, "Pa s", positive).value_or(0.0);
@@ -604,8 +653,7 @@ void read_output(TomlReader& r, const toml::table& root, Scene& s, bool balls_co
     const toml::table* t = r.table(root, "", "output", false);
     s.output.stem = s.name;
     if (!t) return;
-    r.known_keys(*t, "output",
-                 {"directory", "stem", "history_every", "snapshot_every", "track_balls", "track_bonds"});
+    r.known_keys(*t, "output", schema_keys("output"));
     if (auto v = r.text(*t, "output", "directory", false)) s.output.directory = *v;
     if (auto v = r.text(*t, "output", "stem", false)) {
         if (const std::string why = file_name_rule(*v); why.empty()) s.output.stem = *v;
@@ -681,7 +729,7 @@ bool read_start(TomlReader& r, const toml::table& root, Scene& s)
 {
     const toml::table* t = r.table(root, "", "start", true);
     if (!t) return false;
-    r.known_keys(*t, "start", {"specimen"});
+    r.known_keys(*t, "start", schema_keys("start"));
     for (const char* key : {"materials", "balls", "generate", "boundary", "walls", "contacts", "bonds"})
         if (root.get(key))
             r.problem(key, "", "not used with [start]: the saved specimen brings its balls, walls, materials and laws");
@@ -711,7 +759,7 @@ void read_servos(TomlReader& r, const toml::table& root, Scene& s)
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const toml::table& t = *entries[i];
         const std::string path = index_path("servo", i);
-        r.known_keys(t, path, {"wall", "stress", "area", "gain", "max_speed", "ramp_time"});
+        r.known_keys(t, path, schema_keys("servo[]"));
         WallServo servo;
         const std::optional<int> k = wall_ref(r, t, path, w);
         servo.stress = r.number(t, path, "stress", true, "Pa", non_negative).value_or(0.0);
@@ -751,7 +799,7 @@ void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const toml::table& t = *entries[i];
         const std::string path = index_path("schedule", i);
-        r.known_keys(t, path, {"at", "boundary", "wall", "velocity", "spin", "force", "moment", "stress"});
+        r.known_keys(t, path, schema_keys("schedule[]"));
         ScheduledChange c;
         auto at = r.number(t, path, "at", true, "s", non_negative);
         c.velocity = r.vector3(t, path, "velocity", false, "m/s");
@@ -772,6 +820,8 @@ void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
         if (by_boundary) {
             const auto n = static_cast<std::int64_t>(boundaries.size());
             auto k = r.integer(t, path, "boundary", true, 0);
+            if (k && (r.reported("boundary") || (*k < n && r.reported(index_path("boundary", static_cast<std::size_t>(*k))))))
+                continue;   // the entry it names was reported
             if (k && *k >= n) {
                 r.problem(path + ".boundary", std::to_string(*k),
                           n == 0 ? "the scene has no [[boundary]] entry"
@@ -789,15 +839,22 @@ void read_schedule(TomlReader& r, const toml::table& root, Scene& s,
                         break;
                     }
         } else {
+            if (r.reported("walls")) continue;   // the walls it names were reported
             const std::optional<int> k = wall_ref(r, t, path, w);
             if (!k) continue;
             c.wall = *k;
             for (const char* key : {"spin", "force", "moment"})
                 if (const toml::node* v = t.get(key))
                     r.problem(path + "." + key, node_text(*v), "a wall takes velocity [m/s] or stress [Pa] (a servo wall)");
-            if (c.stress && std::none_of(s.servos.begin(), s.servos.end(), [&](const WallServo& x) { return x.wall == *k; }))
+            if (c.stress && !r.reported("servo")
+                && std::none_of(s.servos.begin(), s.servos.end(), [&](const WallServo& x) { return x.wall == *k; })) {
+                std::string held;   // what the [[servo]] entries hold instead
+                for (std::size_t j = 0; j < s.servos.size(); ++j)
+                    held += (held.empty() ? " (" : ", ") + index_path("servo", j) + " holds " + w.walls[s.servos[j].wall].name;
                 r.problem(path + ".stress", node_text(*t.get("stress")),
-                          "sets the target of a servo wall: wall " + w.walls[*k].name + " has no [[servo]] entry");
+                          "sets the target of a servo wall: wall " + w.walls[*k].name + " has no [[servo]] entry"
+                              + (held.empty() ? "" : held + ")"));
+            }
         }
         if (!at) continue;
         c.time = *at;
@@ -816,9 +873,7 @@ void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::
     const toml::table* t = r.table(root, "", "specimen", true);
     if (!t) return;
     const std::size_t before = r.count();
-    r.known_keys(*t, "specimen", {"material", "diameter", "height", "solid_fraction", "seed", "equilibrium_ratio",
-                                  "settle_ratio", "seating_stress", "remove_mould", "wall_friction", "friction_during_packing",
-                                  "file", "grading", "clumps"});
+    r.known_keys(*t, "specimen", schema_keys("specimen"));
     SpecimenSpec& sp = *s.specimen;
     PackingSpec& p = sp.packing;
     if (auto m = material_ref(r, *t, "specimen", materials)) p.material = s.world.materials[*m];
@@ -834,7 +889,7 @@ void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::
     if (auto v = r.number(*t, "specimen", "friction_during_packing", false, "-", non_negative)) p.friction_during_packing = *v;
     if (auto v = r.text(*t, "specimen", "file", false)) s.specimen_file = *v;
     if (const toml::table* c = r.table(*t, "specimen", "clumps", false)) {   // two-ball clumps (specimen/preparation.hpp)
-        r.known_keys(*c, "specimen.clumps", {"fraction", "aspect_ratio"});
+        r.known_keys(*c, "specimen.clumps", schema_keys("specimen.clumps"));
         sp.clump_fraction = r.number(*c, "specimen.clumps", "fraction", true, "-", [](double f) {
             return f >= 0.0 && f <= 1.0 ? std::string() : std::string("must be in [0, 1]");
         }).value_or(0.0);
@@ -847,7 +902,7 @@ void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::
     p.local_damping = std::max(p.local_damping, s.world.settings.local_damping);
     if (const toml::table* g = r.table(*t, "specimen", "grading", true)) {
         const std::string path = "specimen.grading";
-        r.known_keys(*g, path, {"sieve", "passing", "cutoff", "source"});
+        r.known_keys(*g, path, schema_keys("specimen.grading"));
         p.grading.sieve_m = r.numbers(*g, path, "sieve", true, "m").value_or(std::vector<double>{});
         p.grading.passing = r.numbers(*g, path, "passing", true, "%").value_or(std::vector<double>{});
         p.grading.cutoff_m = r.number(*g, path, "cutoff", true, "m", positive).value_or(0.0);
@@ -880,7 +935,7 @@ void read_specimen(TomlReader& r, const toml::table& root, Scene& s, const std::
 void read_tests(TomlReader& r, const toml::table& root, Scene& s)
 {
     const auto tests = r.tables(root, "", "test");
-    if (tests.empty()) r.problem("test", "", "missing; a [specimen] scene needs at least one [[test]] (kind = \"uniaxial\" | \"creep\" | \"none\")");
+    if (tests.empty() && !r.reported("test")) r.problem("test", "", "missing; a [specimen] scene needs at least one [[test]] (kind = \"uniaxial\" | \"creep\" | \"none\")");
     std::set<std::string> names;
     for (std::size_t i = 0; i < tests.size(); ++i) {
         const toml::table& t = *tests[i];
@@ -899,7 +954,7 @@ void read_tests(TomlReader& r, const toml::table& root, Scene& s)
                       "output.stem + \"_\" + name is " + std::to_string(file.size()) + " bytes: at most "
                           + std::to_string(max_file_name_bytes) + " (it names the test's files)");
         if (*kind == "uniaxial") {
-            r.known_keys(t, path, {"kind", "name", "strain_rate", "target_strain", "unload", "record_every", "fit_fraction"});
+            r.known_keys(t, path, schema_keys("test[] kind=uniaxial"));
             test.kind = LabTest::Kind::uniaxial;
             UniaxialSpec& u = test.uniaxial;
             u.strain_rate = r.number(t, path, "strain_rate", true, "1/s", positive).value_or(0.0);
@@ -913,7 +968,7 @@ void read_tests(TomlReader& r, const toml::table& root, Scene& s)
                 }))
                 u.fit_fraction = *v;
         } else if (*kind == "creep") {
-            r.known_keys(t, path, {"kind", "name", "stress", "ramp_time", "duration", "gain", "max_speed", "record_every"});
+            r.known_keys(t, path, schema_keys("test[] kind=creep"));
             test.kind = LabTest::Kind::creep;
             CreepSpec& c = test.creep;
             c.stress = r.number(t, path, "stress", true, "Pa", positive).value_or(0.0);
@@ -923,7 +978,7 @@ void read_tests(TomlReader& r, const toml::table& root, Scene& s)
             if (auto v = r.number(t, path, "max_speed", false, "m/s", positive)) c.max_speed = *v;
             if (auto v = r.integer(t, path, "record_every", false, 1)) c.record_every = static_cast<int>(*v);
         } else {
-            r.known_keys(t, path, {"kind", "name"});
+            r.known_keys(t, path, schema_keys("test[] kind=none"));
             test.kind = LabTest::Kind::none;
         }
         s.tests.push_back(test);
@@ -959,8 +1014,7 @@ Scene scene_of(const toml::table& root, const std::string& text, const std::stri
     s.path = path;
     s.text = text;
     TomlReader r(path);
-    r.known_keys(root, "", {"scene", "run", "materials", "balls", "generate", "boundary", "walls", "contacts",
-                            "bonds", "output", "schedule", "specimen", "test", "start", "servo"});
+    r.known_keys(root, "", schema_keys(""));
     const bool lab = root.get("specimen") != nullptr;   // a graded specimen made at run time, then [[test]]s
     if (lab) {
         s.specimen.emplace();
@@ -973,7 +1027,7 @@ Scene scene_of(const toml::table& root, const std::string& text, const std::stri
         r.problem("test", "", "needs a [specimen] table (the [[test]]s run on a prepared specimen)");
     }
     if (const toml::table* t = r.table(root, "", "scene", true)) {
-        r.known_keys(*t, "scene", {"name", "description", "time_scale"});
+        r.known_keys(*t, "scene", schema_keys("scene"));
         const auto name = r.text(*t, "scene", "name", true);
         s.name = name.value_or("");
         s.description = r.text(*t, "scene", "description", false).value_or("");
@@ -1016,7 +1070,7 @@ Scene scene_of(const toml::table& root, const std::string& text, const std::stri
     // checked only when every ball was read (a failed entry would shift the ids after it).
     const std::size_t before_balls = r.count();
     const BallSources sources = read_balls(r, root, s.world, materials);
-    const bool balls_complete = r.count() == before_balls;
+    const bool balls_complete = r.count() == before_balls && !r.reported("materials");   // a ball of a bad material is missing
     std::vector<std::vector<BallId>> boundaries;
     if (balls_complete) boundaries = read_boundaries(r, root, s.world);
     const std::size_t before_walls = r.count();

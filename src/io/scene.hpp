@@ -98,4 +98,17 @@ std::string join_overrides(const std::vector<std::string>& overrides);
 // Text describing every table and key of a scene file (for --help).
 std::string scene_reference();
 
+// Every key a scene file accepts, by table: the one list the reader checks keys against
+// (unknown keys are errors) and `scene-help --keys` prints. A table is named by its path
+// with "[]" for an array of tables, "NAME" for a user's name, and " KEY=VALUE" for the
+// variant a key selects ("walls[] kind=cylinder", "strength distribution=weibull" for
+// bonds.tensile_strength and bonds.shear_strength).
+struct SceneTable {
+    std::string table;
+    std::vector<std::string> keys;
+};
+const std::vector<SceneTable>& scene_schema();
+// The keys of one table of scene_schema(); InvariantError for a table it does not name.
+const std::vector<std::string>& schema_keys(const std::string& table);
+
 }  // namespace adem

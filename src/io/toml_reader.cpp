@@ -113,14 +113,14 @@ void TomlReader::finish() const
     if (!problems_.empty()) throw InputError(file_, problems_);
 }
 
-void TomlReader::known_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys)
+void TomlReader::known_keys(const toml::table& t, const std::string& path, const std::vector<std::string>& keys)
 {
     for (auto&& [k, v] : t) {
         const std::string key(k.str());
         bool found = false;
         std::string best;
         std::size_t best_d = 3;
-        for (const char* known : keys) {
+        for (const std::string& known : keys) {
             if (key == known) found = true;
             const std::size_t d = edit_distance(key, known);
             if (d < best_d) { best_d = d; best = known; }
@@ -290,15 +290,20 @@ std::vector<const toml::table*> TomlReader::tables(const toml::table& t, const s
     const toml::node* n = t.get(key);
     if (!n) return out;
     const toml::array* a = n->as_array();
-    if (!a) {
+    const bool all_tables = a && std::all_of(a->begin(), a->end(), [](const toml::node& e) { return e.is_table(); });
+    if (!all_tables) {   // one line for the array, not one per element
         problem(join(path, key), node_text(*n), "must be an array of tables [[" + join(path, key) + "]]");
         return out;
     }
-    for (std::size_t i = 0; i < a->size(); ++i) {
-        if (auto tt = a->get(i)->as_table()) out.push_back(tt);
-        else problem(join(path, key) + "[" + std::to_string(i) + "]", node_text(*a->get(i)), "must be a table");
-    }
+    for (std::size_t i = 0; i < a->size(); ++i) out.push_back(a->get(i)->as_table());
     return out;
+}
+
+bool TomlReader::reported(const std::string& path) const
+{
+    return std::any_of(problems_.begin(), problems_.end(), [&](const Problem& p) {
+        return p.field == path || p.field.starts_with(path + ".") || p.field.starts_with(path + "[");
+    });
 }
 
 std::string file_name_rule(const std::string& name)

@@ -44,11 +44,14 @@ public:
     void finish() const;
     bool ok() const { return problems_.empty(); }
     std::size_t count() const { return problems_.size(); }   // problems so far
+    // Whether a problem was reported at `path` or inside it ("boundary" holds "boundary[0].fixed"):
+    // a check that refers to what is there stays quiet, so one mistake is one line.
+    bool reported(const std::string& path) const;
     // The unit of every number read so far, by key path ("bonds.kelvin_modulus" -> "Pa").
     const std::map<std::string, std::string>& units() const { return units_; }
 
     // Unknown keys are errors, with the nearest known key as a hint.
-    void known_keys(const toml::table& t, const std::string& path, std::initializer_list<const char*> keys);
+    void known_keys(const toml::table& t, const std::string& path, const std::vector<std::string>& keys);
 
     static std::string join(const std::string& path, const std::string& key);
 
