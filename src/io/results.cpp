@@ -80,7 +80,7 @@ Snapshot snapshot_of(const World& w)
         s.wall_force.push_back(x.force);
         add_wall_surface(s, static_cast<int>(k), x, s.position, s.radius);
     }
-    s.breakages = w.breakages.size();
+    s.broken = w.breakages;
     return s;
 }
 
@@ -172,6 +172,39 @@ void put3(hid_t group, const std::string& name, const std::vector<Vec3>& v, cons
 {
     h5::write_dataset<double>(group, name, flat(v), {v.size(), 3}, units);
     h5::write_meaning(group, name, meaning);
+}
+
+// The breakage log into `g`, one dataset per field; with_id adds the row numbers (the
+// XDMF vertex connectivity of a snapshot's broken bonds).
+void write_breakages(hid_t g, const std::vector<Breakage>& breakages, bool with_id)
+{
+    const std::size_t k = breakages.size();
+    std::vector<std::int64_t> step;
+    std::vector<double> time, sigma, tau;
+    std::vector<std::int32_t> a, b, id;
+    std::vector<std::uint8_t> mode;
+    std::vector<Vec3> point;
+    for (const Breakage& e : breakages) {
+        step.push_back(e.step);
+        time.push_back(e.time);
+        a.push_back(e.a);
+        b.push_back(e.b);
+        point.push_back(e.point);
+        mode.push_back(static_cast<std::uint8_t>(e.mode));
+        sigma.push_back(e.sigma_max);
+        tau.push_back(e.tau_max);
+        id.push_back(static_cast<std::int32_t>(id.size()));
+    }
+    put(g, "step", step, "-", "step n in which the bond broke");
+    put(g, "time", time, "s", "time t^n of the breakage");
+    put(g, "a", a, "-", "ball id a of the bond (a < b)");
+    put(g, "b", b, "-", "ball id b of the bond");
+    h5::write_dataset<double>(g, "point", flat(point), {k, 3}, "m");
+    h5::write_meaning(g, "point", "contact point of the bond at breakage, global frame");
+    put(g, "mode", mode, "-", "0 none, 1 tension, 2 shear, 3 both");
+    put(g, "sigma_max", sigma, "Pa", "largest tensile rim stress at breakage, tension positive");
+    put(g, "tau_max", tau, "Pa", "largest shear rim stress at breakage");
+    if (with_id) put(g, "id", id, "-", "row 0..K-1 (the XDMF vertex connectivity of the broken bonds)");
 }
 
 void check_snapshot(const Snapshot& s)
@@ -273,6 +306,12 @@ void check_snapshot_finite(const Snapshot& s)
     }
     for (std::size_t k = 0; k < s.wall_vertex.size(); ++k)
         check_finite(s.wall_vertex[k], s.step, "the snapshot's wall vertex " + std::to_string(k));
+    for (const Breakage& e : s.broken) {
+        const std::string bond = " of broken bond " + std::to_string(e.a) + "-" + std::to_string(e.b);
+        check_finite(e.point, s.step, "the snapshot's breakage point" + bond);
+        check_finite(e.sigma_max, s.step, "the snapshot's breakage sigma_max" + bond);
+        check_finite(e.tau_max, s.step, "the snapshot's breakage tau_max" + bond);
+    }
 }
 
 // An identifier of one run, written into its files: the time, the process and a clock tick.
@@ -483,11 +522,13 @@ void ResultWriter::add_snapshot(const Snapshot& s)
     put3(g, "quad_force", quad_force, "N", "force on the quadrilateral's wall (the whole wall's, repeated per facet)");
     put3(g, "quad_velocity", quad_velocity, "m/s", "velocity of the quadrilateral's wall");
     walls.close("H5Gclose", "/snapshots/" + name + "/walls");
-    h5::write_attribute(snap.get(), "breakages", static_cast<std::int64_t>(s.breakages));
+    h5::Id broken = h5::create_group(snap.get(), "broken");
+    write_breakages(broken.get(), s.broken, true);
+    broken.close("H5Gclose", "/snapshots/" + name + "/broken");
 
     snap.close("H5Gclose", "/snapshots/" + name);
     impl_->flush();
-    impl_->written.push_back({s.step, s.time, n, m, c, s.wall_vertex.size(), q, s.breakages});
+    impl_->written.push_back({s.step, s.time, n, m, c, s.wall_vertex.size(), q, s.broken.size()});
 }
 
 void ResultWriter::begin_history(const std::vector<HistoryColumn>& columns)
@@ -584,8 +625,7 @@ void ResultWriter::resume(const fs::path& checkpoint, const CheckpointInfo::RunP
             x.contacts = rows("contacts/force_n");
             x.wall_vertices = rows("walls/vertices");
             x.wall_quads = rows("walls/quads");
-            if (h5::has_attribute(snap.get(), "breakages"))
-                x.breakages = static_cast<std::size_t>(h5::read_int_attribute(snap.get(), "breakages"));
+            x.breakages = rows("broken/mode");
             m.steps.insert(x.step);
             m.written.push_back(x);
         }
@@ -681,36 +721,8 @@ void ResultWriter::finish(const std::vector<Breakage>& breakages)
         for (std::size_t j = 0; j < c; ++j) sets[j].close("H5Dclose", "/history/" + m.columns[j].name);
         hist.close("H5Gclose", "/history");
     }
-    const std::size_t k = breakages.size();
-    std::vector<std::int64_t> step;
-    std::vector<double> time, sigma, tau;
-    std::vector<std::int32_t> a, b;
-    std::vector<std::uint8_t> mode;
-    std::vector<Vec3> point;
-    for (const Breakage& e : breakages) {
-        step.push_back(e.step);
-        time.push_back(e.time);
-        a.push_back(e.a);
-        b.push_back(e.b);
-        point.push_back(e.point);
-        mode.push_back(static_cast<std::uint8_t>(e.mode));
-        sigma.push_back(e.sigma_max);
-        tau.push_back(e.tau_max);
-    }
     h5::Id brk = h5::create_group(root, "breakages");
-    const hid_t g = brk.get();
-    put(g, "step", step, "-", "step n in which the bond broke");
-    put(g, "time", time, "s", "time t^n of the breakage");
-    put(g, "a", a, "-", "ball id a of the bond (a < b)");
-    put(g, "b", b, "-", "ball id b of the bond");
-    h5::write_dataset<double>(g, "point", flat(point), {k, 3}, "m");
-    h5::write_meaning(g, "point", "contact point of the bond at breakage, global frame");
-    put(g, "mode", mode, "-", "0 none, 1 tension, 2 shear, 3 both");
-    put(g, "sigma_max", sigma, "Pa", "largest tensile rim stress at breakage, tension positive");
-    put(g, "tau_max", tau, "Pa", "largest shear rim stress at breakage");
-    std::vector<std::int32_t> id(k);
-    for (std::size_t i = 0; i < k; ++i) id[i] = static_cast<std::int32_t>(i);
-    put(g, "id", id, "-", "row 0..K-1 (the XDMF vertex connectivity of the broken bonds)");
+    write_breakages(brk.get(), breakages, false);
     brk.close("H5Gclose", "/breakages");
 
     {
@@ -720,7 +732,7 @@ void ResultWriter::finish(const std::vector<Breakage>& breakages)
     }
     m.snapshots.close("H5Gclose", "/snapshots");
     h5::close_file(m.file, partial_path(h5_path()));
-    write_xdmf(partial_path(xdmf_path()), h5_path().filename().string(), m.written, k);
+    write_xdmf(partial_path(xdmf_path()), h5_path().filename().string(), m.written);
 
     // NAME.h5 last: the set is complete once NAME.h5 is there, and it names its CSV by checksum.
     for (const fs::path& p : {csv_path(), xdmf_path(), h5_path()}) fs::rename(partial_path(p), p);

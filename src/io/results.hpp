@@ -22,9 +22,10 @@
 //           velocity (W x 3) [m/s], force (W x 3) [N]; the surface drawn for ParaView:
 //           vertices (P x 3) [m], quads (Q x 4), quad_wall (Q), quad_force (Q x 3) [N],
 //           quad_velocity (Q x 3) [m/s]
-//       attribute breakages: how many rows of /breakages had happened by this step
+//       broken/: the breakage log up to this step, as /breakages, with id (0..K-1: the
+//           XDMF vertex connectivity)
 //   /breakages/step, time, a, b, point (K x 3), mode (0 none,1 tension,2 shear,3 both),
-//       sigma_max, tau_max, id (0..K-1: the XDMF vertex connectivity)
+//       sigma_max, tau_max
 // Types: doubles IEEE f64 LE; ids, pair, fixed i32; step i64; mode u8. Every dataset
 // with a unit carries a "units" string attribute. Strings are variable-length UTF-8.
 // /snapshots and /history keep link creation order (column order of the CSV).
@@ -66,7 +67,7 @@ struct Snapshot {
     std::vector<Vec3> wall_vertex;            // [m]
     std::vector<std::array<int, 4>> wall_quad;   // vertex rows, counter-clockwise seen from the balls
     std::vector<int> quad_wall;               // the wall of each quad
-    std::size_t breakages = 0;                // entries of the breakage log by this step
+    std::vector<Breakage> broken;             // the breakage log up to this step
 };
 
 // The surface ParaView draws for wall w of a world holding these ball centres and radii:

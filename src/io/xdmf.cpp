@@ -30,31 +30,15 @@ struct Writer {
     std::ostream& out;
     std::string h5;      // escaped file name
     std::string group;   // "/snapshots/<step>"
-    std::size_t breakage_rows = 0;
 
-    // rows x cols of Float/8, Int/4, Int/8 or UChar/1; cols == 0: a 1-D dataset.
-    // `dataset` is under `group` unless it starts with '/'.
+    // rows x cols of Float/8, Int/4, Int/8 or UChar/1 under `group`; cols == 0: a 1-D dataset.
     void data_item(const std::string& indent, const std::string& dataset, std::size_t rows, std::size_t cols,
                    const char* type = "Float", int precision = 8)
     {
         out << indent << "<DataItem Dimensions=\"" << rows;
         if (cols) out << ' ' << cols;
         out << "\" NumberType=\"" << type << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5 << ':'
-            << (dataset.front() == '/' ? dataset : group + '/' + dataset) << "</DataItem>\n";
-    }
-
-    // The first `rows` rows of /breakages/<name> (of breakage_rows), as an XDMF HyperSlab:
-    // start, stride and count per dimension.
-    void breakage_item(const std::string& indent, const std::string& name, std::size_t rows, std::size_t cols,
-                       const char* type, int precision)
-    {
-        out << indent << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << rows;
-        if (cols) out << ' ' << cols;
-        out << "\" Type=\"HyperSlab\">\n"
-            << indent << "  <DataItem Dimensions=\"3 " << (cols ? 2 : 1) << "\" Format=\"XML\">"
-            << (cols ? "0 0 1 1 " : "0 1 ") << rows << (cols ? " " + std::to_string(cols) : std::string()) << "</DataItem>\n";
-        data_item(indent + "  ", "/breakages/" + name, breakage_rows, cols, type, precision);
-        out << indent << "</DataItem>\n";
+            << group << '/' << dataset << "</DataItem>\n";
     }
 
     void attribute(const std::string& name, const std::string& dataset, const char* center, std::size_t rows,
@@ -130,23 +114,12 @@ struct Writer {
 
     void broken(std::size_t k)
     {
-        const std::string in = "          ";
-        out << "        <Grid Name=\"broken\" GridType=\"Uniform\">\n"
-            << in << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << k << "\" NodesPerElement=\"1\">\n";
-        breakage_item(in + "  ", "id", k, 0, "Int", 4);
-        out << in << "</Topology>\n" << in << "<Geometry GeometryType=\"XYZ\">\n";
-        breakage_item(in + "  ", "point", k, 3, "Float", 8);
-        out << in << "</Geometry>\n";
-        const auto scalar = [&](const char* name, const char* type, int precision) {
-            out << in << "<Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-            breakage_item(in + "  ", name, k, 0, type, precision);
-            out << in << "</Attribute>\n";
-        };
-        scalar("mode", "UChar", 1);
-        scalar("step", "Int", 8);
-        scalar("time", "Float", 8);
-        scalar("sigma_max", "Float", 8);
-        scalar("tau_max", "Float", 8);
+        out << "        <Grid Name=\"broken\" GridType=\"Uniform\">\n";
+        topology("Polyvertex", k, 1, "broken/id", 0);
+        geometry("broken/point", k);
+        attribute("mode", "broken/mode", "Node", k, 0, "UChar", 1);
+        attribute("step", "broken/step", "Node", k, 0, "Int", 8);
+        for (const char* a : {"time", "sigma_max", "tau_max"}) attribute(a, std::string("broken/") + a, "Node", k, 0);
         out << "        </Grid>\n";
     }
 };
@@ -154,7 +127,7 @@ struct Writer {
 }  // namespace
 
 void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
-                const std::vector<XdmfSnapshot>& snapshots, std::size_t breakage_rows)
+                const std::vector<XdmfSnapshot>& snapshots)
 {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing");
@@ -162,11 +135,8 @@ void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
         << "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"3.0\">\n"
         << "  <Domain>\n"
         << "    <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    Writer w{out, xml_escaped(h5_name), {}, breakage_rows};
+    Writer w{out, xml_escaped(h5_name), {}};
     for (const XdmfSnapshot& s : snapshots) {
-        if (s.breakages > breakage_rows)
-            throw std::logic_error("snapshot of step " + std::to_string(s.step) + " counts " +
-                                   std::to_string(s.breakages) + " breakages of " + std::to_string(breakage_rows));
         w.group = "/snapshots/" + std::to_string(s.step);
         out << "      <Grid Name=\"step " << s.step << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
             << "        <Time Value=\"" << full_precision(s.time) << "\"/>\n";

@@ -11,11 +11,11 @@
 //             contact force network; cell attributes force_n, force_s
 //   walls     Quadrilateral cells over walls/vertices (walls/quads); cell attributes
 //             wall (quad_wall), force (quad_force), velocity (quad_velocity)
-//   broken    Polyvertex at the contact points of the bonds broken by this step: the
-//             first `breakages` rows of /breakages (HyperSlab DataItems of point, id,
-//             mode, step, time, sigma_max, tau_max)
-// An empty set gets no grid. Heavy data are referenced as "NAME.h5:/snapshots/<step>/..."
-// and "NAME.h5:/breakages/...", relative to the XDMF file's directory.
+//   broken    Polyvertex at the contact points of the bonds broken by this step
+//             (broken/id, broken/point); node attributes mode, step, time, sigma_max, tau_max
+// An empty set gets no grid. Heavy data are referenced as "NAME.h5:/snapshots/<step>/...",
+// relative to the XDMF file's directory. (Not XDMF HyperSlabs into /breakages: ParaView
+// 5.11's Xdmf3 reader reads no points through one.)
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -33,12 +33,12 @@ struct XdmfSnapshot {
     std::size_t contacts = 0;        // C, touching ball-ball contacts
     std::size_t wall_vertices = 0;   // P
     std::size_t wall_quads = 0;      // Q
-    std::size_t breakages = 0;       // rows of /breakages by this step
+    std::size_t breakages = 0;       // bonds broken by this step
 };
 
-// h5_name: the HDF5 file as the XDMF names it (its final file name); breakage_rows: the
-// length of /breakages. Throws std::runtime_error naming the path when it cannot be written.
+// h5_name: the HDF5 file as the XDMF names it (its final file name).
+// Throws std::runtime_error naming the path when it cannot be written.
 void write_xdmf(const std::filesystem::path& path, const std::string& h5_name,
-                const std::vector<XdmfSnapshot>& snapshots, std::size_t breakage_rows);
+                const std::vector<XdmfSnapshot>& snapshots);
 
 }  // namespace adem

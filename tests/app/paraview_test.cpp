@@ -112,5 +112,23 @@ TEST(ParaView, ContactOfAnImpactIsDrawnWhileTheBallsTouch)
     EXPECT_GT(apart, 10u);
 }
 
+// ParaView itself (pvbatch with its Xdmf3 reader, tests/io/paraview_read_check.py) reads
+// every grid of two_ball_break with its points: the bond at the first snapshot, the broken
+// bond at the last. Skipped where ParaView is not installed (the CI image has none).
+TEST(ParaView, PvbatchReadsEveryGrid)
+{
+    if (!fs::exists("/usr/bin/pvbatch")) GTEST_SKIP() << "no /usr/bin/pvbatch (apt-get install paraview python3-paraview)";
+    const fs::path dir = test::scratch_dir("paraview_pvbatch");
+    const fs::path scene = test::source_path("verification/scenes/two_ball_break.toml");
+    const test::CliResult r = test::run_cli("run -q " + test::quoted(scene) + " -o out --set output.snapshot_every=500", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    fs::create_directory(dir / "mpi");   // pvbatch's Open MPI leaves its session files in TMPDIR: here, removed with dir
+    const std::string cmd = "TMPDIR=" + test::quoted(fs::absolute(dir / "mpi")) + " PATH=/usr/bin:$PATH pvbatch " + test::quoted(test::source_path("tests/io/paraview_read_check.py")) +
+                            " " + test::quoted(fs::absolute(dir / "out" / "two_ball_break.xdmf")) +
+                            " balls=2@0 bonds=1@0 broken=0@0 bonds=0@5 broken=1@5";
+    const test::CliResult pv = test::run_shell(cmd, dir);
+    EXPECT_EQ(pv.exit_code, 0) << pv.output;
+}
+
 }  // namespace
 }  // namespace adem

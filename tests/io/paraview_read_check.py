@@ -1,62 +1,61 @@
-# Manual check, not part of the test run: does ParaView read NAME.xdmf?
-#   pvpython --force-offscreen-rendering tests/io/paraview_read_check.py out/NAME.xdmf
-# (Debian: apt-get install paraview python3-paraview). For each of ParaView's
-# three XDMF readers it loads every time step and checks that the "balls" block
-# has one vertex cell per point and the node arrays radius/velocity/spin/force,
-# and that a "bonds" block, where present, has 2-node poly-line cells and the
-# cell arrays force_n/sigma_max/tau_max. Exits 1 on the first mismatch.
+# Does ParaView read what asphalt-dem writes? Run by tests/app/paraview_test.cpp through
+# pvbatch (Debian's paraview and python3-paraview; the test is skipped without them):
+#   pvbatch paraview_read_check.py /full/path/NAME.xdmf GRID=COUNT@STEP ...
+# Reads NAME.xdmf with ParaView's Xdmf3 reader at every time step and prints one line per
+# step and grid: "step-index grid points cells point-arrays cell-arrays". Each GRID=COUNT@K
+# asks that grid GRID of the K-th time step (0-based) has COUNT cells; exits 1 on a mismatch
+# or when a grid has no points.
 import sys
 
-from paraview import servermanager as sm
-from paraview import simple
+from paraview import servermanager
+from paraview.simple import Xdmf3ReaderS
 
-VTK_POLY_VERTEX, VTK_POLY_LINE = 2, 4
-
-
-def arrays(data):
-    return {data.GetArrayName(i): data.GetArray(i).GetNumberOfComponents()
-            for i in range(data.GetNumberOfArrays())}
+GRIDS = ("balls", "bonds", "contacts", "walls", "broken")
 
 
-def blocks(dataset):
-    it = dataset.NewIterator()
-    it.InitTraversal()
-    while not it.IsDoneWithTraversal():
-        yield it.GetCurrentDataObject()
-        it.GoToNextItem()
-
-
-def check(reader_name, make):
-    reader = make()
+def main(path, wanted):
+    reader = Xdmf3ReaderS(FileName=[path])
     reader.UpdatePipelineInformation()
-    times = list(reader.TimestepValues)
-    if not times:
-        sys.exit(f"{reader_name}: no time steps")
-    for t in times:
+    problems = []
+    seen = {}
+    for k, t in enumerate(reader.TimestepValues):
         reader.UpdatePipeline(t)
-        found = {"balls": 0, "bonds": 0}
-        for b in blocks(sm.Fetch(reader)):
-            cells = {b.GetCellType(i) for i in range(b.GetNumberOfCells())}
-            if cells == {VTK_POLY_VERTEX}:
-                found["balls"] += 1
-                ok = b.GetNumberOfCells() == b.GetNumberOfPoints() and \
-                    {"radius": 1, "velocity": 3, "spin": 3, "force": 3}.items() <= arrays(b.GetPointData()).items()
-            elif cells == {VTK_POLY_LINE}:
-                found["bonds"] += 1
-                ok = all(b.GetCell(i).GetNumberOfPoints() == 2 for i in range(b.GetNumberOfCells())) and \
-                    {"force_n": 1, "sigma_max": 1, "tau_max": 1}.items() <= arrays(b.GetCellData()).items()
+        data = servermanager.Fetch(reader)
+        it = data.NewIterator()
+        it.InitTraversal()
+        blocks = []
+        while not it.IsDoneWithTraversal():
+            blocks.append(it.GetCurrentDataObject())
+            it.GoToNextItem()
+        # ParaView drops the grid names of a spatial collection: the blocks come in the
+        # order the XDMF lists them, which is GRIDS without the empty ones; the arrays tell them apart.
+        for b in blocks:
+            points = [b.GetPointData().GetArrayName(i) for i in range(b.GetPointData().GetNumberOfArrays())]
+            cells = [b.GetCellData().GetArrayName(i) for i in range(b.GetCellData().GetNumberOfArrays())]
+            if "radius" in points:
+                name = "balls"
+            elif "mode" in points:
+                name = "broken"
+            elif "wall" in cells:
+                name = "walls"
+            elif "moment_n" in cells:
+                name = "bonds"
             else:
-                ok = False
-            if not ok:
-                sys.exit(f"{reader_name}: t = {t!r}: unexpected block {b.GetClassName()} cells {cells}")
-        if found["balls"] != 1 or found["bonds"] > 1:
-            sys.exit(f"{reader_name}: t = {t!r}: blocks {found}")
-        print(f"{reader_name}: t = {t!r}: balls, {'bonds' if found['bonds'] else 'no bonds'}")
-    simple.Delete(reader)
+                name = "contacts"
+            seen[(name, k)] = b.GetNumberOfCells()
+            print(k, name, b.GetNumberOfPoints(), b.GetNumberOfCells(), ",".join(points), ",".join(cells))
+            if b.GetNumberOfPoints() == 0:
+                problems.append(f"step {k}: grid {name} has no points")
+    for w in wanted:
+        grid, rest = w.split("=")
+        count, step = rest.split("@")
+        got = seen.get((grid, int(step)), 0)
+        if got != int(count):
+            problems.append(f"time step {step}: grid {grid} has {got} cells, expected {count}")
+    for p in problems:
+        print(p)
+    return 1 if problems else 0
 
 
-path = sys.argv[1]
-check("Xdmf3ReaderS", lambda: simple.Xdmf3ReaderS(FileName=[path]))
-check("Xdmf3ReaderT", lambda: simple.Xdmf3ReaderT(FileName=[path]))
-check("XDMFReader", lambda: simple.XDMFReader(FileNames=[path]))
-print("ParaView reads", path)
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2:]))

@@ -6,7 +6,7 @@
 #   - NAME.h5: the scene text (root attribute 'scene'), /provenance attributes, /history/<column> 1-D doubles each
 #     with a "units" attribute, /snapshots/<step>/balls/position N x 3 with radius N, the contact
 #     network (pair C x 2 naming balls, force_n C, force_s C x 3), the walls (names, forces, quads
-#     naming their vertices), the breakages attribute within the log, /breakages datasets of equal length;
+#     naming their vertices), the broken bonds so far (no more rows than the log), /breakages datasets of equal length;
 #   - NAME.csv: header "name [unit]" per column, parsed by the csv module;
 #   - the CSV and the HDF5 history are the same numbers (the CSV has 17 significant
 #     digits, so float() of its text is the stored double exactly) with the same units;
@@ -116,8 +116,10 @@ def main(h5_path, csv_path, summary_path=None):
                 problems.append(f"/snapshots/{step}/walls: quads {quads.shape} for {vertices.shape[0]} vertices")
             if len(names) != g["walls/force"].shape[0]:
                 problems.append(f"/snapshots/{step}/walls: {len(names)} names, {g['walls/force'].shape[0]} forces")
-            if not 0 <= g.attrs["breakages"] <= max(lengths.values(), default=0):
-                problems.append(f"/snapshots/{step}: breakages attribute {g.attrs['breakages']} outside the log")
+            broken = g["broken/mode"].shape[0]
+            if broken > max(lengths.values(), default=0) or g["broken/point"].shape != (broken, 3):
+                problems.append(f"/snapshots/{step}/broken: {broken} rows, point {g['broken/point'].shape}, "
+                                f"of {max(lengths.values(), default=0)} breakages")
 
     with open(csv_path, newline="") as fh:
         rows = list(csv.reader(row for row in fh if not row.startswith("#")))

@@ -625,34 +625,10 @@ std::string trimmed(std::string s)
 }
 
 // One DataItem: opens the dataset it names and checks Dimensions, NumberType and
-// Precision against what HDF5 holds (XDMF 3: Format="HDF", "file:/path"). A HyperSlab
-// item (ItemType="HyperSlab": a 3 x rank XML item of start, stride, count, then the HDF
-// item) must take the first rows of its dataset, all columns. Returns the dims it declares.
+// Precision against what HDF5 holds (XDMF 3: Format="HDF", "file:/path").
+// Returns the dataset's dims.
 std::vector<hsize_t> check_data_item(const pt::ptree& item, const fs::path& xdmf_dir, std::set<std::string>& seen)
 {
-    if (item.get<std::string>("<xmlattr>.ItemType", "") == "HyperSlab") {
-        std::vector<const pt::ptree*> parts;
-        for (const auto& [t, c] : item)
-            if (t == "DataItem") parts.push_back(&c);
-        EXPECT_EQ(parts.size(), 2u);
-        if (parts.size() != 2) return {};
-        EXPECT_EQ(attr(*parts[0], "Format"), "XML");
-        const std::vector<std::size_t> slab = numbers_of(parts[0]->data());
-        const std::vector<hsize_t> whole = check_data_item(*parts[1], xdmf_dir, seen);
-        const std::size_t rank = whole.size();
-        EXPECT_EQ(numbers_of(attr(*parts[0], "Dimensions")), (std::vector<std::size_t>{3, rank}));
-        EXPECT_EQ(slab.size(), 3 * rank);
-        if (slab.size() != 3 * rank || rank == 0) return {};
-        const std::vector<std::size_t> declared = numbers_of(attr(item, "Dimensions"));
-        for (std::size_t d = 0; d < rank; ++d) {
-            EXPECT_EQ(slab[d], 0u);              // start
-            EXPECT_EQ(slab[rank + d], 1u);       // stride
-            EXPECT_EQ(slab[2 * rank + d], d < declared.size() ? declared[d] : 0u);   // count
-            if (d > 0) EXPECT_EQ(slab[2 * rank + d], whole[d]);                     // every column
-        }
-        EXPECT_LE(slab[2 * rank], whole[0]);
-        return std::vector<hsize_t>(declared.begin(), declared.end());
-    }
     EXPECT_EQ(attr(item, "Format"), "HDF");
     const std::string ref = trimmed(item.data());
     const auto colon = ref.find(':');
@@ -700,8 +676,8 @@ std::map<std::string, GridShape> expected_grids(const Snapshot& s)
         out["contacts"] = {"Polyline", 2, s.contact_pair.size(), n, "Cell", {"force_n", "force_s"}};
     if (!s.wall_quad.empty())
         out["walls"] = {"Quadrilateral", 4, s.wall_quad.size(), s.wall_vertex.size(), "Cell", {"wall", "force", "velocity"}};
-    if (s.breakages > 0)
-        out["broken"] = {"Polyvertex", 1, s.breakages, s.breakages, "Node",
+    if (!s.broken.empty())
+        out["broken"] = {"Polyvertex", 1, s.broken.size(), s.broken.size(), "Node",
                          {"mode", "step", "time", "sigma_max", "tau_max"}};
     return out;
 }
@@ -722,7 +698,7 @@ TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
         ResultWriter writer(dir.path() / "out", "run", "", {});
         for (int k = 0; k < 3; ++k) {
             taken.push_back(snapshot_of(w));
-            taken.back().breakages = seen_breaks[k];
+            taken.back().broken.assign(log.begin(), log.begin() + static_cast<std::ptrdiff_t>(seen_breaks[k]));
             writer.add_snapshot(taken.back());
             advance_steps(w, 7);
         }
@@ -732,7 +708,7 @@ TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
         bare.bond_moment_s.clear(), bare.bond_sigma_max.clear(), bare.bond_tau_max.clear();
         bare.contact_pair.clear(), bare.contact_force_n.clear(), bare.contact_force_s.clear();
         bare.wall_vertex.clear(), bare.wall_quad.clear(), bare.quad_wall.clear();
-        bare.breakages = seen_breaks[3];
+        bare.broken = log;
         taken.push_back(bare);
         writer.add_snapshot(bare);
         writer.finish(log);
@@ -793,12 +769,12 @@ TEST(OutputXdmf, WellFormedAndEveryDataItemIsADatasetOfTheH5)
         EXPECT_EQ(names_of_grids, wanted) << "step " << s.step;
     }
     EXPECT_EQ(k, taken.size());
-    // distinct datasets per snapshot with everything: 7 of balls (id, position, radius,
-    // velocity, spin, force, fixed), 7 of bonds (pair, 4 scalars, 2 vectors), 3 of contacts
-    // (pair, force_n, force_s), 5 of walls (vertices, quads, quad_wall, quad_force,
-    // quad_velocity); the bare one has 7. And 7 of /breakages (id, point, mode, step, time,
-    // sigma_max, tau_max), shared.
-    EXPECT_EQ(seen.size(), 3u * 22u + 7u + 7u);
+    // distinct datasets per snapshot: 7 of balls (id, position, radius, velocity, spin, force,
+    // fixed), 7 of bonds (pair, 4 scalars, 2 vectors), 3 of contacts (pair, force_n, force_s),
+    // 5 of walls (vertices, quads, quad_wall, quad_force, quad_velocity) and, once a bond has
+    // broken, 7 of broken (id, point, mode, step, time, sigma_max, tau_max); the bare one has
+    // balls and broken only.
+    EXPECT_EQ(seen.size(), 22u + 29u + 29u + 14u);
 }
 
 // ---------------------------------------------------------------- files
