@@ -11,6 +11,10 @@ target_link_libraries(burgers_bench PRIVATE adem_oracles)
 add_test(NAME bench_quick COMMAND b1_b2 --quick)
 set_tests_properties(bench_quick PROPERTIES LABELS unit TIMEOUT 60)
 
+# Smoke run of the scaling program (1e3 and 8e3 balls, 1 vs 2 threads: compression carried, same bits).
+add_test(NAME scaling_quick COMMAND scaling --sizes 1e3,8e3 --threads 1,2 --work 2e5)
+set_tests_properties(scaling_quick PROPERTIES LABELS unit TIMEOUT 60)
+
 # Speed/accuracy of the speed-up tricks on the default specimen (speed_accuracy.md).
 # --quick (~20 s): a 30 mm specimen, short tests; exit 1 unless dt 0.8 vs 0.4 and Burger's time
 # scaling x 3 stay within 1 %, loading rate x 3 stiffens E by > 5 %, density x 10 gives E_kin/W x 7-13.

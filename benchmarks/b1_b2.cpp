@@ -5,8 +5,7 @@
 //
 // Prints one figure line per scene and thread count; exits non-zero when a check
 // fails. --quick runs smaller blocks for fewer steps (CTest smoke run).
-#include "specimen/bonding.hpp"
-#include "engine/step.hpp"
+#include "bonded_block.hpp"
 #include "specimen/lattice.hpp"
 
 #include <chrono>
@@ -60,46 +59,7 @@ struct Outcome {
 // ---------------------------------------------------------------------------
 // B1: bonded HCP block, bottom layer fixed, top layer driven down at 0.01 m/s.
 
-constexpr double b1_radius = 1.0e-3;      // [m]
-constexpr double b1_density = 2650.0;     // [kg/m^3]
-constexpr double b1_speed = 0.01;         // top layer, downwards [m/s]
-
-struct B1 {
-    World w;
-    std::vector<BallId> bottom, top;
-};
-
-B1 make_b1(int cube_in_radii, int threads)
-{
-    B1 s;
-    World& w = s.w;
-    const double r = b1_radius;
-    // Ball springs k_n = 4 R E_c = 4e6 N/m, k_s = k_n / 2 (seed Eqs. 1, 3). Friction is
-    // not part of the scene (the bonds carry the shear); 0.5 as in the peer's material.
-    w.materials.push_back({"b1", b1_density, 1.0e9, 2.0, 0.5});
-    for (const Vec3& x : hcp_lattice(r, Vec3::Zero(), Vec3::Constant(cube_in_radii * r)))
-        w.balls.push_back(make_ball(x, r, b1_density, 0));
-    double z_min = w.balls[0].position.z(), z_max = z_min;
-    for (const Ball& b : w.balls) z_min = std::min(z_min, b.position.z()), z_max = std::max(z_max, b.position.z());
-    for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
-        Ball& b = w.balls[i];
-        if (b.position.z() < z_min + 0.5 * r) b.fixed = true, s.bottom.push_back(i);
-        if (b.position.z() > z_max - 0.5 * r) b.fixed = true, b.velocity = Vec3(0, 0, -b1_speed), s.top.push_back(i);
-    }
-    BondSpec bond;                        // E_bar = 1e9 Pa, n_bar = 2, lambda = 1, no breakage
-    bond.modulus = 1.0e9;
-    bond.stiffness_ratio = 2.0;
-    bond.radius_multiplier = 1.0;
-    bond.tensile.value = 1.0e12;
-    bond.shear.value = 1.0e12;
-    bond_close_pairs(w, bond, 2.0 * r * 1.0e-6);   // centre distance <= 2R (1 + 1e-6)
-    w.ball_wall_law = false;
-    w.settings.local_damping = 0.7;
-    w.settings.threads = threads;
-    w.settings.dt_safety = 0.5;                    // dt = 0.5 x the estimate
-    prepare(w);
-    return s;
-}
+constexpr double b1_speed = bench::block_speed;   // top layer, downwards [m/s]
 
 // Linear least-squares fit y = c + k x; returns k and the largest |residual|.
 struct LineFit {
@@ -142,7 +102,7 @@ double affine_stiffness(const World& w, double height)
 // layer grows linearly with the top layer's displacement.
 Outcome run_b1(int cube_in_radii, int steps, int check_steps, int threads, bool trace)
 {
-    B1 s = make_b1(cube_in_radii, threads);
+    bench::BondedBlock s = bench::make_bonded_block(cube_in_radii, threads);
     World& w = s.w;
     std::vector<double> u, f;   // top displacement [m], reaction on the fixed layer [N]
     Clock::duration spent{};
