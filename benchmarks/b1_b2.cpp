@@ -1,10 +1,11 @@
 // benchmarks/b1_b2.cpp -- scenes B1 and B2 of shared/benchmarks.md, timed, with a
 // physics self-check each and a bitwise comparison across thread counts.
 //
-//   b1_b2 [--threads 1,2] [--quick]
+//   b1_b2 [--threads 1,2] [--quick] [--only B1|B2] [--trace] [--no-check] [--project]
 //
 // Prints one figure line per scene and thread count; exits non-zero when a check
-// fails. --quick runs smaller blocks for fewer steps (CTest smoke run).
+// fails. --quick runs smaller blocks for fewer steps (CTest smoke run); --project runs B2
+// with the projected shear carry (theory.md §0.4), as LAMMPS does.
 #include "bonded_block.hpp"
 #include "specimen/lattice.hpp"
 
@@ -155,7 +156,7 @@ constexpr double b2_diameter = 1.4156e-3; // [m]
 constexpr double b2_density = 2650.0;     // [kg/m^3]
 constexpr double b2_kn = 1.0e6;           // contact normal stiffness [N/m]
 
-World make_b2(int cells, int threads)
+World make_b2(int cells, int threads, bool projected)
 {
     World w;
     const double r = 0.5 * b2_diameter;
@@ -180,6 +181,7 @@ World make_b2(int cells, int threads)
         }
     w.settings.dt_fixed = 2.0e-7;
     w.settings.threads = threads;
+    w.settings.shear_projected = projected;   // --project: the cheaper carry (theory.md §0.4)
     prepare(w);
     return w;
 }
@@ -259,9 +261,9 @@ double kinetic_across(const World& w, const std::vector<Ball>& before)
 
 // The timed run; a reference run (check = true) also books the slip work of every step,
 // untimed, and checks E_kin + E_stored + slip work against the start.
-Outcome run_b2(int cells, int steps, bool check, int threads, bool trace)
+Outcome run_b2(int cells, int steps, bool check, int threads, bool trace, bool projected)
 {
-    World w = make_b2(cells, threads);
+    World w = make_b2(cells, threads, projected);
     const double at_rest = energies(w).stored;
     // The invariant at t^n needs v^{n-1/2}, so it is first taken at t^1; it differs from
     // the energy at rest by O((w dt)^2) of the early motion.
@@ -316,16 +318,17 @@ std::vector<int> parse_list(const std::string& text)
 int main(int argc, char** argv)
 {
     std::vector<int> threads{1, 2};
-    bool quick = false, trace = false, do_b1 = true, do_b2 = true, checks = true;
+    bool quick = false, trace = false, do_b1 = true, do_b2 = true, checks = true, projected = false;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--threads" && i + 1 < argc) threads = parse_list(argv[++i]);
         else if (arg == "--quick") quick = true;
         else if (arg == "--trace") trace = true;                  // per-step series, for study
         else if (arg == "--no-check") checks = false;             // timing only, for profiling
+        else if (arg == "--project") projected = true;            // B2 with shear_carry = "project"
         else if (arg == "--only" && i + 1 < argc) do_b1 = argv[++i] == std::string("B1"), do_b2 = !do_b1;
         else {
-            std::fprintf(stderr, "usage: b1_b2 [--threads 1,2] [--quick] [--only B1|B2] [--trace] [--no-check]\n");
+            std::fprintf(stderr, "usage: b1_b2 [--threads 1,2] [--quick] [--only B1|B2] [--trace] [--no-check] [--project]\n");
             return 2;
         }
     }
@@ -337,7 +340,8 @@ int main(int argc, char** argv)
         if (do_b1)   // the check runs on until the response is quasi-static (~7 transits)
             b1 = quick ? run_b1(16, 150, reference ? 600 : 0, threads[k], trace)
                        : run_b1(40, 300, reference ? 1200 : 0, threads[k], trace);
-        if (do_b2) b2 = quick ? run_b2(6, 400, reference, threads[k], trace) : run_b2(13, 2000, reference, threads[k], trace);
+        if (do_b2) b2 = quick ? run_b2(6, 400, reference, threads[k], trace, projected)
+                         : run_b2(13, 2000, reference, threads[k], trace, projected);
         ok = ok && b1.ok && b2.ok;
         if (k == 0) b1_hash = b1.hash, b2_hash = b2.hash;
         const bool same = b1.hash == b1_hash && b2.hash == b2_hash;

@@ -15,6 +15,7 @@
 //   Burger's x s   viscosities / s, strain rate x s, creep ramp and hold / s: the same
 //                  quasi-static response if inertia is negligible (dimensional analysis)
 //   particles      mould diameter = height = D; "error" against the largest mould
+//   shear carry    linear contacts carry F_s by projection instead of rotation (theory.md §0.4)
 // The reference: dt fraction 0.1, nothing scaled. The tricks run at the scene's
 // dt fraction (0.8), so their errors include its dt error (the "x 1" row).
 // Records are taken every ~T/(1000 dt) steps in every run, so all see the same sampling.
@@ -63,6 +64,7 @@ struct Tweak {
     double density = 1.0;   // mass factor
     double rate = 1.0;      // loading-rate factor, viscosities unchanged
     double burgers = 1.0;   // Burger's time factor: viscosities / s, rates x s
+    bool projected = false; // linear contacts carry F_s by projection (theory.md §0.4)
 };
 
 struct Outcome {
@@ -176,6 +178,7 @@ World tweaked(const Specimen& sp, const Tweak& t)
     w.settings.threads = 1;
     w.settings.dt_safety = t.dt_safety;   // dt = this x the estimate at every rebuild
     w.settings.dt_follows_estimate = true;
+    w.settings.shear_projected = t.projected;
     for (Ball& b : w.balls) {
         b.mass *= t.density;
         b.inertia *= t.density;
@@ -353,6 +356,15 @@ int run(const Options& o)
     scaled("density", densities, [](Tweak& t, double x) { t.density = x; });
     scaled("loading rate", factors, [](Tweak& t, double x) { t.rate = x; });
     scaled("Burger's time", factors, [](Tweak& t, double x) { t.burgers = x; });
+    {   // [contacts] shear_carry = "project": the cheaper carry of the linear contacts
+        Row one = def_row;
+        one.trick = "shear carry";
+        one.setting = "rotate (default)";
+        rows.push_back(one);
+        Tweak t = def;
+        t.projected = true;
+        rows.push_back(measure("shear carry", "project", 1.0, base, t));
+    }
     for (Row& r : rows) r.ref = &reference;
 
     // Particle count: against the largest mould; seed scatter at 40 mm. The 30 and 40 mm
@@ -433,7 +445,7 @@ int run(const Options& o)
         md << "\n";
     }
     md << "\nCheapest setting of each trick under 1 % and 5 % worst error (peak, E, creep), fewest steps:\n\n";
-    for (const std::string t : {"dt fraction", "density", "loading rate", "Burger's time"})
+    for (const std::string t : {"dt fraction", "density", "loading rate", "Burger's time", "shear carry"})
         for (double bound : {0.01, 0.05}) {
             const Row* r = cheapest_within(rows, t, bound);
             md << "- " << t << " < " << fmt("%.0f", bound * 100) << " %: ";

@@ -169,6 +169,7 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options)
         w.settings.local_damping = s.world.settings.local_damping;
         w.settings.threads = s.world.settings.threads;
         w.settings.energy_check_every = s.world.settings.energy_check_every;
+        w.settings.shear_projected = s.world.settings.shear_projected;   // the tests' carry; the specimen was made exact
         ResultWriter writer(dir, s.output.stem + "_" + test.name, s.text, provenance);
         // Snapshots at the start, every output.snapshot_every steps, at the turn (uniaxial) and
         // at the end; a step already taken is not taken twice.

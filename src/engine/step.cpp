@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace adem {
 
@@ -27,8 +28,28 @@ PairLoad pair_load(const ContactGeometry& g, const Vec3& f, const Vec3& m)
 // state and writes its loads to its own slot; stage 4 then sums the slots in pair order,
 // so the thread count cannot change the numbers. A bond that breaks keeps its old state
 // and records in its slot how it broke (bond_stage() logs it and removes the bond).
+// The law's update, as update_ball_pairs() calls it (a variant, e.g. the projected shear
+// carry of the linear contact, is another such function object).
 template <class Law>
-void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<PairLoad>& loads, double dt)
+struct LawUpdate {
+    auto operator()(const typename Law::Params& p, const typename Law::State& s, const ContactGeometry& g,
+                    double dt) const
+    {
+        return Law::update(p, s, g, dt);
+    }
+};
+
+struct ProjectedLinearUpdate {   // theory.md §0.4, last paragraph: [contacts] shear_carry = "project"
+    LinearContact::Result operator()(const LinearContact::Params& p, const LinearContact::State& s,
+                                     const ContactGeometry& g, double dt) const
+    {
+        return LinearContact::update<LinearContact::Carry::project>(p, s, g, dt);
+    }
+};
+
+template <class Law, class Update = LawUpdate<Law>>
+void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<PairLoad>& loads, double dt,
+                       Update update = {})
 {
     loads.resize(pairs.size());
     const auto n = static_cast<std::int64_t>(pairs.size());
@@ -38,7 +59,7 @@ void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<
         const Ball& a = w.balls[p.a];
         const Ball& b = w.balls[p.b];
         const ContactGeometry g = ball_ball_geometry(motion_of(a), a.radius, motion_of(b), b.radius);
-        const auto r = Law::update(p.params, p.state, g, dt);
+        const auto r = update(p.params, p.state, g, dt);
         if constexpr (BondLaw<Law>) {
             if (r.broken) {
                 PairLoad& l = loads[k];
@@ -76,7 +97,12 @@ void accumulate(World& w, const std::vector<Pair>& pairs, const std::vector<Pair
 template <class Law>
 void contact_stage(World& w, std::vector<BallPair<Law>>& contacts, double dt)
 {
-    update_ball_pairs(w, contacts, w.pair_loads, dt);
+    if constexpr (std::is_same_v<Law, LinearContact>) {
+        if (w.settings.shear_projected) update_ball_pairs(w, contacts, w.pair_loads, dt, ProjectedLinearUpdate{});
+        else update_ball_pairs(w, contacts, w.pair_loads, dt);
+    } else {
+        update_ball_pairs(w, contacts, w.pair_loads, dt);
+    }
     accumulate(w, contacts, w.pair_loads);
 }
 
@@ -109,7 +135,8 @@ void wall_stage(World& w, double dt)
         Vec3 normal;
         wall.surface(ball.position, h, normal);
         const ContactGeometry g = ball_surface_geometry(motion_of(ball), ball.radius, normal, h, wall.velocity);
-        const auto r = LinearContact::update(c.params, c.state, g, dt);
+        const auto r = w.settings.shear_projected ? ProjectedLinearUpdate{}(c.params, c.state, g, dt)
+                                                  : LinearContact::update(c.params, c.state, g, dt);
         c.state = r.state;
         if (!r.active) continue;
         w.force[c.ball] += r.force_on_a;

@@ -12,6 +12,7 @@
 #include "io/hdf5_file.hpp"
 #include "io/output_files.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <fstream>
@@ -126,6 +127,7 @@ template <> struct Fields<Settings> {
         f(pre + "energy_check_every", "-", s.energy_check_every);
         f(pre + "blowup_factor", "-", s.blowup_factor);
         f(pre + "threads", "-", s.threads);
+        f(pre + "shear_projected", "-", s.shear_projected, "linear contacts carry F_s by projection");
     }
 };
 
@@ -673,6 +675,12 @@ struct ScalarReader {
     {
         using E = Element<T>;
         const std::string path = group + "/" + name;
+        // Settings added after format 2 began: a file without one was made with its default
+        // (the behaviour before it existed), which the record already holds.
+        static const char* const added_later[] = {"settings/shear_projected"};
+        if (std::find(std::begin(added_later), std::end(added_later), path) != std::end(added_later)
+            && !h5::exists(r.root, path))
+            return;
         r.require_dataset(path);
         const h5::DatasetInfo info = h5::dataset_info(r.root, path);
         const bool shape_ok = E::width == 1 ? info.dims.empty()

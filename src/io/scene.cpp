@@ -41,7 +41,7 @@ const std::vector<SceneTable>& scene_schema()
         {"walls[] kind=plane", {"kind", "name", "point", "normal", "velocity", "stiffness_n", "stiffness_s", "friction"}},
         {"walls[] kind=cylinder",
          {"kind", "name", "point", "axis", "radius", "velocity", "stiffness_n", "stiffness_s", "friction"}},
-        {"contacts", {"ball_ball", "ball_wall", "burgers"}},
+        {"contacts", {"ball_ball", "ball_wall", "burgers", "shear_carry"}},
         {"contacts.burgers", {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"}},
         {"bonds law=parallel_bond", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
                                      "tensile_strength", "shear_strength"}},
@@ -591,6 +591,11 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
         }
         if (auto v = r.choice(*t, "contacts", "ball_wall", false, {"linear", "none"})) w.ball_wall_law = *v == "linear";
         else if (!t->get("ball_wall")) w.ball_wall_law = !w.walls.empty();
+        if (auto v = r.choice(*t, "contacts", "shear_carry", false, {"rotate", "project"})) {   // theory.md §0.4
+            w.settings.shear_projected = *v == "project";
+            if (ball_ball && w.ball_ball_law != BallBallLaw::linear && t->get("ball_wall") && !w.ball_wall_law)
+                r.problem("contacts.shear_carry", quoted_text(*v), "applies to linear contacts only: this scene has none");
+        }
     }
     const toml::table* t = r.table(root, "", "bonds", false);
     if (!t) return !r.reported("bonds");
@@ -995,6 +1000,8 @@ std::string specimen_fingerprint(const toml::table& root)
             toml::table one;
             one.insert(key, *n);
             if (auto* sp = one.get(key)->as_table(); sp && std::string(key) == "specimen") sp->erase("file");
+            // The tests' shear carry: the specimen is always made with the exact one.
+            if (auto* c = one.get(key)->as_table(); c && std::string(key) == "contacts") c->erase("shear_carry");
             out << one << '\n';
         }
     if (const toml::node* run = root.get("run"))
@@ -1216,6 +1223,10 @@ at most 200 bytes (output.stem + "_" + test name too), not "." or "..", without 
                    it, default 0). History: servo.NAME.stress, servo.NAME.target_stress [Pa].
 [contacts]         ball_ball = "linear" | "burgers" | "none"; ball_wall = "linear" | "none" (default
                    linear when there are walls). "none" switches detection off: no cost.
+                   shear_carry = "rotate" (default: the stored shear force of a linear contact turns
+                   with the pair, exact, theory.md §0.4) | "project" (projected onto the new plane, as
+                   LAMMPS: cheaper, not objective; benchmarks/speed_accuracy.md measures the trade;
+                   in a [specimen] scene it applies to the [[test]]s, the specimen is made exact)
 [contacts.burgers] Burger's point contact (theory.md §5; required with ball_ball = "burgers"):
                    per-contact normal channel k_maxwell K_m [N/m], c_maxwell C_m [N s/m], k_kelvin K_k
                    [N/m], c_kelvin C_k [N s/m]; shear_ratio n_b [-] (shear constants = normal / n_b);

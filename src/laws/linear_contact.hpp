@@ -3,6 +3,9 @@
 //
 //   normal (total form):  F_n = K_n U_n while U_n > 0 (compression positive)
 //   shear (incremental):  F_s <- carry(F_s) - K_s du_s, then |F_s| <= mu F_n
+//   carry: the exact rotation of theory.md §0.4 (default), or, as a scene option
+//   ([contacts] shear_carry = "project"), the projection onto the new plane that LAMMPS's
+//   gran/hooke/history uses: cheaper, not objective (theory.md §0.4, last paragraph).
 //   K_n, K_s: the two bodies' springs k_n = 4 R E_c, k_s = k_n / n (seed Eqs. 1, 3) in
 //   series (PFC's rule, theory.md §1.1); a wall carries its own k_n^w, k_s^w (infinite = rigid).
 // State: the shear force on a, in the plane of the stored normal. Separation
@@ -31,6 +34,10 @@ struct LinearContact {
         bool active = false;               // U_n > 0
     };
 
+    // How the stored shear force follows the contact plane (theory.md §0.4).
+    enum class Carry { rotate, project };
+
+    template <Carry carry = Carry::rotate>
     static Result update(const Params& p, const State& s, const ContactGeometry& g, double dt);
     static std::vector<Problem> check(const Params& p);
     static PairStiffness stiffness(const Params& p) { return {p.k_n, p.k_s, 0.0, 0.0}; }
@@ -62,14 +69,18 @@ inline LinearContact::Params linear_contact_params(const BallSprings& a, const B
     return {series(a.k_n, b.k_n), series(a.k_s, b.k_s), std::min(a.friction, b.friction)};
 }
 
+template <LinearContact::Carry carry>
 inline LinearContact::Result
 LinearContact::update(const Params& p, const State& s, const ContactGeometry& g, double dt)
 {
     Result r;
     if (g.overlap <= 0.0) return r;                               // apart: no force, no memory
     const double f_n = p.k_n * g.overlap;                         // theory.md §1.2 (normal, total form)
-    Vec3 f_s = s.normal.isZero() ? Vec3::Zero()
-             : carried_into_plane(s.shear_force, s.normal, g.normal, g.mean_spin_n * dt);
+    Vec3 f_s = Vec3::Zero();
+    if (!s.normal.isZero()) {                                     // theory.md §0.4
+        if constexpr (carry == Carry::rotate) f_s = carried_into_plane(s.shear_force, s.normal, g.normal, g.mean_spin_n * dt);
+        else f_s = s.shear_force - s.shear_force.dot(g.normal) * g.normal;
+    }
     f_s -= p.k_s * dt * g.shear_velocity();                       // theory.md §1.2 (shear increment)
     const double f_s_max = p.mu * f_n;                            // Coulomb slip, theory.md §1.2
     const double f_s_norm = f_s.norm();

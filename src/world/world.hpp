@@ -57,6 +57,7 @@ struct Settings {
     int energy_check_every = 100;     // steps between energy blow-up checks
     double blowup_factor = 1.0e4;     // stop when E_kin + E_stored > factor x energy budget
     int threads = 1;                  // force-loop threads; results do not depend on it
+    bool shear_projected = false;     // linear contacts carry F_s by projection, not rotation (theory.md §0.4)
 };
 
 // Energy ledger (theory.md §7): what came in, what is stored, what is moving.

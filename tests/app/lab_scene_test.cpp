@@ -127,6 +127,26 @@ TEST(LabScene, SnapshotEveryIsHonouredByEachTest)
     EXPECT_LE(uniaxial_count, uniaxial_at_least + 1);
 }
 
+// [contacts] shear_carry = "project" reaches the tests (theory.md §0.4): the same specimen,
+// reused, tested with the projected carry gives other numbers than with the exact one (the
+// contacts of a loaded specimen turn), and the exact carry again gives the first numbers.
+TEST(LabScene, ShearCarryProjectReachesTheTests)
+{
+    const auto dir = test::scratch_dir("lab_scene_carry");
+    std::ofstream(dir / "small.toml") << small_scene;
+    std::map<std::string, std::map<std::string, double>> summary;
+    for (const char* carry : {"rotate", "project", "rotate"}) {
+        const test::CliResult r = test::run_cli(std::string("run small.toml --set contacts.shear_carry='\"") + carry + "\"'", dir);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const auto now = read_summary(dir / "out" / "small_summary.csv");
+        if (summary.count(carry)) {
+            EXPECT_EQ(now.at("uniaxial.youngs_modulus"), summary[carry].at("uniaxial.youngs_modulus"));
+        }
+        summary[carry] = now;
+    }
+    EXPECT_NE(summary["project"].at("uniaxial.peak_stress"), summary["rotate"].at("uniaxial.peak_stress"));
+}
+
 // A [[test]] whose length in steps is known only once the specimen's time step is: a
 // creep hold of 1e300 s, or a uniaxial strain rate of 1e-300 /s, is refused before any test
 // runs (exit 2, one line per test naming its key), not run until max_steps ends it.

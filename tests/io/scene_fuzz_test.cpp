@@ -187,6 +187,7 @@ law = "none"
 [contacts]
 ball_ball = "burgers"
 ball_wall = "linear"
+shear_carry = "project"
 [contacts.burgers]
 k_maxwell = 1.0e6
 c_maxwell = 1.0e2

@@ -138,6 +138,55 @@ TEST(ObjectivityRigidRotation, AxisAlongOrAcrossTheNormalIsCarriedExactly)
     }
 }
 
+// The cheaper carry of [contacts] shear_carry = "project" (theory.md §0.4, last paragraph):
+// F_s projected onto the new plane, as LAMMPS's gran/hooke/history does. Measured and
+// reported, and held to what the projection must do:
+//   pure swing (axis across n): the direction follows to first order, the length shrinks by
+//       cos(theta) per step at most: error and length loss fall as 1/N (order 1);
+//   pure twist (axis along n): the projection sees no change at all, so the twist Phi is
+//       lost whole: error |R(Phi) w - w| / |w| = 2 sin(Phi/2), at every N;
+//   the general axis of the C1.4 setup: the error does not fall with N (order ~0).
+struct ProjectedLinear : LinearContact {
+    static Result update(const Params& p, const State& s, const ContactGeometry& g, double dt)
+    {
+        return LinearContact::update<Carry::project>(p, s, g, dt);
+    }
+};
+
+TEST(ObjectivityRigidRotation, ProjectedCarryIsFirstOrderAcrossTheNormalAndLosesTheTwist)
+{
+    const LinearContact::Params p{2e6, 8e5, 0.5};
+    const double phi = 1.0;
+    const auto shear_of = [&](const RotationSetup& su) {   // across the swing axis: the length is lost fastest
+        const Vec3 axis_in_plane = su.axis_dir - su.axis_dir.dot(su.n) * su.n;
+        const Vec3 dir = axis_in_plane.norm() > 0.0 ? Vec3(su.n.cross(axis_in_plane).normalized()) : Vec3(su.n.unitOrthogonal());
+        return Vec3(0.6 * p.mu * p.k_n * su.delta * dir);
+    };
+    RotationSetup across, along, general;
+    across.axis_dir = across.n.unitOrthogonal();
+    along.axis_dir = along.n;
+    std::vector<double> e_across, e_general;
+    for (int steps : {16, 32, 64, 128, 256}) {
+        const RotationOutcome a = rotate<ProjectedLinear>(across, p, {shear_of(across), across.n}, phi, steps);
+        const RotationOutcome t = rotate<ProjectedLinear>(along, p, {shear_of(along), along.n}, phi, steps);
+        const RotationOutcome g = rotate<ProjectedLinear>(general, p, {shear_of(general), general.n}, phi, steps);
+        e_across.push_back(a.error);
+        e_general.push_back(g.error);
+        EXPECT_LE(a.norm_drift, phi * phi / (2.0 * steps)) << steps;   // (cos theta)^N >= 1 - Phi^2 / (2N)
+        EXPECT_NEAR(t.error, 2.0 * std::sin(0.5 * phi), 1e-12) << steps;   // the twist lost whole
+        std::printf("projected carry, %3d steps of Phi = 1 rad: error across n %.3e, along n %.3e, general %.3e\n",
+                    steps, a.error, t.error, g.error);
+    }
+    for (std::size_t i = 0; i + 1 < e_across.size(); ++i) {
+        EXPECT_GE(order(e_across[i], e_across[i + 1]), 0.9) << i;   // first order ...
+        EXPECT_LE(order(e_across[i], e_across[i + 1]), 1.1) << i;   // ... and not the exact carry's second
+        EXPECT_LT(std::abs(order(e_general[i], e_general[i + 1])), 0.2) << i;   // no convergence with N
+    }
+    EXPECT_GT(e_general.back(), 0.1);   // a tenth of the stored force turned wrong, at any N
+    ::testing::Test::RecordProperty("projected_error_general_N256", std::to_string(e_general.back()));
+    ::testing::Test::RecordProperty("projected_order_across_last", std::to_string(order(e_across[3], e_across[4])));
+}
+
 // ---------------------------------------------------------------- C2.4
 
 struct PhysicalBall {
