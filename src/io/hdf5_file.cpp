@@ -15,10 +15,12 @@ namespace {
 // and crash; every file is closed or abandoned (its partial removed) before exit.
 [[maybe_unused]] const herr_t no_library_atexit = H5dont_atexit();
 
-// The library prints its error stack to stderr by default; we throw instead.
+// The library prints its error stack to stderr by default; we throw instead. A thread-safe
+// HDF5 (Debian's) keeps the error stack, and whether it prints, per thread: so once per
+// thread (the variants of `study --jobs N` run on threads).
 void quiet_library_errors()
 {
-    [[maybe_unused]] static const bool once = [] {   // once per process, thread-safe
+    [[maybe_unused]] thread_local const bool once = [] {
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         return true;
     }();
