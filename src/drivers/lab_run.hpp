@@ -15,6 +15,7 @@
 #include "drivers/run.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,11 @@ struct LabRunSummary {
     double wall_seconds = 0.0;
 };
 
-LabRunSummary run_lab_scene(Scene& s, const RunOptions& options);
+// specimen_made, when given, is called with the specimen's rows (test "specimen") once a
+// specimen is made and before its file is saved: what it writes is in place before any
+// other run can find the specimen and reuse it (drivers/study.cpp keeps the rows beside it).
+LabRunSummary run_lab_scene(Scene& s, const RunOptions& options,
+                            const std::function<void(const std::vector<LabSummaryRow>&)>& specimen_made = {});
 
 // The history columns of a lab test's records (io/results.hpp History).
 History lab_history(const std::vector<LabRecord>& records);
