@@ -1,4 +1,4 @@
-// app/main.cpp -- the command line: asphalt-dem run | check | study | verify | scene-help.
+// app/main.cpp -- the command line: asphalt-dem run | check | study | paper | verify | scene-help.
 // Library code throws; this is the one place that reports and chooses the exit code.
 #include "engine/step.hpp"
 #include "core/provenance.hpp"
@@ -98,19 +98,36 @@ int check_command(const std::string& path, const std::vector<std::string>& sets)
 }
 
 int study_command(const std::string& path, const std::vector<std::string>& sets, const std::string& output_dir, bool quick,
-                  bool quiet, bool keep_going)
+                  bool quiet, const adem::StudyOptions& study_options, bool merge)
 {
     const adem::Study study = adem::read_study(path, quick, sets);   // every variant validated before any run
     adem::RunOptions options;
     options.output_directory = output_dir;
     options.progress = !quiet && interactive();
     options.verbose = !quiet;
-    if (!quiet) std::cout << "study " << study.name << (quick ? " (quick)" : "") << ": " << study.parameter << ", "
-                          << study.variants.size() << " variant(s)\n";
-    const adem::StudyResult r = adem::run_study(study, options, keep_going);
+    const auto& shard = study_options.shard;
+    if (!quiet) {
+        std::cout << "study " << study.name << (quick ? " (quick)" : "") << ": " << study.parameter << ", "
+                  << study.variants.size() << " variant(s)";
+        if (merge) std::cout << ", merged from its shard files";
+        if (shard) {
+            std::size_t mine = 0;
+            for (std::size_t k = 0; k < study.variants.size(); ++k) mine += shard->holds(k) ? 1 : 0;
+            std::cout << "; shard " << shard->k << "/" << shard->n << " runs " << mine
+                      << " of them (variant index mod " << shard->n << " = " << shard->k - 1 << ")";
+        }
+        if (!merge && study_options.jobs > 1) std::cout << ", " << study_options.jobs << " at once";
+        std::cout << "\n";
+    }
+    const adem::StudyResult r = merge ? adem::merge_study(study, options) : adem::run_study(study, options, study_options);
     if (!quiet) {
         std::cout << "done in " << r.wall_seconds << " s; " << r.rows.size() << " rows";
         if (r.failed > 0) std::cout << " (" << r.failed << " variant(s) failed: status = failed, with the error, in the table)";
+        if (shard) {
+            std::cout << ":\n  " << r.shard_file.string() << "\n  (when every shard 1.." << shard->n
+                      << " is done: asphalt-dem study " << path << (quick ? " --quick" : "") << " --merge)\n";
+            return 0;
+        }
         std::cout << ":\n  " << r.csv.string() << "\n  " << r.h5.string() << "\n";
         for (const auto& f : r.figures) std::cout << "  " << f.string() << "\n";
     }
@@ -158,6 +175,26 @@ std::string positive_steps(std::string& text)
         return "must be a whole number of steps >= 1, not \"" + text + "\"";
     return "";
 }
+
+// A number of jobs >= 1 (at most 4096, far above any machine's cores).
+std::string positive_jobs(std::string& text)
+{
+    unsigned n = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+    if (ec != std::errc() || end != text.data() + text.size() || n < 1 || n > 4096)
+        return "must be a whole number of jobs from 1 to 4096, not \"" + text + "\"";
+    return "";
+}
+
+// K/N with whole numbers 1 <= K <= N.
+std::string shard_of(std::string& text)
+{
+    if (!adem::parse_shard(text))
+        return "must be K/N, whole numbers with 1 <= K <= N (shard K of N, e.g. 2/4), not \"" + text + "\"";
+    return "";
+}
+
+unsigned jobs_of(const std::string& text) { return static_cast<unsigned>(std::stoul(text)); }
 
 // The first line of a command-line error, for the one line `main` prints.
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
@@ -210,10 +247,28 @@ int main(int argc, char** argv)
     study->add_option("--set", sets, set_help + " (of the study's base scene)")->expected(1)->take_all();
     study->add_flag("--quick", quick, "run the study's quick version (fewer values and seeds, smaller specimen)");
     study->add_flag("-q,--quiet", quiet, "print nothing but errors");
-    bool keep_going = false;
-    study->add_flag("--keep-going", keep_going,
+    adem::StudyOptions study_options;
+    CLI::Option* keep_going = study->add_flag("--keep-going", study_options.keep_going,
                     "record a variant that fails (status = failed and its error in the table) and go on; without it "
                     "the study stops at the first failure, naming the variant");
+    std::string study_jobs = "1", study_shard;
+    CLI::Option* jobs = study->add_option("--jobs", study_jobs,
+                    "run N variants at once, each on its own thread with its own World (default 1); the table is "
+                    "the same, byte for byte, for any N")
+        ->check(CLI::Validator(positive_jobs, "N"));
+    CLI::Option* shard = study->add_option("--shard", study_shard,
+                    "run only shard K of N: the variants whose index i (0-based, in table order: values outer, seeds "
+                    "inner) has i mod N = K - 1; write DIR/STEM.shard-K-of-N.csv (its rows, the study file's "
+                    "checksum, the build) instead of the table; then --merge")
+        ->check(CLI::Validator(shard_of, "K/N"));
+    bool study_merge = false;
+    study->add_flag("--merge", study_merge,
+                    "write the table and figures from the shard files DIR/STEM.shard-K-of-N.csv, K = 1..N, as the "
+                    "serial run writes them; refused (exit 2) for a missing or duplicate shard, or one of another "
+                    "study file, variants (--quick, --set, base scene), build or N")
+        ->excludes(shard)
+        ->excludes(jobs)
+        ->excludes(keep_going);
 
     std::string verify_only, verify_dir, verify_data, verify_source;
     bool verify_full = false;
@@ -265,7 +320,11 @@ int main(int argc, char** argv)
     try {
         if (*run) return run_command(scene_path, sets, output_dir, quiet, checkpoint_every, restart);
         if (*check) return check_command(check_path, sets);
-        if (*study) return study_command(study_path, sets, study_dir, quick, quiet, keep_going);
+        if (*study) {
+            study_options.jobs = jobs_of(study_jobs);
+            if (!study_shard.empty()) study_options.shard = adem::parse_shard(study_shard);
+            return study_command(study_path, sets, study_dir, quick, quiet, study_options, study_merge);
+        }
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
         if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
         if (*scene_help) {
