@@ -11,10 +11,12 @@
 #include "suite/suite.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -196,6 +198,9 @@ std::string shard_of(std::string& text)
 
 unsigned jobs_of(const std::string& text) { return static_cast<unsigned>(std::stoul(text)); }
 
+// The default of paper --jobs: every hardware thread (1 when the number is not known).
+unsigned hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
 // The first line of a command-line error, for the one line `main` prints.
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
@@ -301,6 +306,11 @@ int main(int argc, char** argv)
     paper->add_option("--studies", paper_studies, "folder of study files (default: paper/studies of the installed "
                                                           "share/asphalt-dem, else of the source tree)");
     paper->add_flag("-q,--quiet", paper_options.quiet, "print only the figure list");
+    std::string paper_jobs = std::to_string(hardware_threads());
+    paper->add_option("--jobs", paper_jobs,
+                      "run N variants of each study at once (threads; default: the hardware threads, here " + paper_jobs +
+                          ", in CI too); the figures and tables are the same for any N")
+        ->check(CLI::Validator(positive_jobs, "N"));
 
     CLI::App* scene_help = app.add_subcommand("scene-help", "Print every table and key a scene file accepts, with units.");
     bool keys_only = false;
@@ -326,7 +336,10 @@ int main(int argc, char** argv)
             return study_command(study_path, sets, study_dir, quick, quiet, study_options, study_merge);
         }
         if (*verify) return verify_command(verify_full, verify_only, verify_dir, quiet, verify_data, verify_source, verify_pages);
-        if (*paper) return paper_command(paper_options, paper_studies, paper_dir);
+        if (*paper) {
+            paper_options.jobs = jobs_of(paper_jobs);
+            return paper_command(paper_options, paper_studies, paper_dir);
+        }
         if (*scene_help) {
             if (!keys_only) {
                 std::cout << adem::scene_reference();

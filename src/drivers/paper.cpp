@@ -172,7 +172,9 @@ PaperResult run_paper(const PaperOptions& options)
     const Study* creep = nullptr;
     for (const Study& st : studies) {
         if (!options.quiet) std::cout << "study " << st.name << ": " << st.variants.size() << " variant(s)\n" << std::flush;
-        const StudyResult r = run_study(st, run);
+        StudyOptions so;
+        so.jobs = options.jobs;
+        const StudyResult r = run_study(st, run, so);
         const std::string stem = st.name + (st.quick ? "_quick" : "");
         for (const std::string& q : paper_study_figures(st.name)) {
             const fs::path from = studies_out / (stem + "_" + q + ".png");

@@ -53,6 +53,7 @@ struct PaperOptions {
     std::filesystem::path output_dir = "results/paper";
     bool quick = false;
     bool quiet = false;
+    unsigned jobs = 1;   // variants of a study run at once (drivers/study.hpp); the results do not depend on it
 };
 
 struct PaperResult {
