@@ -49,7 +49,7 @@ add_subdirectory(tests)
 add_subdirectory(benchmarks)
 
 # `cmake --install build [--prefix DIR]`: the program, and what `verify` and `paper` read
-# (scenes, studies, teaching pages, the theory and the format documents) under
+# (scenes, studies, teaching pages, the theory and the format documents, the Slurm script) under
 # share/asphalt-dem, where the installed program finds them (src/app/main.cpp).
 include(GNUInstallDirs)
 install(TARGETS asphalt-dem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -58,4 +58,5 @@ install(DIRECTORY verification/scenes verification/pages DESTINATION ${ADEM_SHAR
 install(DIRECTORY paper/scenes paper/studies DESTINATION ${ADEM_SHARE}/paper)
 install(FILES paper/theory.md paper/equations.md paper/output-format.md paper/README.md
         DESTINATION ${ADEM_SHARE}/paper)
+install(PROGRAMS paper/slurm/study_array.sh DESTINATION ${ADEM_SHARE}/paper/slurm)   # a study on a Slurm cluster
 install(FILES README.md DESTINATION ${ADEM_SHARE})
