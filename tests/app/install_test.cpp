@@ -38,7 +38,8 @@ TEST(Install, ProgramScenesStudiesAndPagesLandUnderThePrefix)
     for (const fs::path& f : {prefix / "bin" / "asphalt-dem", share / "verification" / "scenes" / "two_ball_stretch.toml",
                               share / "verification" / "pages" / "README.md", share / "paper" / "scenes" / "dense_graded.toml",
                               share / "paper" / "studies" / "friction.toml", share / "paper" / "theory.md",
-                              share / "paper" / "output-format.md", share / "README.md"})
+                              share / "paper" / "output-format.md", share / "paper" / "slurm" / "study_array.sh",
+                              share / "README.md"})
         EXPECT_TRUE(fs::exists(f)) << f;
     const test::CliResult v = test::run_shell(test::quoted(prefix / "bin" / "asphalt-dem") + " --version", prefix);
     EXPECT_EQ(v.exit_code, 0) << v.output;

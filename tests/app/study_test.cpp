@@ -6,6 +6,7 @@
 #include "io/csv.hpp"
 #include "support/cli.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -316,6 +317,263 @@ TEST(StudySeeds, EachSeedPacksItsOwnSpecimen)
     EXPECT_EQ(seed.at("2"), "2");
     // Two random packings of ~70 balls: equal moduli to all 17 digits only if the seed was ignored.
     EXPECT_NE(youngs.at("1"), youngs.at("2"));
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace adem
+
+namespace adem {
+namespace {
+
+// Many variants at once (drivers/study.hpp): the strain rate of the test varies, so
+// specimens are shared (one per seed) by variants that run on other threads or in other
+// processes; two seeds, so two specimens.
+std::string shared_specimen_study(const std::string& values, const std::string& seeds)
+{
+    return "[study]\nname = \"lambda\"\nscene = \"scene/tiny.toml\"\nparameter = \"test[0].strain_rate\"\n"
+           "values = [0.2]\nquick = { values = " + values + ", seeds = " + seeds + ", set = { \"specimen.diameter\" "
+           "= 0.03, \"specimen.height\" = 0.03 } }\n[output]\ndirectory = \"out\"\n";
+}
+
+std::string bytes_of(const fs::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The shard runs of `study -q --quick lambda.toml`, K = 1..n, at the same time (as
+// `parallel ... --shard {}/n ::: 1 .. n` runs them) into one output directory.
+test::CliResult run_shards_at_once(const fs::path& dir, std::size_t n)
+{
+    std::string command;
+    for (std::size_t k = 1; k <= n; ++k)
+        command += "CI=true '" ADEM_CLI "' study -q --quick lambda.toml --shard " + std::to_string(k) + "/" +
+                   std::to_string(n) + " & p" + std::to_string(k) + "=$!; ";
+    for (std::size_t k = 1; k <= n; ++k) command += std::string(k > 1 ? " && " : "") + "wait $p" + std::to_string(k);
+    return test::run_shell("{ " + command + "; }", dir);   // braces: all in `dir` (run_shell cds first)
+}
+
+// The HDF5 table's columns, every double by its bits (NaN too).
+std::map<std::string, std::string> h5_table(const fs::path& p)
+{
+    std::map<std::string, std::string> out;
+    h5::Id f = h5::open_file_read_only(p);
+    h5::Id g = h5::open_group(f.get(), "table");
+    for (const char* c : {"study", "parameter", "parameter_value", "test", "quantity", "unit", "status", "error"})
+        for (const std::string& s : h5::read_strings(g.get(), c)) out[c] += s + '\n';
+    for (const char* c : {"parameter_number", "value"}) {
+        const std::vector<double> v = h5::read_dataset<double>(g.get(), c);
+        out[c].assign(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+    }
+    const std::vector<std::int64_t> seed = h5::read_dataset<std::int64_t>(g.get(), "seed");
+    out["seed"].assign(reinterpret_cast<const char*>(seed.data()), seed.size() * sizeof(std::int64_t));
+    return out;
+}
+
+TEST(StudyShards, MergedShardsJobsTwoAndSerialGiveTheSameTableByteForByte)
+{
+    const std::string text = shared_specimen_study("[0.2, 0.4]", "[1, 3]");   // 4 variants, 2 specimens
+    const fs::path serial = test::scratch_dir("study_serial"), jobs = test::scratch_dir("study_jobs"),
+                   shards = test::scratch_dir("study_shards");
+    for (const fs::path& d : {serial, jobs, shards}) write_study(d, text);
+    const test::CliResult s = test::run_cli("study -q --quick lambda.toml", serial);
+    ASSERT_EQ(s.exit_code, 0) << s.output;
+    const test::CliResult j = test::run_cli("study -q --quick lambda.toml --jobs 2", jobs);
+    ASSERT_EQ(j.exit_code, 0) << j.output;
+    // Shard 1 of 3 holds variants 0 and 3, shard 2 variant 1, shard 3 variant 2 (i mod 3 = K - 1):
+    // seed 1 (variants 0, 2) is packed by shards 1 and 3 at the same time, seed 3 by 1 and 2.
+    const test::CliResult sh = run_shards_at_once(shards, 3);
+    ASSERT_EQ(sh.exit_code, 0) << sh.output;
+    for (std::size_t k = 1; k <= 3; ++k)
+        EXPECT_TRUE(fs::exists(shards / "out" / ("lambda_quick.shard-" + std::to_string(k) + "-of-3.csv"))) << k;
+    EXPECT_FALSE(fs::exists(shards / "out" / "lambda_quick.csv"));   // a shard writes no table
+    const test::CliResult m = test::run_cli("study -q --quick lambda.toml --merge", shards);
+    ASSERT_EQ(m.exit_code, 0) << m.output;
+
+    const std::string table = bytes_of(serial / "out" / "lambda_quick.csv");
+    const Table t = read_table(serial / "out" / "lambda_quick.csv");
+    ASSERT_GT(t.size(), 4u * 20u);   // 4 variants of ~25 rows each
+    std::set<std::string> rates, seeds;
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        EXPECT_EQ(t[k][9], "ok") << k;
+        // No wall-clock rows (the study leaves out *seconds): the table is compared whole.
+        EXPECT_FALSE(t[k][6].ends_with("seconds")) << t[k][6];
+        rates.insert(t[k][2]);
+        seeds.insert(t[k][4]);
+    }
+    EXPECT_EQ(rates, (std::set<std::string>{"0.2", "0.4"}));
+    EXPECT_EQ(seeds, (std::set<std::string>{"1", "3"}));
+    EXPECT_EQ(bytes_of(jobs / "out" / "lambda_quick.csv"), table);
+    EXPECT_EQ(bytes_of(shards / "out" / "lambda_quick.csv"), table);
+    // The HDF5 tables hold the same bits (the files differ by HDF5's object times).
+    const auto h5 = h5_table(serial / "out" / "lambda_quick.h5");
+    EXPECT_EQ(h5_table(jobs / "out" / "lambda_quick.h5"), h5);
+    EXPECT_EQ(h5_table(shards / "out" / "lambda_quick.h5"), h5);
+    // And the same figures, by name.
+    for (const char* png : {"lambda_quick_uniaxial_youngs_modulus.png", "lambda_quick_uniaxial_peak_stress.png"})
+        for (const fs::path& d : {serial, jobs, shards}) EXPECT_TRUE(fs::exists(d / "out" / png)) << d << png;
+    for (const fs::path& d : {serial, jobs, shards}) {
+        EXPECT_EQ(outputs(d).find(".partial"), std::string::npos) << d;
+        EXPECT_EQ(outputs(d).find(".lock"), std::string::npos) << d;
+        fs::remove_all(d);
+    }
+}
+
+// One line, exit 2, and no table: what every refused merge gives.
+void expect_refused(const fs::path& dir, const std::string& args, const std::vector<std::string>& says)
+{
+    const test::CliResult r = test::run_cli(args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << "\n" << r.output;
+    for (const std::string& s : says) EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out" / "lambda_quick.csv")) << args;
+    EXPECT_FALSE(fs::exists(dir / "out" / "lambda_quick.h5")) << args;
+}
+
+TEST(StudyShards, MergeRefusesAnotherStudyFileBuildOrSplitAndAMissingOrDuplicateShard)
+{
+    // One variant: shard 1 of 3 runs it, shards 2 and 3 hold none (their files have no row).
+    const fs::path made = test::scratch_dir("study_shards_made");
+    write_study(made, shared_specimen_study("[0.4]", "[1]"));
+    const test::CliResult sh = run_shards_at_once(made, 3);
+    ASSERT_EQ(sh.exit_code, 0) << sh.output;
+    const auto shard = [](const fs::path& dir, int k, int n = 3) {
+        return dir / "out" / ("lambda_quick.shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".csv");
+    };
+    // As the messages name it: relative to the working directory, like the output directory.
+    const auto named = [](int k, int n = 3) {
+        return "out/lambda_quick.shard-" + std::to_string(k) + "-of-" + std::to_string(n) + ".csv";
+    };
+    // A fresh copy of the three shard files and the study, for each case.
+    int cases = 0;
+    const auto copy = [&] {
+        const fs::path d = test::scratch_dir("study_merge_" + std::to_string(++cases));
+        write_study(d, shared_specimen_study("[0.4]", "[1]"));
+        fs::create_directories(d / "out");
+        for (int k = 1; k <= 3; ++k) fs::copy_file(shard(made, k), shard(d, k));
+        return d;
+    };
+    const auto edit = [](const fs::path& p, const std::string& from, const std::string& to) {
+        std::string text = bytes_of(p);
+        const auto at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        std::ofstream(p, std::ios::binary | std::ios::trunc) << text.replace(at, from.size(), to);
+    };
+    {   // The whole set merges (the check that the cases below fail for their one reason).
+        const fs::path d = copy();
+        const test::CliResult r = test::run_cli("study -q --quick lambda.toml --merge", d);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_TRUE(fs::exists(d / "out" / "lambda_quick.csv"));
+        fs::remove_all(d);
+    }
+    {   // Another study file: this one changed since the shards ran (its checksum differs).
+        const fs::path d = copy();
+        std::ofstream(d / "lambda.toml", std::ios::app) << "# edited after the shards ran\n";
+        expect_refused(d, "study -q --quick lambda.toml --merge", {named(1), "study_fnv1a64", "another study file"});
+        fs::remove_all(d);
+    }
+    {   // Other variants: the same study file with --set.
+        const fs::path d = copy();
+        expect_refused(d, "study -q --quick lambda.toml --merge --set 'test[0].target_strain=1e-4'",
+                       {named(1), "variants_fnv1a64", "--set"});
+        fs::remove_all(d);
+    }
+    {   // Another build: the build string faked in shard 2.
+        const fs::path d = copy();
+        edit(shard(d, 2), "# build ", "# build Clang 99.0.0, ");
+        expect_refused(d, "study -q --quick lambda.toml --merge", {named(2), "build", "Clang 99.0.0"});
+        fs::remove_all(d);
+    }
+    {   // A missing shard.
+        const fs::path d = copy();
+        fs::remove(shard(d, 3));
+        expect_refused(d, "study -q --quick lambda.toml --merge", {named(3), "missing", "--shard 3/3"});
+        fs::remove_all(d);
+    }
+    {   // A duplicate: shard 1 copied over shard 2's name.
+        const fs::path d = copy();
+        fs::copy_file(shard(d, 1), shard(d, 2), fs::copy_options::overwrite_existing);
+        expect_refused(d, "study -q --quick lambda.toml --merge", {named(2), "duplicate", named(1)});
+        fs::remove_all(d);
+    }
+    {   // Another N: a shard of a split in 4 beside the three of 3.
+        const fs::path d = copy();
+        fs::copy_file(shard(d, 2), shard(d, 2, 4));
+        edit(shard(d, 2, 4), "# shard 2 of 3", "# shard 2 of 4");
+        expect_refused(d, "study -q --quick lambda.toml --merge", {named(2, 4), "another split"});
+        fs::remove_all(d);
+    }
+    {   // A cut file: fewer rows than its header says.
+        const fs::path d = copy();
+        std::string text = bytes_of(shard(d, 1));
+        text.resize(text.rfind('\n', text.size() - 2) + 1);
+        std::ofstream(shard(d, 1), std::ios::binary | std::ios::trunc) << text;
+        expect_refused(d, "study -q --quick lambda.toml --merge", {named(1), "cut or damaged"});
+        fs::remove_all(d);
+    }
+    fs::remove_all(made);
+}
+
+// paper/slurm/study_array.sh against a stand-in sbatch that logs its options and runs the
+// --wrap command at once: each array task in turn with its SLURM_ARRAY_TASK_ID, then the merge.
+const char* fake_sbatch = R"(#!/bin/bash
+array=; wrap=
+for a in "$@"; do
+    echo "$a" >> sbatch.log
+    case $a in --array=*) array=${a#--array=} ;; --wrap=*) wrap=${a#--wrap=} ;; esac
+done
+if [ -n "$array" ]; then
+    for k in $(seq "${array%-*}" "${array#*-}"); do SLURM_ARRAY_TASK_ID=$k bash -c "$wrap" >> jobs.log 2>&1 || exit 1; done
+else
+    bash -c "$wrap" >> jobs.log 2>&1 || exit 1
+fi
+echo 4242
+)";
+
+TEST(StudyShards, SlurmArrayScriptRunsEveryShardThenADependentMerge)
+{
+    const fs::path dir = test::scratch_dir("study_slurm");
+    write_study(dir, shared_specimen_study("[0.4]", "[1]"));
+    fs::create_directories(dir / "bin");
+    std::ofstream(dir / "bin" / "sbatch") << fake_sbatch;
+    fs::permissions(dir / "bin" / "sbatch", fs::perms::owner_all);
+    const test::CliResult r = test::run_shell("PATH=\"$PWD/bin:$PATH\" CI=true ASPHALT_DEM='" ADEM_CLI "' bash " +
+                                                  test::quoted(test::source_path("paper/slurm/study_array.sh")) +
+                                                  " lambda.toml 3 --quick -q",
+                                              dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output << bytes_of(dir / "jobs.log");
+    EXPECT_NE(r.output.find("job array 4242 (tasks 1-3)"), std::string::npos) << r.output;
+    const std::string log = bytes_of(dir / "sbatch.log");
+    EXPECT_NE(log.find("--array=1-3\n"), std::string::npos) << log;
+    EXPECT_NE(log.find("--dependency=afterok:4242\n"), std::string::npos) << log;
+    EXPECT_NE(log.find("--shard $SLURM_ARRAY_TASK_ID/3"), std::string::npos) << log;
+    for (int k = 1; k <= 3; ++k)
+        EXPECT_TRUE(fs::exists(dir / "out" / ("lambda_quick.shard-" + std::to_string(k) + "-of-3.csv"))) << k;
+    EXPECT_GT(read_table(dir / "out" / "lambda_quick.csv").size(), 20u);   // merged: the one variant's rows
+    EXPECT_EQ(bytes_of(dir / "jobs.log"), "");                             // -q: nothing but errors
+    fs::remove_all(dir);
+}
+
+TEST(StudyShards, BadShardOrJobsIsAOneLineUsageErrorAndNothingIsWritten)
+{
+    const fs::path dir = test::scratch_dir("study_bad_shard");
+    write_study(dir, shared_specimen_study("[0.4]", "[1]"));
+    for (const std::string bad : {"0/3", "4/3", "3", "1/0", "-1/3", "a/b", "1/3x", "''"}) {
+        const test::CliResult r = test::run_cli("study -q --quick lambda.toml --shard " + bad, dir);
+        EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << bad << "\n" << r.output;
+        EXPECT_TRUE(r.output.starts_with("usage error: --shard")) << bad << "\n" << r.output;
+    }
+    for (const std::string args : {"--jobs 0", "--jobs -2", "--jobs two", "--merge --shard 1/2", "--merge --jobs 2"}) {
+        const test::CliResult r = test::run_cli("study -q --quick lambda.toml " + args, dir);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << "\n" << r.output;
+        EXPECT_TRUE(r.output.starts_with("usage error: ")) << args << "\n" << r.output;
+    }
+    EXPECT_EQ(outputs(dir), "");
     fs::remove_all(dir);
 }
 
