@@ -86,8 +86,7 @@ void check_test_lengths(const Scene& s, double dt)
 }
 
 World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary& summary, std::vector<LabSummaryRow>& rows,
-                            bool verbose, bool progress,
-                            const std::function<void(const std::vector<LabSummaryRow>&)>& specimen_made)
+                            bool verbose, bool progress, const SpecimenHooks& hooks)
 {
     if (fs::exists(file)) {
         CheckpointInfo info;
@@ -131,7 +130,7 @@ World make_or_load_specimen(const Scene& s, const fs::path& file, LabRunSummary&
     rows.push_back({t, "settle_steps", static_cast<double>(rep.settle_steps), "-"});
     rows.push_back({t, "prepare_seconds", seconds, "s"});
     rows.push_back({t, "dt", w.settings.dt, "s"});
-    if (specimen_made) specimen_made(rows);
+    if (hooks.made) hooks.made(rows);
     fs::create_directories(file.parent_path().empty() ? fs::path(".") : file.parent_path());
     save_checkpoint(w, file, {s.text, s.specimen->packing.seed, s.specimen_fingerprint, {}});
     return w;
@@ -147,8 +146,7 @@ void plot_test(const fs::path& png, const Scene& s, const LabTest& test, const s
 
 }  // namespace
 
-LabRunSummary run_lab_scene(Scene& s, const RunOptions& options,
-                            const std::function<void(const std::vector<LabSummaryRow>&)>& specimen_made)
+LabRunSummary run_lab_scene(Scene& s, const RunOptions& options, const SpecimenHooks& hooks)
 {
     const auto start = std::chrono::steady_clock::now();
     const fs::path dir = options.output_directory.empty() ? s.output.directory : options.output_directory;
@@ -158,8 +156,8 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options,
     const OutputLock lock(dir, s.output.stem);
     summary.specimen = s.specimen_file.empty() ? output_file(dir, s.output.stem + "_specimen.h5", "output.stem")
                                                : fs::path(s.specimen_file);
-    const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose, options.progress,
-                                                  specimen_made);
+    const World specimen = make_or_load_specimen(s, summary.specimen, summary, rows, verbose, options.progress, hooks);
+    if (hooks.ready) hooks.ready();
     if (!summary.specimen_reused) summary.files.push_back(summary.specimen);
     check_test_lengths(s, specimen.settings.dt);
 

@@ -35,11 +35,16 @@ struct LabRunSummary {
     double wall_seconds = 0.0;
 };
 
-// specimen_made, when given, is called with the specimen's rows (test "specimen") once a
-// specimen is made and before its file is saved: what it writes is in place before any
-// other run can find the specimen and reuse it (drivers/study.cpp keeps the rows beside it).
-LabRunSummary run_lab_scene(Scene& s, const RunOptions& options,
-                            const std::function<void(const std::vector<LabSummaryRow>&)>& specimen_made = {});
+// What a caller sharing specimen files between runs is told (drivers/study.cpp).
+struct SpecimenHooks {
+    // With the specimen's rows (test "specimen") once it is made, before its file is saved:
+    // what it writes is in place before any other run can find the specimen and reuse it.
+    std::function<void(const std::vector<LabSummaryRow>&)> made;
+    // Once the specimen file is in place (saved, or found and read), before the tests run.
+    std::function<void()> ready;
+};
+
+LabRunSummary run_lab_scene(Scene& s, const RunOptions& options, const SpecimenHooks& hooks = {});
 
 // The history columns of a lab test's records (io/results.hpp History).
 History lab_history(const std::vector<LabRecord>& records);

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -93,7 +94,9 @@ struct VariantOutcome {
 
 // Runs variant k into root/value_<i>_seed_<s>/; never throws: a failure is in the outcome.
 // Touches nothing shared but the specimen files, which run_study orders.
-VariantOutcome run_variant(const Study& study, std::size_t k, const fs::path& root, const RunOptions& options)
+// `specimen_ready` is called once its specimen file is in place.
+VariantOutcome run_variant(const Study& study, std::size_t k, const fs::path& root, const RunOptions& options,
+                           const std::function<void()>& specimen_ready)
 {
     const StudyVariant& v = study.variants[k];
     Scene scene = v.scene;
@@ -106,9 +109,10 @@ VariantOutcome run_variant(const Study& study, std::size_t k, const fs::path& ro
     VariantOutcome out;
     try {
         // The rows are saved beside the specimen before it is: whoever finds it finds them.
-        const LabRunSummary r = run_lab_scene(scene, o, [&](const std::vector<LabSummaryRow>& rows) {
-            save_specimen_rows(specimen_rows, rows);
-        });
+        SpecimenHooks hooks;
+        hooks.made = [&](const std::vector<LabSummaryRow>& rows) { save_specimen_rows(specimen_rows, rows); };
+        hooks.ready = specimen_ready;
+        const LabRunSummary r = run_lab_scene(scene, o, hooks);
         std::vector<LabSummaryRow> rows;   // the specimen's rows, made now or saved when it was made
         if (r.specimen_reused && fs::exists(specimen_rows)) rows = load_specimen_rows(specimen_rows);
         for (const LabSummaryRow& x : r.rows)
@@ -142,8 +146,9 @@ struct VariantsRun {
 // Runs the variants `todo` (indices, in table order) on up to `jobs` threads. One job runs
 // them in order on this thread, naming each before it starts (its progress line follows);
 // more print one line per finished variant. A variant waits for the first earlier variant
-// of `todo` with the same specimen: that one makes it, as in the serial order, and the
-// others reuse it, so two threads never write one specimen file.
+// of `todo` with the same specimen until that one has saved it (or ended): it makes the
+// specimen, as in the serial order, and the others reuse it, so two threads never write one
+// specimen file and none packs one twice.
 VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& todo, const fs::path& root,
                          const RunOptions& options, const StudyOptions& so)
 {
@@ -157,8 +162,9 @@ VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& tod
 
     enum class State { waiting, running, done };
     std::vector<State> state(todo.size(), State::waiting);
+    std::vector<bool> specimen_ready(todo.size(), false);
     std::vector<VariantOutcome> outcomes(todo.size());
-    std::mutex m;                      // guards state, outcomes, stop and the output streams
+    std::mutex m;                      // guards state, specimen_ready, outcomes, stop, the output streams
     std::condition_variable changed;
     bool stop = false;                 // a variant failed without keep_going: start no other
     const auto worker = [&] {
@@ -169,7 +175,7 @@ VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& tod
             for (std::size_t p = 0; p < todo.size() && next == todo.size(); ++p) {
                 if (state[p] != State::waiting) continue;
                 waiting = true;
-                if (maker[p] == p || state[maker[p]] == State::done) next = p;
+                if (maker[p] == p || state[maker[p]] == State::done || specimen_ready[maker[p]]) next = p;
             }
             if (stop || !waiting) return;
             if (next == todo.size()) {
@@ -181,7 +187,11 @@ VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& tod
             // The variant's own line, ended before its runs show their progress line (stderr, rewritten in place).
             if (serial && options.verbose) std::cout << variant_name(study, k) << std::endl;
             lock.unlock();
-            VariantOutcome out = run_variant(study, k, root, o);
+            VariantOutcome out = run_variant(study, k, root, o, [&, next] {
+                const std::lock_guard<std::mutex> ready(m);
+                specimen_ready[next] = true;
+                changed.notify_all();
+            });
             lock.lock();
             std::ostringstream how;
             how << (out.specimen_reused ? "specimen reused, " : "specimen made, ") << out.seconds << " s";
