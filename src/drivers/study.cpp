@@ -145,20 +145,20 @@ struct VariantsRun {
 
 // Runs the variants `todo` (indices, in table order) on up to `jobs` threads. One job runs
 // them in order on this thread, naming each before it starts (its progress line follows);
-// more print one line per finished variant. A variant waits for the first earlier variant
-// of `todo` with the same specimen until that one has saved it (or ended): it makes the
-// specimen, as in the serial order, and the others reuse it, so two threads never write one
-// specimen file and none packs one twice.
+// more print one line per finished variant. A variant starts once an earlier variant of
+// `todo` with the same specimen has it in place, or when every such variant has ended (none
+// made it: a failure): the first makes the specimen, as in the serial order, and the others
+// reuse it, so two threads never write one specimen file and none packs one twice.
 VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& todo, const fs::path& root,
                          const RunOptions& options, const StudyOptions& so)
 {
     const bool serial = so.jobs <= 1 || todo.size() <= 1;
     RunOptions o = options;
     if (!serial) o.progress = false;   // one rewritten progress line per terminal, not per thread
-    std::vector<std::size_t> maker(todo.size());   // position in todo of the variant making its specimen
+    std::vector<std::size_t> group(todo.size());   // position in todo of the first variant with its specimen
     std::map<std::string, std::size_t> first;
     for (std::size_t p = 0; p < todo.size(); ++p)
-        maker[p] = first.emplace(study.variants[todo[p]].scene.specimen_fingerprint, p).first->second;
+        group[p] = first.emplace(study.variants[todo[p]].scene.specimen_fingerprint, p).first->second;
 
     enum class State { waiting, running, done };
     std::vector<State> state(todo.size(), State::waiting);
@@ -167,6 +167,15 @@ VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& tod
     std::mutex m;                      // guards state, specimen_ready, outcomes, stop, the output streams
     std::condition_variable changed;
     bool stop = false;                 // a variant failed without keep_going: start no other
+    const auto may_start = [&](std::size_t p) {
+        bool all_done = true;
+        for (std::size_t q = group[p]; q < p; ++q) {
+            if (group[q] != group[p]) continue;
+            if (specimen_ready[q]) return true;
+            all_done = all_done && state[q] == State::done;
+        }
+        return all_done;
+    };
     const auto worker = [&] {
         std::unique_lock lock(m);
         for (;;) {
@@ -175,7 +184,7 @@ VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& tod
             for (std::size_t p = 0; p < todo.size() && next == todo.size(); ++p) {
                 if (state[p] != State::waiting) continue;
                 waiting = true;
-                if (maker[p] == p || state[maker[p]] == State::done || specimen_ready[maker[p]]) next = p;
+                if (may_start(p)) next = p;
             }
             if (stop || !waiting) return;
             if (next == todo.size()) {

@@ -29,9 +29,11 @@
 // Many variants at once: each variant is an independent simulation (its own Scene and
 // World, its own directory), and its rows go to its slot in variant order, so the table
 // is the same for any number of jobs or shards, byte for byte.
-//   jobs N      runs up to N variants at once on threads. A variant whose specimen an
-//               earlier variant of the same run makes waits for it (as in the serial order),
-//               so one file is never made twice at once and each specimen is packed once.
+//   jobs N      runs up to N variants at once on threads (each variant's force loops use its
+//               scene's run.threads, default 1: about N cores in all). A variant whose
+//               specimen an earlier variant of the same run makes waits until it is saved (as
+//               in the serial order), so one file is never made twice at once and each
+//               specimen is packed once.
 //   shard K/N   runs only the variants of index i (0-based, in table order) with
 //               i mod N = K - 1, and writes DIR/STEM.shard-K-of-N.csv; `merge_study` then
 //               writes the table and figures from all N, as the serial run writes them.
