@@ -229,6 +229,16 @@ VariantsRun run_variants(const Study& study, const std::vector<std::size_t>& tod
     return run;
 }
 
+// The study's table (STEM.csv, STEM.h5) and figures from result.rows, as a serial run writes them.
+void write_table_and_figures(StudyResult& result, const fs::path& dir, const std::string& stem, const Study& study)
+{
+    result.csv = dir / (stem + ".csv");
+    result.h5 = dir / (stem + ".h5");
+    write_study_csv(result.csv, study, result.rows);
+    write_study_h5(result.h5, study, result.rows);
+    result.figures = plot_study(dir, stem, study, result.rows);
+}
+
 }  // namespace
 
 StudyResult run_study(const Study& study, const RunOptions& options, const StudyOptions& study_options)
@@ -250,11 +260,7 @@ StudyResult run_study(const Study& study, const RunOptions& options, const Study
         result.shard_file = output_file(dir, shard_file_name(stem, *study_options.shard), "study.name");
         write_study_shard(result.shard_file, study, *study_options.shard, result.rows);
     } else {
-        result.csv = dir / (stem + ".csv");
-        result.h5 = dir / (stem + ".h5");
-        write_study_csv(result.csv, study, result.rows);
-        write_study_h5(result.h5, study, result.rows);
-        result.figures = plot_study(dir, stem, study, result.rows);
+        write_table_and_figures(result, dir, stem, study);
     }
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
@@ -355,11 +361,7 @@ StudyResult merge_study(const Study& study, const RunOptions& options)
     for (const StudyRow& r : result.rows)
         if (r.status == "failed") ++result.failed;
     result.variants_run = 0;
-    result.csv = dir / (stem + ".csv");
-    result.h5 = dir / (stem + ".h5");
-    write_study_csv(result.csv, study, result.rows);
-    write_study_h5(result.h5, study, result.rows);
-    result.figures = plot_study(dir, stem, study, result.rows);
+    write_table_and_figures(result, dir, stem, study);
     result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
 }

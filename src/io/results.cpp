@@ -167,6 +167,16 @@ void put(hid_t group, const std::string& name, const std::vector<T>& v, const st
     h5::write_meaning(group, name, meaning);
 }
 
+// Ball pairs as an M x 2 dataset "pair" (the XDMF line connectivity).
+void put_pairs(hid_t group, const std::vector<std::pair<BallId, BallId>>& pairs, const std::string& meaning)
+{
+    std::vector<std::int32_t> flat_pairs;
+    flat_pairs.reserve(2 * pairs.size());
+    for (const auto& [a, b] : pairs) flat_pairs.insert(flat_pairs.end(), {a, b});
+    h5::write_dataset<std::int32_t>(group, "pair", flat_pairs, {pairs.size(), 2}, "-");
+    h5::write_meaning(group, "pair", meaning);
+}
+
 void put3(hid_t group, const std::string& name, const std::vector<Vec3>& v, const std::string& units,
           const std::string& meaning)
 {
@@ -467,11 +477,7 @@ void ResultWriter::add_snapshot(const Snapshot& s)
 
     h5::Id bonds = h5::create_group(snap.get(), "bonds");
     const hid_t d = bonds.get();
-    std::vector<std::int32_t> pair;
-    pair.reserve(2 * m);
-    for (const auto& [a, bb] : s.bond_pair) pair.insert(pair.end(), {a, bb});
-    h5::write_dataset<std::int32_t>(d, "pair", pair, {m, 2}, "-");
-    h5::write_meaning(d, "pair", "ball ids (a, b) of each intact bond, a < b; its normal n points from a to b");
+    put_pairs(d, s.bond_pair, "ball ids (a, b) of each intact bond, a < b; its normal n points from a to b");
     put(d, "force_n", s.bond_force_n, "N", "normal force on ball a, compression positive (tension negative)");
     put3(d, "force_s", s.bond_force_s, "N", "shear force on ball a, in the bond plane");
     put(d, "moment_n", s.bond_moment_n, "N m", "twisting moment on ball a about n");
@@ -483,11 +489,7 @@ void ResultWriter::add_snapshot(const Snapshot& s)
     const std::size_t c = s.contact_pair.size();
     h5::Id contacts = h5::create_group(snap.get(), "contacts");
     const hid_t t = contacts.get();
-    std::vector<std::int32_t> contact_pair;
-    contact_pair.reserve(2 * c);
-    for (const auto& [a, bb] : s.contact_pair) contact_pair.insert(contact_pair.end(), {a, bb});
-    h5::write_dataset<std::int32_t>(t, "pair", contact_pair, {c, 2}, "-");
-    h5::write_meaning(t, "pair", "ball ids (a, b) of each ball-ball contact that touches (overlap > 0), a < b; "
+    put_pairs(t, s.contact_pair, "ball ids (a, b) of each ball-ball contact that touches (overlap > 0), a < b; "
                                  "its normal n points from a to b");
     put(t, "force_n", s.contact_force_n, "N", "normal contact force on ball a, compression positive");
     put3(t, "force_s", s.contact_force_s, "N", "shear contact force on ball a, in the contact plane");

@@ -34,6 +34,24 @@ std::map<long, std::map<std::string, std::size_t>> grids_of(const fs::path& xdmf
     return out;
 }
 
+// A shipped scene run with `--set output.snapshot_every=EVERY` (0: as shipped) in a fresh
+// scratch directory: the grids of its XDMF and its history.
+struct Drawn {
+    std::map<long, std::map<std::string, std::size_t>> grids;
+    test::Columns history;
+};
+
+Drawn run_drawn(const std::string& name, int every)
+{
+    const fs::path dir = test::scratch_dir("paraview_" + name);
+    const fs::path scene = test::source_path("verification/scenes/" + name + ".toml");
+    const std::string set = every > 0 ? " --set output.snapshot_every=" + std::to_string(every) : "";
+    const test::CliResult r = test::run_cli("run -q " + test::quoted(scene) + " -o out" + set, dir);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    if (r.exit_code != 0) return {};
+    return {grids_of(dir / "out" / (name + ".xdmf")), test::read_history(dir / "out" / (name + ".csv"))};
+}
+
 std::size_t elements(const std::map<std::string, std::size_t>& grids, const std::string& name)
 {
     return grids.count(name) ? grids.at(name) : 0u;   // an empty set gets no grid
@@ -53,12 +71,8 @@ std::map<long, std::size_t> rows_by_step(const test::Columns& h)
 // stretch), so no contact is drawn.
 TEST(ParaView, BrokenBondIsDrawnFromTheSnapshotAfterItBroke)
 {
-    const fs::path dir = test::scratch_dir("paraview_break");
-    const fs::path scene = test::source_path("verification/scenes/two_ball_break.toml");
-    const test::CliResult r = test::run_cli("run -q " + test::quoted(scene) + " -o out --set output.snapshot_every=500", dir);
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto grids = grids_of(dir / "out" / "two_ball_break.xdmf");
-    const test::Columns h = test::read_history(dir / "out" / "two_ball_break.csv");
+    const auto [grids, h] = run_drawn("two_ball_break", 500);
+    ASSERT_FALSE(h.empty());
     const auto row = rows_by_step(h);
     ASSERT_EQ(grids.size(), 6u);   // steps 0, 500, ..., 2500
     for (const auto& [step, g] : grids) {
@@ -78,11 +92,7 @@ TEST(ParaView, BrokenBondIsDrawnFromTheSnapshotAfterItBroke)
 // force, not the ball-ball network).
 TEST(ParaView, PlatenIsDrawnInEverySnapshot)
 {
-    const fs::path dir = test::scratch_dir("paraview_wall");
-    const fs::path scene = test::source_path("verification/scenes/wall_impact.toml");
-    const test::CliResult r = test::run_cli("run -q " + test::quoted(scene) + " -o out", dir);
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto grids = grids_of(dir / "out" / "wall_impact.xdmf");
+    const auto grids = run_drawn("wall_impact", 0).grids;
     ASSERT_GE(grids.size(), 2u);
     for (const auto& [step, g] : grids) {
         EXPECT_EQ(elements(g, "walls"), 1u) << step;
@@ -94,12 +104,8 @@ TEST(ParaView, PlatenIsDrawnInEverySnapshot)
 // (every 4 steps) draws the contact exactly when the history counts it active.
 TEST(ParaView, ContactOfAnImpactIsDrawnWhileTheBallsTouch)
 {
-    const fs::path dir = test::scratch_dir("paraview_impact");
-    const fs::path scene = test::source_path("verification/scenes/normal_impact.toml");
-    const test::CliResult r = test::run_cli("run -q " + test::quoted(scene) + " -o out --set output.snapshot_every=4", dir);
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    const auto grids = grids_of(dir / "out" / "normal_impact.xdmf");
-    const test::Columns h = test::read_history(dir / "out" / "normal_impact.csv");
+    const auto [grids, h] = run_drawn("normal_impact", 4);
+    ASSERT_FALSE(h.empty());
     const auto row = rows_by_step(h);
     std::size_t touching = 0, apart = 0;
     for (const auto& [step, g] : grids) {
