@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace adem {
 
-std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>& balls, double skin)
+std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>& balls, double skin, int threads)
 {
     std::vector<std::pair<BallId, BallId>> pairs;
     const auto n = static_cast<BallId>(balls.size());
@@ -42,8 +43,9 @@ std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>&
         for (BallId i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
     }
 
-    std::vector<BallId> near;
-    for (BallId i = 0; i < n; ++i) {
+    // Ball i's partners j > i, sorted, appended to `out`: rows in ball order, so the list is
+    // sorted by (i, j). Blocks of rows run on threads into their own lists, joined in order.
+    auto row = [&](BallId i, std::vector<BallId>& near, std::vector<std::pair<BallId, BallId>>& out) {
         const Eigen::Vector3i c = cell_of(balls[i].position);
         near.clear();
         for (int dz = -1; dz <= 1; ++dz)
@@ -62,16 +64,32 @@ std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>&
                     }
                 }
         std::sort(near.begin(), near.end());
-        for (BallId j : near) pairs.emplace_back(i, j);
+        for (BallId j : near) out.emplace_back(i, j);
+    };
+    const int blocks = threads > 1 && static_cast<std::size_t>(n) > parallel_threshold ? 4 * threads : 1;
+    std::vector<std::vector<std::pair<BallId, BallId>>> block_pairs(blocks);
+#pragma omp parallel for schedule(dynamic) num_threads(threads) if (blocks > 1)
+    for (int k = 0; k < blocks; ++k) {
+        std::vector<BallId> near;
+        const BallId first = static_cast<BallId>(static_cast<std::int64_t>(n) * k / blocks);
+        const BallId last = static_cast<BallId>(static_cast<std::int64_t>(n) * (k + 1) / blocks);
+        for (BallId i = first; i < last; ++i) row(i, near, block_pairs[k]);
     }
+    std::size_t total = 0;
+    for (const auto& b : block_pairs) total += b.size();
+    pairs.reserve(total);
+    for (const auto& b : block_pairs) pairs.insert(pairs.end(), b.begin(), b.end());
     return pairs;
 }
 
 bool detection_is_stale(const World& w)
 {
     if (w.needs_detection) return true;
-    double ball_move2 = 0.0;
-    for (std::size_t i = 0; i < w.balls.size(); ++i)
+    double ball_move2 = 0.0;   // a maximum: the same in any order
+    const auto n = static_cast<std::int64_t>(w.balls.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) \
+    if (w.settings.threads > 1 && w.balls.size() > parallel_threshold) reduction(max : ball_move2)
+    for (std::int64_t i = 0; i < n; ++i)
         ball_move2 = std::max(ball_move2, (w.balls[i].position - w.positions_at_detection[i]).squaredNorm());
     const double ball_move = std::sqrt(ball_move2);
     if (w.detects_ball_pairs() && 2.0 * ball_move >= w.skin) return true;
@@ -110,7 +128,7 @@ void update_neighbour_lists(World& w)
     }
 
     if (w.ball_ball_law == BallBallLaw::linear) {
-        const auto keys = find_close_pairs(w.balls, w.skin);
+        const auto keys = find_close_pairs(w.balls, w.skin, w.settings.threads);
         w.contacts = merge_pairs(
             w.contacts, keys, [](const BallPair<LinearContact>& c) { return std::pair(c.a, c.b); },
             [&](const std::pair<BallId, BallId>& k) {
@@ -121,7 +139,7 @@ void update_neighbour_lists(World& w)
                 return c;
             });
     } else if (w.ball_ball_law == BallBallLaw::burgers) {
-        const auto keys = find_close_pairs(w.balls, w.skin);
+        const auto keys = find_close_pairs(w.balls, w.skin, w.settings.threads);
         w.burgers_contacts = merge_pairs(
             w.burgers_contacts, keys, [](const BallPair<BurgersContact>& c) { return std::pair(c.a, c.b); },
             [&](const std::pair<BallId, BallId>& k) {
@@ -135,14 +153,22 @@ void update_neighbour_lists(World& w)
     }
 
     if (w.ball_wall_law) {
-        std::vector<std::pair<WallId, BallId>> keys;
-        for (WallId k = 0; k < static_cast<WallId>(w.walls.size()); ++k)
-            for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i) {
+        // Each ball's flag per wall on threads; the keys then in (wall, ball) order.
+        const auto n = static_cast<std::int64_t>(w.balls.size());
+        std::vector<char> near(w.walls.size() * w.balls.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) \
+    if (w.settings.threads > 1 && w.balls.size() > parallel_threshold)
+        for (std::int64_t i = 0; i < n; ++i)
+            for (std::size_t k = 0; k < w.walls.size(); ++k) {
                 double h;
                 Vec3 normal;
                 w.walls[k].surface(w.balls[i].position, h, normal);
-                if (h - w.balls[i].radius < w.skin) keys.emplace_back(k, i);
+                near[k * w.balls.size() + i] = h - w.balls[i].radius < w.skin;
             }
+        std::vector<std::pair<WallId, BallId>> keys;
+        for (WallId k = 0; k < static_cast<WallId>(w.walls.size()); ++k)
+            for (BallId i = 0; i < static_cast<BallId>(w.balls.size()); ++i)
+                if (near[k * w.balls.size() + i]) keys.emplace_back(k, i);
         w.wall_contacts = merge_pairs(
             w.wall_contacts, keys, [](const WallPair<LinearContact>& c) { return std::pair(c.wall, c.ball); },
             [&](const std::pair<WallId, BallId>& k) {

@@ -13,8 +13,9 @@
 
 namespace adem {
 
-// All pairs (a < b) with |x_b - x_a| < r_a + r_b + skin, sorted.
-std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>& balls, double skin);
+// All pairs (a < b) with |x_b - x_a| < r_a + r_b + skin, sorted; the search on `threads`
+// threads gives the same list.
+std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>& balls, double skin, int threads = 1);
 
 // True when the list of `w` may have missed a pair since its last rebuild.
 bool detection_is_stale(const World& w);

@@ -5,6 +5,7 @@
 #include "detect/neighbour_list.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace adem {
@@ -12,6 +13,11 @@ namespace adem {
 namespace {
 
 BodyMotion motion_of(const Ball& b) { return {b.position, b.velocity, b.spin}; }
+
+// A loop over n items runs on Settings::threads threads when it is long enough to gain by
+// it (a parallel region costs microseconds). Each item writes only its own outputs, and
+// every sum over items runs in item order afterwards, so the threads cannot change a bit.
+bool threaded(const World& w, std::size_t n) { return w.settings.threads > 1 && n > parallel_threshold; }
 
 PairLoad pair_load(const ContactGeometry& g, const Vec3& f, const Vec3& m)
 {
@@ -24,15 +30,17 @@ PairLoad pair_load(const ContactGeometry& g, const Vec3& f, const Vec3& m)
 }
 
 // Stages 2-3 for one homogeneous ball-pair set, on threads: every pair updates its own
-// state and writes its loads to its own slot; stage 4 then sums the slots in pair order,
-// so the thread count cannot change the numbers. A bond that breaks keeps its old state
-// and records in its slot how it broke (bond_stage() logs it and removes the bond).
+// state and writes its loads to its own slot; stage 4 then sums each ball's slots in set
+// order. A bond that breaks keeps its old state and records in its slot how it broke
+// (log_breakages() logs it and removes the bond). Returns how many bonds broke.
 template <class Law>
-void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<PairLoad>& loads, double dt)
+std::int64_t update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<PairLoad>& loads, double dt)
 {
     loads.resize(pairs.size());
     const auto n = static_cast<std::int64_t>(pairs.size());
-#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (n > 2048)
+    std::int64_t broken = 0;
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, pairs.size())) \
+    reduction(+ : broken)
     for (std::int64_t k = 0; k < n; ++k) {
         BallPair<Law>& p = pairs[k];
         const Ball& a = w.balls[p.a];
@@ -48,6 +56,7 @@ void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<
                 l.sigma_max = r.sigma_max;
                 l.tau_max = r.tau_max;
                 l.point = g.point;
+                ++broken;
                 continue;
             }
             loads[k] = pair_load(g, r.force_on_a, r.couple_on_a);
@@ -57,39 +66,123 @@ void update_ball_pairs(World& w, std::vector<BallPair<Law>>& pairs, std::vector<
         }
         p.state = r.state;
     }
+    return broken;
 }
 
-// Stage 4 for a ball-pair set, serially in pair order.
-template <class Pair>
-void accumulate(World& w, const std::vector<Pair>& pairs, const std::vector<PairLoad>& loads)
+// Stages 2-3 for the ball-wall pairs, on threads like the ball pairs; then each wall's
+// reaction, summed over its pairs in set order (the set is sorted by wall).
+void update_wall_pairs(World& w, double dt)
 {
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const PairLoad& l = loads[k];
+    std::vector<PairLoad>& loads = w.scratch.wall_contacts.loads;
+    loads.resize(w.wall_contacts.size());
+    const auto n = static_cast<std::int64_t>(w.wall_contacts.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, w.wall_contacts.size()))
+    for (std::int64_t k = 0; k < n; ++k) {
+        auto& c = w.wall_contacts[k];
+        const Ball& ball = w.balls[c.ball];
+        const Wall& wall = w.walls[c.wall];
+        double h;
+        Vec3 normal;
+        wall.surface(ball.position, h, normal);
+        const ContactGeometry g = ball_surface_geometry(motion_of(ball), ball.radius, normal, h, wall.velocity);
+        const auto r = LinearContact::update(c.params, c.state, g, dt);
+        c.state = r.state;
+        PairLoad& l = loads[k];
+        l = PairLoad{};
+        if (!r.active) continue;
+        l.force = r.force_on_a;                                     // on the ball
+        l.moment_a = g.branch_a.cross(r.force_on_a) + r.couple_on_a;
+        l.active = true;
+    }
+    for (Wall& wall : w.walls) wall.force = Vec3::Zero();
+    for (std::size_t k = 0; k < w.wall_contacts.size(); ++k)
+        if (loads[k].active) w.walls[w.wall_contacts[k].wall].force -= loads[k].force;
+}
+
+// The per-ball term lists of a set (BallTerms) from its keys, by a counting sort that
+// visits the pairs in set order, so each ball's entries come in set order.
+template <class Set, class Ends>
+void build_terms(BallTerms& t, const Set& set, std::size_t balls, int detection, Ends ends)
+{
+    require(set.size() < (std::size_t{1} << 31), "a pair set of more than 2^31 pairs");
+    t.start.assign(balls + 1, 0);
+    for (const auto& p : set) ends(p, [&](BallId i, std::uint32_t) { ++t.start[i + 1]; });
+    for (std::size_t i = 0; i < balls; ++i) t.start[i + 1] += t.start[i];
+    t.entry.resize(t.start[balls]);
+    std::vector<std::uint32_t> fill(t.start.begin(), t.start.end() - 1);
+    for (std::size_t k = 0; k < set.size(); ++k)
+        ends(set[k], [&](BallId i, std::uint32_t side) { t.entry[fill[i]++] = 2 * static_cast<std::uint32_t>(k) + side; });
+    t.detection = detection;
+    t.pairs = set.size();
+}
+
+// The term lists of every set, rebuilt where the set may have changed since they were built.
+void refresh_terms(World& w)
+{
+    const std::size_t n = w.balls.size();
+    auto ball_pairs = [&](BallTerms& t, const auto& set) {
+        if (t.detection == w.detections && t.pairs == set.size() && t.start.size() == n + 1) return;
+        build_terms(t, set, n, w.detections, [](const auto& p, auto&& add) { add(p.a, 0), add(p.b, 1); });
+    };
+    ball_pairs(w.scratch.contacts.terms, w.contacts);
+    ball_pairs(w.scratch.burgers_contacts.terms, w.burgers_contacts);
+    ball_pairs(w.scratch.bonds.terms, w.bonds);
+    ball_pairs(w.scratch.burgers_bonds.terms, w.burgers_bonds);
+    BallTerms& t = w.scratch.wall_contacts.terms;
+    if (t.detection != w.detections || t.pairs != w.wall_contacts.size() || t.start.size() != n + 1)
+        build_terms(t, w.wall_contacts, n, w.detections, [](const auto& c, auto&& add) { add(c.ball, 0); });
+}
+
+// Ball i's terms of one set, added in set order: a gets F and branch_a x F + M, b gets -F
+// and branch_b x (-F) - M (geometry/contact_geometry.hpp).
+void add_terms(const PairSetScratch& s, std::size_t i, Vec3& force, Vec3& moment)
+{
+    for (std::uint32_t e = s.terms.start[i]; e < s.terms.start[i + 1]; ++e) {
+        const std::uint32_t entry = s.terms.entry[e];
+        const PairLoad& l = s.loads[entry >> 1];
         if (!l.active) continue;
-        w.force[pairs[k].a] += l.force;
-        w.moment[pairs[k].a] += l.moment_a;
-        w.force[pairs[k].b] -= l.force;
-        w.moment[pairs[k].b] += l.moment_b;
+        if (entry & 1) {
+            force -= l.force;
+            moment += l.moment_b;
+        } else {
+            force += l.force;
+            moment += l.moment_a;
+        }
     }
 }
 
-template <class Law>
-void contact_stage(World& w, std::vector<BallPair<Law>>& contacts, double dt)
+// Stage 4, one ball at a time on threads: the contact set of the scene's law, the bond sets
+// and the wall pairs, in that order.
+void accumulate(World& w)
 {
-    update_ball_pairs(w, contacts, w.pair_loads, dt);
-    accumulate(w, contacts, w.pair_loads);
+    refresh_terms(w);
+    const EngineScratch& s = w.scratch;
+    const bool linear = w.ball_ball_law == BallBallLaw::linear, burgers = w.ball_ball_law == BallBallLaw::burgers;
+    const bool bonds = !w.bonds.empty(), burgers_bonds = !w.burgers_bonds.empty(), walls = w.ball_wall_law;
+    const auto n = static_cast<std::int64_t>(w.balls.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, w.balls.size()))
+    for (std::int64_t i = 0; i < n; ++i) {
+        Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+        if (linear) add_terms(s.contacts, i, force, moment);
+        if (burgers) add_terms(s.burgers_contacts, i, force, moment);
+        if (bonds) add_terms(s.bonds, i, force, moment);
+        if (burgers_bonds) add_terms(s.burgers_bonds, i, force, moment);
+        if (walls) add_terms(s.wall_contacts, i, force, moment);
+        w.force[i] = force;
+        w.moment[i] = moment;
+    }
 }
 
+// Broken bonds of a set, in set order: logged (theory.md §2.3, §6.3) and removed.
 template <class Law>
-void bond_stage(World& w, std::vector<BallPair<Law>>& bonds, double dt)
+void log_breakages(World& w, std::vector<BallPair<Law>>& bonds, PairSetScratch& scratch)
 {
-    const std::vector<PairLoad>& loads = w.pair_loads;
-    update_ball_pairs(w, bonds, w.pair_loads, dt);
-    accumulate(w, bonds, loads);
+    const std::vector<PairLoad>& loads = scratch.loads;
+    scratch.terms.detection = -1;   // the set's keys change
     std::size_t kept = 0;
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         const auto& bond = bonds[k];
-        if (const PairLoad& l = loads[k]; l.broken) {                   // theory.md §2.3, §6.3
+        if (const PairLoad& l = loads[k]; l.broken) {
             w.breakages.push_back({w.step, w.time, bond.a, bond.b, l.point, l.mode, l.sigma_max, l.tau_max});
             continue;
         }
@@ -97,25 +190,6 @@ void bond_stage(World& w, std::vector<BallPair<Law>>& bonds, double dt)
         ++kept;
     }
     bonds.resize(kept);
-}
-
-void wall_stage(World& w, double dt)
-{
-    for (Wall& wall : w.walls) wall.force = Vec3::Zero();
-    for (auto& c : w.wall_contacts) {
-        const Ball& ball = w.balls[c.ball];
-        Wall& wall = w.walls[c.wall];
-        double h;
-        Vec3 normal;
-        wall.surface(ball.position, h, normal);
-        const ContactGeometry g = ball_surface_geometry(motion_of(ball), ball.radius, normal, h, wall.velocity);
-        const auto r = LinearContact::update(c.params, c.state, g, dt);
-        c.state = r.state;
-        if (!r.active) continue;
-        w.force[c.ball] += r.force_on_a;
-        w.moment[c.ball] += g.branch_a.cross(r.force_on_a) + r.couple_on_a;
-        wall.force -= r.force_on_a;
-    }
 }
 
 double sign(double x) { return (x > 0.0) - (x < 0.0); }
@@ -142,129 +216,165 @@ void clump_external_load(const World& w, const Clump& c, Vec3& force, Vec3& mome
     throw InstabilityError(msg.str());
 }
 
-// Stage 5 for clumps (theory.md §7.2): V and L kicked by the net load, orientation by
+// Stage 5 for clump k (theory.md §7.2): V and L kicked by the net load, orientation by
 // the predictor q* = exp(dt/2 omega(q^n)) q^n and q^{n+1} = exp(dt omega(q*)) q^n;
-// then the pebbles are placed. Adds the work and damping increments like balls; the
+// then the pebbles are placed. Returns its work and damping increments like a ball's; the
 // work of a pebble's (constant) gravity and applied force is f . (x_p^{n+1} - x_p^n),
 // exact for any rotation, where f . (V + omega x arm) dt would be first order in the angle.
-void integrate_clumps(World& w, double kick, double& work, double& work_abs, double& damping)
+BodyIncrement integrate_clump(World& w, std::size_t k, double kick)
 {
     const double dt = w.settings.dt;
-    for (std::size_t k = 0; k < w.clumps.size(); ++k) {
-        Clump& c = w.clumps[k];
-        double dw = 0.0;
-        if (c.fixed) {   // prescribed motion: the contacts' load is work done by the driver
-            dw = -(w.clump_force[k].dot(c.velocity) + w.clump_moment[k].dot(c.spin)) * dt;
-        } else {
-            c.velocity += kick * w.clump_net_force[k] / c.mass;
-            c.angular_momentum += kick * w.clump_net_moment[k];                      // §7.2 step 1
-            const Vec3 spin_n = clump_spin_of(c.orientation, c.body_inertia, c.angular_momentum);
-            const Quat q_star = rotation_from_vector(0.5 * dt * spin_n) * c.orientation;   // step 2
-            c.spin = clump_spin_of(q_star, c.body_inertia, c.angular_momentum);            // step 3
-            Vec3 f_ext, m_ext;
-            clump_external_load(w, c, f_ext, m_ext);
-            const Vec3 f_damp = w.clump_net_force[k] - w.clump_force[k] - f_ext;
-            const Vec3 m_damp = w.clump_net_moment[k] - w.clump_moment[k] - m_ext;
-            damping -= (f_damp.dot(c.velocity) + m_damp.dot(c.spin)) * dt;
-            for (BallId p : c.pebbles) dw += w.balls[p].applied_moment.dot(c.spin) * dt;
-        }
-        c.position += dt * c.velocity;
-        c.orientation = (rotation_from_vector(dt * c.spin) * c.orientation).normalized();
-        if (!c.fixed)
-            for (std::size_t j = 0; j < c.pebbles.size(); ++j) {   // pebbles still at x_p^n
-                const Ball& b = w.balls[c.pebbles[j]];
-                const Vec3 x_new = c.position + c.orientation * c.body_offsets[j];
-                dw += (b.mass * w.settings.gravity + b.applied_force).dot(x_new - b.position);
-            }
-        work += dw;
-        work_abs += std::abs(dw);
-        place_pebbles(c, w.balls);                                                       // step 4
-        if (!std::isfinite(c.position.squaredNorm() + c.velocity.squaredNorm() + c.angular_momentum.squaredNorm() +
-                           c.spin.squaredNorm()))
-            non_finite(w, "clump", k);
-    }
-}
-
-// Stage 4b: add gravity and applied loads, then local damping (theory.md §7.4, with
-// the half-step velocity v^{n-1/2}); the result is what stage 5 integrates.
-void body_loads(World& w)
-{
-    const double alpha = w.settings.local_damping;
-    for (std::size_t i = 0; i < w.balls.size(); ++i) {
-        const Ball& b = w.balls[i];
-        if (b.fixed || b.clump >= 0) {   // a pebble's loads go to its clump below
-            w.net_force[i] = Vec3::Zero();
-            w.net_moment[i] = Vec3::Zero();
-            continue;
-        }
-        Vec3 f = w.force[i] + b.mass * w.settings.gravity + b.applied_force;
-        Vec3 m = w.moment[i] + b.applied_moment;
-        if (alpha > 0.0)
-            for (int d = 0; d < 3; ++d) {
-                f[d] -= alpha * std::abs(f[d]) * sign(b.velocity[d]);
-                m[d] -= alpha * std::abs(m[d]) * sign(b.spin[d]);
-            }
-        w.net_force[i] = f;
-        w.net_moment[i] = m;
-    }
-    for (std::size_t k = 0; k < w.clumps.size(); ++k) {   // theory.md §7.2, §7.4
-        const Clump& c = w.clumps[k];
-        Vec3 f = Vec3::Zero(), m = Vec3::Zero();
-        for (BallId p : c.pebbles) {
-            f += w.force[p];
-            m += w.moment[p] + (w.balls[p].position - c.position).cross(w.force[p]);
-        }
-        w.clump_force[k] = f;
-        w.clump_moment[k] = m;
-        if (c.fixed) {
-            w.clump_net_force[k] = Vec3::Zero();
-            w.clump_net_moment[k] = Vec3::Zero();
-            continue;
-        }
+    Clump& c = w.clumps[k];
+    BodyIncrement inc;
+    double& dw = inc.work;
+    if (c.fixed) {   // prescribed motion: the contacts' load is work done by the driver
+        dw = -(w.clump_force[k].dot(c.velocity) + w.clump_moment[k].dot(c.spin)) * dt;
+    } else {
+        c.velocity += kick * w.clump_net_force[k] / c.mass;
+        c.angular_momentum += kick * w.clump_net_moment[k];                      // §7.2 step 1
+        const Vec3 spin_n = clump_spin_of(c.orientation, c.body_inertia, c.angular_momentum);
+        const Quat q_star = rotation_from_vector(0.5 * dt * spin_n) * c.orientation;   // step 2
+        c.spin = clump_spin_of(q_star, c.body_inertia, c.angular_momentum);            // step 3
         Vec3 f_ext, m_ext;
         clump_external_load(w, c, f_ext, m_ext);
-        f += f_ext;
-        m += m_ext;
-        if (alpha > 0.0)   // on the clump's totals, with V^{n-1/2} and omega^{n-1/2}
-            for (int d = 0; d < 3; ++d) {
-                f[d] -= alpha * std::abs(f[d]) * sign(c.velocity[d]);
-                m[d] -= alpha * std::abs(m[d]) * sign(c.spin[d]);
-            }
-        w.clump_net_force[k] = f;
-        w.clump_net_moment[k] = m;
+        const Vec3 f_damp = w.clump_net_force[k] - w.clump_force[k] - f_ext;
+        const Vec3 m_damp = w.clump_net_moment[k] - w.clump_moment[k] - m_ext;
+        inc.damping = (f_damp.dot(c.velocity) + m_damp.dot(c.spin)) * dt;
+        for (BallId p : c.pebbles) dw += w.balls[p].applied_moment.dot(c.spin) * dt;
     }
+    c.position += dt * c.velocity;
+    c.orientation = (rotation_from_vector(dt * c.spin) * c.orientation).normalized();
+    if (!c.fixed)
+        for (std::size_t j = 0; j < c.pebbles.size(); ++j) {   // pebbles still at x_p^n
+            const Ball& b = w.balls[c.pebbles[j]];
+            const Vec3 x_new = c.position + c.orientation * c.body_offsets[j];
+            dw += (b.mass * w.settings.gravity + b.applied_force).dot(x_new - b.position);
+        }
+    place_pebbles(c, w.balls);                                                       // step 4
+    inc.finite = std::isfinite(c.position.squaredNorm() + c.velocity.squaredNorm() + c.angular_momentum.squaredNorm() +
+                               c.spin.squaredNorm());
+    return inc;
 }
 
-// Stage 5: central difference (theory.md §7.1). The first step kicks by dt/2, so the
-// given initial velocity is v^0 and v^{1/2} = v^0 + dt/2 a^0 (theory.md §7.3).
+// Stage 5 for free or prescribed ball i (not a pebble): central difference (theory.md §7.1).
+BodyIncrement integrate_ball(World& w, std::size_t i, double kick)
+{
+    const double dt = w.settings.dt;
+    Ball& b = w.balls[i];
+    BodyIncrement inc;
+    if (b.fixed) {   // prescribed motion: the contacts' load is work done by the driver
+        inc.work = -(w.force[i].dot(b.velocity) + w.moment[i].dot(b.spin)) * dt;
+    } else {
+        b.velocity += kick * w.net_force[i] / b.mass;
+        b.spin += kick * w.net_moment[i] / b.inertia;
+        const Vec3 external = b.mass * w.settings.gravity + b.applied_force;
+        inc.work = (external.dot(b.velocity) + b.applied_moment.dot(b.spin)) * dt;
+        const Vec3 f_damp = w.net_force[i] - w.force[i] - external;
+        const Vec3 m_damp = w.net_moment[i] - w.moment[i] - b.applied_moment;
+        inc.damping = (f_damp.dot(b.velocity) + m_damp.dot(b.spin)) * dt;
+    }
+    b.position += dt * b.velocity;
+    b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
+    inc.finite = std::isfinite(b.position.squaredNorm() + b.velocity.squaredNorm() + b.spin.squaredNorm());
+    return inc;
+}
+
+// Stage 4b for ball i: add gravity and applied loads, then local damping (theory.md §7.4,
+// with the half-step velocity v^{n-1/2}); the result is what stage 5 integrates.
+void ball_net_load(World& w, std::size_t i)
+{
+    const double alpha = w.settings.local_damping;
+    const Ball& b = w.balls[i];
+    if (b.fixed || b.clump >= 0) {   // a pebble's loads go to its clump
+        w.net_force[i] = Vec3::Zero();
+        w.net_moment[i] = Vec3::Zero();
+        return;
+    }
+    Vec3 f = w.force[i] + b.mass * w.settings.gravity + b.applied_force;
+    Vec3 m = w.moment[i] + b.applied_moment;
+    if (alpha > 0.0)
+        for (int d = 0; d < 3; ++d) {
+            f[d] -= alpha * std::abs(f[d]) * sign(b.velocity[d]);
+            m[d] -= alpha * std::abs(m[d]) * sign(b.spin[d]);
+        }
+    w.net_force[i] = f;
+    w.net_moment[i] = m;
+}
+
+// Stage 4b for clump k (theory.md §7.2, §7.4): its pebbles' loads about X^n, then as a ball.
+void clump_net_load(World& w, std::size_t k)
+{
+    const double alpha = w.settings.local_damping;
+    const Clump& c = w.clumps[k];
+    Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+    for (BallId p : c.pebbles) {
+        f += w.force[p];
+        m += w.moment[p] + (w.balls[p].position - c.position).cross(w.force[p]);
+    }
+    w.clump_force[k] = f;
+    w.clump_moment[k] = m;
+    if (c.fixed) {
+        w.clump_net_force[k] = Vec3::Zero();
+        w.clump_net_moment[k] = Vec3::Zero();
+        return;
+    }
+    Vec3 f_ext, m_ext;
+    clump_external_load(w, c, f_ext, m_ext);
+    f += f_ext;
+    m += m_ext;
+    if (alpha > 0.0)   // on the clump's totals, with V^{n-1/2} and omega^{n-1/2}
+        for (int d = 0; d < 3; ++d) {
+            f[d] -= alpha * std::abs(f[d]) * sign(c.velocity[d]);
+            m[d] -= alpha * std::abs(m[d]) * sign(c.spin[d]);
+        }
+    w.clump_net_force[k] = f;
+    w.clump_net_moment[k] = m;
+}
+
+// Stage 4b for every body, on threads.
+void body_loads(World& w)
+{
+    const auto n = static_cast<std::int64_t>(w.balls.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, w.balls.size()))
+    for (std::int64_t i = 0; i < n; ++i) ball_net_load(w, i);
+    const auto n_clumps = static_cast<std::int64_t>(w.clumps.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, w.clumps.size()))
+    for (std::int64_t k = 0; k < n_clumps; ++k) clump_net_load(w, k);
+}
+
+// Stage 5: central difference (theory.md §7.1), every body on threads; the ledger's sums
+// then run in body order, clumps, balls, walls. The first step kicks by dt/2, so the given
+// initial velocity is v^0 and v^{1/2} = v^0 + dt/2 a^0 (theory.md §7.3).
 void integrate(World& w)
 {
     const double dt = w.settings.dt;
     const double kick = w.step == 0 ? 0.5 * dt : dt;
+    std::vector<BodyIncrement>& clumps = w.scratch.clumps;
+    std::vector<BodyIncrement>& balls = w.scratch.balls;
+    clumps.resize(w.clumps.size());
+    balls.resize(w.balls.size());
+    const auto n_clumps = static_cast<std::int64_t>(w.clumps.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, w.clumps.size()))
+    for (std::int64_t k = 0; k < n_clumps; ++k) clumps[k] = integrate_clump(w, k, kick);
+    for (std::size_t k = 0; k < clumps.size(); ++k)
+        if (!clumps[k].finite) non_finite(w, "clump", k);
+    const auto n = static_cast<std::int64_t>(w.balls.size());
+#pragma omp parallel for schedule(static) num_threads(w.settings.threads) if (threaded(w, w.balls.size()))
+    for (std::int64_t i = 0; i < n; ++i)
+        if (w.balls[i].clump < 0) balls[i] = integrate_ball(w, i, kick);   // a pebble is placed by its clump
     double work = 0.0, work_abs = 0.0, damping = 0.0;
-    integrate_clumps(w, kick, work, work_abs, damping);
-    for (std::size_t i = 0; i < w.balls.size(); ++i) {
-        Ball& b = w.balls[i];
-        if (b.clump >= 0) continue;   // placed by its clump
-        if (b.fixed) {   // prescribed motion: the contacts' load is work done by the driver
-            const double dw = -(w.force[i].dot(b.velocity) + w.moment[i].dot(b.spin)) * dt;
-            work += dw;
-            work_abs += std::abs(dw);
-        } else {
-            b.velocity += kick * w.net_force[i] / b.mass;
-            b.spin += kick * w.net_moment[i] / b.inertia;
-            const Vec3 external = b.mass * w.settings.gravity + b.applied_force;
-            const double dw = (external.dot(b.velocity) + b.applied_moment.dot(b.spin)) * dt;
-            work += dw;
-            work_abs += std::abs(dw);
-            const Vec3 f_damp = w.net_force[i] - w.force[i] - external;
-            const Vec3 m_damp = w.net_moment[i] - w.moment[i] - b.applied_moment;
-            damping -= (f_damp.dot(b.velocity) + m_damp.dot(b.spin)) * dt;
-        }
-        b.position += dt * b.velocity;
-        b.orientation = (rotation_from_vector(dt * b.spin) * b.orientation).normalized();
-        if (!std::isfinite(b.position.squaredNorm() + b.velocity.squaredNorm() + b.spin.squaredNorm()))
-            non_finite(w, "ball", i);
+    for (std::size_t k = 0; k < clumps.size(); ++k) {
+        work += clumps[k].work;
+        work_abs += std::abs(clumps[k].work);
+        if (!w.clumps[k].fixed) damping -= clumps[k].damping;
+    }
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+        const Ball& b = w.balls[i];
+        if (b.clump >= 0) continue;
+        if (!balls[i].finite) non_finite(w, "ball", i);
+        work += balls[i].work;
+        work_abs += std::abs(balls[i].work);
+        if (!b.fixed) damping -= balls[i].damping;
     }
     for (Wall& wall : w.walls) {
         const double dw = -wall.force.dot(wall.velocity) * dt;   // the wall pushes the balls with -force
@@ -328,14 +438,17 @@ void compute_loads(World& w, double dt_increments)
         update_neighbour_lists(w);
         check_time_step(w);
     }
-    std::fill(w.force.begin(), w.force.end(), Vec3::Zero());
-    std::fill(w.moment.begin(), w.moment.end(), Vec3::Zero());
-    const double dt = dt_increments;
-    if (w.ball_ball_law == BallBallLaw::linear) contact_stage(w, w.contacts, dt);   // 2-4 geometry, law, accumulate
-    if (w.ball_ball_law == BallBallLaw::burgers) contact_stage(w, w.burgers_contacts, dt);
-    if (!w.bonds.empty()) bond_stage(w, w.bonds, dt);
-    if (!w.burgers_bonds.empty()) bond_stage(w, w.burgers_bonds, dt);
-    if (w.ball_wall_law) wall_stage(w, dt);
+    const double dt = dt_increments;                 // 2-3 geometry and law, into the sets' slots
+    EngineScratch& s = w.scratch;
+    if (w.ball_ball_law == BallBallLaw::linear) update_ball_pairs(w, w.contacts, s.contacts.loads, dt);
+    if (w.ball_ball_law == BallBallLaw::burgers) update_ball_pairs(w, w.burgers_contacts, s.burgers_contacts.loads, dt);
+    const std::int64_t broken = w.bonds.empty() ? 0 : update_ball_pairs(w, w.bonds, s.bonds.loads, dt);
+    const std::int64_t broken_burgers =
+        w.burgers_bonds.empty() ? 0 : update_ball_pairs(w, w.burgers_bonds, s.burgers_bonds.loads, dt);
+    if (w.ball_wall_law) update_wall_pairs(w, dt);
+    accumulate(w);                                   // 4 accumulate, per ball
+    if (broken > 0) log_breakages(w, w.bonds, s.bonds);
+    if (broken_burgers > 0) log_breakages(w, w.burgers_bonds, s.burgers_bonds);
     body_loads(w);
 }
 

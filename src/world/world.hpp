@@ -56,8 +56,12 @@ struct Settings {
     double skin = 0.0;                // neighbour-list skin [m]; 0: 0.1 x smallest radius
     int energy_check_every = 100;     // steps between energy blow-up checks
     double blowup_factor = 1.0e4;     // stop when E_kin + E_stored > factor x energy budget
-    int threads = 1;                  // force-loop threads; results do not depend on it
+    int threads = 1;                  // threads of the step's loops; results do not depend on it
 };
+
+// Loops of a step over more items than this (pairs of a set, balls, clumps) run on
+// Settings::threads threads; shorter ones gain less than a parallel region costs.
+inline constexpr std::size_t parallel_threshold = 2048;
 
 // Energy ledger (theory.md §7): what came in, what is stored, what is moving.
 struct EnergyLedger {
@@ -80,6 +84,40 @@ struct PairLoad {
     double sigma_max = 0.0;         // at breakage [Pa]
     double tau_max = 0.0;           // at breakage [Pa]
     Vec3 point = Vec3::Zero();      // contact point at breakage [m]
+};
+
+// Stage 4 one ball at a time: the slots of a set's PairLoads that hold ball i's terms are
+// entry[start[i] .. start[i+1]), in set order; an entry is 2 x slot, + 1 where i is the
+// pair's b (a wall pair's ball is its a). Summed so, a ball gets the same terms in the same
+// order as in one pass over the set, whichever thread sums it. Built from the set's keys.
+struct BallTerms {
+    std::vector<std::uint32_t> start;   // balls + 1
+    std::vector<std::uint32_t> entry;
+    int detection = -1;                 // World::detections when built; -1: never built
+    std::size_t pairs = 0;              // the set's size then
+};
+
+// The engine's scratch for one pair set: this step's load slots and its per-ball terms.
+struct PairSetScratch {
+    std::vector<PairLoad> loads;        // one per pair of the set, this step
+    BallTerms terms;
+};
+
+// What integrating one body adds to the energy ledger (summed in body order afterwards).
+struct BodyIncrement {
+    double work = 0.0;       // work of prescribed motion, applied loads and gravity [J]
+    double damping = 0.0;    // work removed by local damping (free bodies) [J]
+    bool finite = true;      // the new state is finite
+};
+
+// Per-step scratch of the engine (engine/step.cpp), reused every step so the hot loops
+// never allocate. Meaningless between steps, so not saved by a checkpoint; the term lists
+// are rebuilt whenever the sets' keys may have changed (every neighbour-list rebuild, a
+// breakage): code that changes a set's pairs between steps calls request_preparation()
+// or request_detection() (engine/changes.hpp).
+struct EngineScratch {
+    PairSetScratch contacts, burgers_contacts, bonds, burgers_bonds, wall_contacts;
+    std::vector<BodyIncrement> clumps, balls;
 };
 
 // The law of ball-ball contacts (scene [contacts] ball_ball). Bonds act in parallel with it.
@@ -125,9 +163,7 @@ struct World {
     std::vector<Vec3> clump_net_force;    // [N]
     std::vector<Vec3> clump_net_moment;   // [N m]
 
-    // Per-step scratch of the engine (engine/step.cpp): one load slot per pair of the set
-    // being updated, reused every step so the hot loop never allocates. Meaningless between steps.
-    std::vector<PairLoad> pair_loads;
+    EngineScratch scratch;          // the engine's per-step scratch (see EngineScratch)
 
     // Neighbour-list bookkeeping, written by the engine alone (detect/, engine/).
     bool needs_detection = true;

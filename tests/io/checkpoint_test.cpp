@@ -703,12 +703,12 @@ TEST(CheckpointAtomic, FailedSaveLeavesNoFile)
 
 // A member added to World or to a struct it holds must be saved (checkpoint.cpp field
 // lists) and compared (diff_worlds above); these sizes (this ABI: libstdc++, x86-64)
-// change first. Update them only after both places list the new member. (World::pair_loads
+// change first. Update them only after both places list the new member. (World::scratch
 // is the engine's per-step scratch, meaningless between steps: it is not saved.)
 TEST(CheckpointCoverage, WorldLayoutIsTheOneTheCheckpointSaves)
 {
     constexpr bool clumps = requires(World w) { w.clumps; };   // rigid clumps (bodies/clump.hpp)
-    EXPECT_EQ(sizeof(World), clumps ? 736u : 616u) << "World changed: save the new member in io/checkpoint.cpp";
+    EXPECT_EQ(sizeof(World), clumps ? 1200u : 1080u) << "World changed: save the new member in io/checkpoint.cpp";
     EXPECT_EQ(sizeof(Ball), clumps ? 208u : 192u) << "Ball changed: update Fields<Ball> in io/checkpoint.cpp";
     EXPECT_EQ(sizeof(Wall), 168u) << "Wall changed: update Fields<Wall>";
     EXPECT_EQ(sizeof(Material), 64u) << "Material changed: update Fields<Material>";
