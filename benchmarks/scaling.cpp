@@ -25,6 +25,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unistd.h>
 #include <vector>
 
@@ -119,6 +120,12 @@ int main(int argc, char** argv)
             return 2;
         }
     }
+    const std::string load_at_start = [] {   // the one-minute load average: threads compete with it
+        std::ifstream in("/proc/loadavg");
+        std::string one;
+        in >> one;
+        return one.empty() ? std::string("unknown") : one;
+    }();
     bool ok = true;
     std::vector<Row> rows;
     for (double n : sizes) {
@@ -153,6 +160,8 @@ int main(int argc, char** argv)
         p.x_label = "balls [-]";
         p.y_label = "time per particle-step [us], memory [kB/ball], set-up [s]";
         p.log_x = p.log_y = true;
+        p.note = "load average " + load_at_start + " at the start, " + std::to_string(std::thread::hardware_concurrency())
+                 + " hardware threads (threads wait for each other when the load takes a core)";
         for (double t : threads) {
             PlotSeries time{"time per particle-step, " + std::to_string(static_cast<int>(t)) + " thread(s) [us]", {},
                             "linespoints pt 7"};
