@@ -49,28 +49,58 @@ inline void cos_sin(double x, double& c, double& s)
     s = std::sin(x);
 }
 
-// Carry a stored in-plane vector w from the plane normal to n_old into the plane
-// normal to n_new, then twist it about n_new by psi [rad] (theory.md §0.4).
-// Exact rotations: |w| is kept to round-off.
-inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_new, double psi)
-{
-    Vec3 out = w;
-    const Vec3 axis = n_old.cross(n_new);          // |axis| = sin, n_old . n_new = cos of the swing
-    const double s2 = axis.squaredNorm(), c = n_old.dot(n_new);
-    if (s2 > 0.0 && c > 0.0) {
+// Carry stored in-plane vectors w from the plane normal to n_old into the plane normal
+// to n_new, then twist them about n_new by psi [rad] (theory.md §0.4). Exact rotations:
+// |w| is kept to round-off. Set up once per pair and step, applied to each vector the
+// pair stores in that plane (a bond carries two or four).
+struct PlaneCarry {
+    PlaneCarry(const Vec3& n_old, const Vec3& n_new, double psi)
+        : axis(n_old.cross(n_new)), c(n_old.dot(n_new)), normal(n_new)
+    {
+        const double s2 = axis.squaredNorm();   // |axis| = sin, n_old . n_new = cos of the swing
+        if (s2 > 0.0 && c > 0.0) {
+            swing = Swing::small;
+            one_plus_c = 1.0 + c;
+        } else if (s2 > 0.0) {   // more than a quarter turn: not a contact, but stay exact
+            swing = Swing::large;
+            const double s = std::sqrt(s2);
+            large = Eigen::AngleAxisd(std::atan2(s, c), axis / s);
+        }
+        if (psi != 0.0) {
+            twist = true;
+            cos_sin(psi, cos_psi, sin_psi);
+            one_minus_cos_psi = 1.0 - cos_psi;
+        }
+    }
+
+    Vec3 operator()(const Vec3& w) const
+    {
+        Vec3 out = w;
         // Swing about axis/|axis| by the angle between the unit normals, Rodrigues' formula
         // without trig or roots: (1 - cos)/sin^2 = 1/(1 + cos) since cos^2 + sin^2 = 1.
-        out = c * w + axis.cross(w) + axis * (axis.dot(w) / (1.0 + c));
-    } else if (s2 > 0.0) {   // more than a quarter turn: not a contact, but stay exact
-        const double s = std::sqrt(s2);
-        out = Eigen::AngleAxisd(std::atan2(s, c), axis / s) * out;
+        if (swing == Swing::small) out = c * w + axis.cross(w) + axis * (axis.dot(w) / one_plus_c);
+        else if (swing == Swing::large) out = large * out;
+        if (twist)   // twist by psi about n_new, Rodrigues' formula
+            out = cos_psi * out + sin_psi * normal.cross(out) + (one_minus_cos_psi * normal.dot(out)) * normal;
+        return out;
     }
-    if (psi != 0.0) {       // twist by psi about n_new, Rodrigues' formula
-        double cos_psi, sin_psi;
-        cos_sin(psi, cos_psi, sin_psi);
-        out = cos_psi * out + sin_psi * n_new.cross(out) + ((1.0 - cos_psi) * n_new.dot(out)) * n_new;
-    }
-    return out;
+
+private:
+    enum class Swing { none, small, large };
+    Vec3 axis;                        // n_old x n_new
+    double c;                         // n_old . n_new
+    Vec3 normal;                      // n_new
+    Swing swing = Swing::none;
+    double one_plus_c = 0.0;
+    Eigen::AngleAxisd large;
+    bool twist = false;
+    double cos_psi = 1.0, sin_psi = 0.0, one_minus_cos_psi = 0.0;
+};
+
+// One vector carried as PlaneCarry does.
+inline Vec3 carried_into_plane(const Vec3& w, const Vec3& n_old, const Vec3& n_new, double psi)
+{
+    return PlaneCarry(n_old, n_new, psi)(w);
 }
 
 // Ball a (radius r_a) against ball b (radius r_b); theory.md §0.2-0.3.

@@ -110,11 +110,11 @@ BurgersBond::update(const Params& p, const State& s, const ContactGeometry& g, d
     const Vec3& n = g.normal;
     State next = s;
     if (!s.normal_dir.isZero()) {                             // theory.md §0.4, both vectors of each channel
-        const double psi = g.mean_spin_n * dt;
-        next.shear.force = carried_into_plane(s.shear.force, s.normal_dir, n, psi);
-        next.shear.u_kelvin = carried_into_plane(s.shear.u_kelvin, s.normal_dir, n, psi);
-        next.bending.force = carried_into_plane(s.bending.force, s.normal_dir, n, psi);
-        next.bending.u_kelvin = carried_into_plane(s.bending.u_kelvin, s.normal_dir, n, psi);
+        const PlaneCarry carry(s.normal_dir, n, g.mean_spin_n * dt);
+        next.shear.force = carry(s.shear.force);
+        next.shear.u_kelvin = carry(s.shear.u_kelvin);
+        next.bending.force = carry(s.bending.force);
+        next.bending.u_kelvin = carry(s.bending.u_kelvin);
     }
     next.normal_dir = n;
     const StepIncrements d = step_increments(g, dt);          // theory.md §0.3, approach > 0

@@ -83,9 +83,9 @@ BurgersContact::update(const Params& p, const State& s, const ContactGeometry& g
     if (g.overlap <= 0.0) return r;                               // apart: no force, no memory
     State next = s;
     if (!s.normal_dir.isZero()) {                                 // theory.md §0.4
-        const double psi = g.mean_spin_n * dt;
-        next.shear.force = carried_into_plane(s.shear.force, s.normal_dir, g.normal, psi);
-        next.shear.u_kelvin = carried_into_plane(s.shear.u_kelvin, s.normal_dir, g.normal, psi);
+        const PlaneCarry carry(s.normal_dir, g.normal, g.mean_spin_n * dt);
+        next.shear.force = carry(s.shear.force);
+        next.shear.u_kelvin = carry(s.shear.u_kelvin);
     }
     next.normal_dir = g.normal;
     next.overlap = g.overlap;

@@ -94,9 +94,9 @@ ParallelBond::update(const Params& p, const State& s, const ContactGeometry& g, 
     const Vec3& n = g.normal;
     State next = s;
     if (!s.normal.isZero()) {                               // theory.md §0.4: old plane -> new
-        const double psi = g.mean_spin_n * dt;
-        next.force_s = carried_into_plane(s.force_s, s.normal, n, psi);
-        next.moment_s = carried_into_plane(s.moment_s, s.normal, n, psi);
+        const PlaneCarry carry(s.normal, n, g.mean_spin_n * dt);
+        next.force_s = carry(s.force_s);
+        next.moment_s = carry(s.moment_s);
     }
     next.normal = n;
     const StepIncrements d = step_increments(g, dt);        // theory.md §0.3, approach > 0
