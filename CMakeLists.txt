@@ -18,6 +18,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(ADEM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # LeakSanitizer's suppressions (one leak inside HDF5 on a damaged file; the file says why),
+  # linked as an object into every program made from here on.
+  add_library(adem_lsan_defaults OBJECT src/core/lsan_defaults.cpp)
+  link_libraries(adem_lsan_defaults)
 endif()
 
 # The libraries of the project, found once here; the targets below only link them.
