@@ -266,6 +266,7 @@ template <> struct Fields<BurgersContact::State> {
         channel_state(s.normal, f, pre + "normal.", false);
         channel_state(s.shear, f, pre + "shear.", false);
         f(pre + "overlap", "m", s.overlap, "U_n at the last update");
+        f(pre + "gap", "m", s.gap, "surface beyond the normal channel's free end; > 0: no force");
         f(pre + "normal_dir", "-", s.normal_dir, "plane of the stored vectors; zero: no memory");
     }
 };
@@ -280,7 +281,7 @@ static_assert(sizeof(BurgersChannel::Params) == 4 * sizeof(double), "update chan
 static_assert(sizeof(BurgersBond::Params) == 22 * sizeof(double), "update Fields<BurgersBond::Params>");
 static_assert(sizeof(BurgersBond::State) == 19 * sizeof(double), "update Fields<BurgersBond::State>");
 static_assert(sizeof(BurgersContact::Params) == 9 * sizeof(double), "update Fields<BurgersContact::Params>");
-static_assert(sizeof(BurgersContact::State) == 12 * sizeof(double), "update Fields<BurgersContact::State>");
+static_assert(sizeof(BurgersContact::State) == 13 * sizeof(double), "update Fields<BurgersContact::State>");
 static_assert(sizeof(EnergyLedger) == 4 * sizeof(double), "update Fields<EnergyLedger>");
 
 template <class Law> struct Fields<BallPair<Law>> {
@@ -582,6 +583,14 @@ struct Reader {
         for (std::size_t j = 0; j < cols.size(); ++j) {
             Column& c = cols[j];
             const std::string path = group + "/" + c.name;
+            // Columns added after format 2 began: a file without one was written before the
+            // field existed, when every record held its default, zero.
+            static const char* const added_later[] = {"burgers_contacts/state/gap"};
+            if (j > 0 && c.kind == Kind::real && !h5::exists(root, path)
+                && std::find(std::begin(added_later), std::end(added_later), path) != std::end(added_later)) {
+                c.real.assign(n * static_cast<std::size_t>(c.width), 0.0);
+                continue;
+            }
             const std::size_t rows = c.kind == Kind::ragged ? rows_of(path + "_count", 1) : rows_of(path, c.width);
             if (j == 0) n = rows;
             else if (rows != n)

@@ -83,6 +83,16 @@ struct BurgersChannel {
         return next;
     }
 
+    // The state after a step whose force is prescribed as F' (a force the contact actually
+    // carried, after a no-tension or slip limit): the Kelvin element moves under that force
+    // (theory.md §5.4, the u_k line), as it does in every other step.
+    template <class T>
+    static State<T> carrying(const Params& p, const State<T>& s, const T& carried_force, double dt)
+    {
+        const Coefficients c = coefficients(p, dt);
+        return {carried_force, T((1.0 - 2.0 * c.x) * s.u_kelvin + c.g * (carried_force + s.force))};
+    }
+
     // The displacement increment that produces force F' from state s (force-driven
     // inverse, theory.md §5.4: du = C F' + D F - (1 - B/A) u_k), as the sum of the
     // Maxwell spring, the Maxwell dashpot and the Kelvin element's increments.

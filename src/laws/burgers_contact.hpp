@@ -11,10 +11,14 @@
 // - The normal channel is driven by the change of overlap, so the elastic limit
 //   (C_m = C_k = inf) is the linear contact with k_n = K_m, k_s = K_m / n_b exactly.
 // - No tension: a point contact cannot pull. When the update gives F_n < 0 (unloading
-//   faster than the Maxwell dashpot relaxes, theory.md §5.2), F_n is set to 0 (the
-//   dashpot takes up the difference) and the Kelvin state is kept.
+//   faster than the channel recovers, theory.md §5.2), the surface leaves the channel's free
+//   end: F_n = 0, the Kelvin element recovers under that zero force, the Maxwell dashpot
+//   stands still (it moves only under force), and the gap between the surface and the free
+//   end is kept; the channel carries force again once the surface has come back to it
+//   (theory.md §20.1).
 // - Coulomb slip |F_s| <= mu F_n, as the linear contact (theory.md §1.2); on slip F_s is scaled
-//   back and the shear Kelvin state is kept.
+//   back, and the shear Kelvin element moves under the force actually carried (the rest of
+//   the shear motion is the slider's).
 // In-plane vectors (F_s and the shear u_k) are carried into the new plane (theory.md §0.4).
 #pragma once
 #include "laws/burgers_channel.hpp"
@@ -34,6 +38,7 @@ struct BurgersContact {
         BurgersChannel::State<double> normal;   // F_n [N], u_k [m]
         BurgersChannel::State<Vec3> shear;      // F_s [N], u_k [m] in plane
         double overlap = 0.0;                   // U_n at the last update [m]
+        double gap = 0.0;                       // surface beyond the normal channel's free end; > 0: F_n = 0 [m]
         Vec3 normal_dir = Vec3::Zero();         // plane of the stored vectors; zero: no memory
     };
     struct Result {
@@ -89,15 +94,25 @@ BurgersContact::update(const Params& p, const State& s, const ContactGeometry& g
     }
     next.normal_dir = g.normal;
     next.overlap = g.overlap;
-    next.normal = BurgersChannel::update(p.normal, next.normal, g.overlap - s.overlap, dt);   // theory.md §5.4
-    if (next.normal.force < 0.0) next.normal.force = 0.0;       // no tension at a point contact
-    next.shear = BurgersChannel::update<Vec3>(p.shear, next.shear, Vec3(-dt * g.shear_velocity()), dt);
+    // Normal channel, no tension (theory.md §20.1): the channel is driven by the surface's
+    // motion less the gap still to close; a pull gives F_n = 0 and opens (or widens) the gap by
+    // what the free channel recovers beyond the surface's motion (the §5.4 inverse at F' = 0).
+    const double du_n = g.overlap - s.overlap - s.gap;
+    next.normal = BurgersChannel::update(p.normal, s.normal, du_n, dt);   // theory.md §5.4
+    next.gap = 0.0;
+    if (next.normal.force < 0.0) {
+        next.normal = BurgersChannel::carrying(p.normal, s.normal, 0.0, dt);
+        next.gap = BurgersChannel::increment_for(p.normal, s.normal, 0.0, dt) - du_n;   // > 0: F' < 0 above
+    }
+    const BurgersChannel::State<Vec3> shear_before = next.shear;
+    next.shear = BurgersChannel::update<Vec3>(p.shear, shear_before, Vec3(-dt * g.shear_velocity()), dt);
     const double f_n = next.normal.force;
     const double f_s_max = p.mu * f_n;                            // Coulomb slip, theory.md §1.2
     const double f_s_norm = next.shear.force.norm();
-    if (f_s_norm > f_s_max) {
+    if (f_s_norm > f_s_max) {                                     // the Kelvin element feels the carried force
         r.sliding = true;
-        next.shear.force = f_s_norm > 0.0 ? Vec3(next.shear.force * (f_s_max / f_s_norm)) : Vec3::Zero();
+        const Vec3 carried = f_s_norm > 0.0 ? Vec3(next.shear.force * (f_s_max / f_s_norm)) : Vec3::Zero();
+        next.shear = BurgersChannel::carrying<Vec3>(p.shear, shear_before, carried, dt);
     }
     r.state = next;
     r.force_n = f_n;

@@ -177,6 +177,110 @@ TEST(BurgersContactNormal, UnloadingAtTheSameRateCannotPull)
     EXPECT_GT(overlap_at_t0, 0.0);     // the balls still overlap when the force vanishes
 }
 
+TEST(BurgersContactNormal, PulledPastZeroForceTheChannelRecoversFreeUntilTheSurfaceMeetsIt)
+{
+    // Approach at v for t1, then pull A back in one step to an overlap U1 that the channel,
+    // once free of force, reaches only by recovering (theory.md §20.1-20.2). Exactly: at the
+    // pull F drops to 0; the Maxwell dashpot stands still at u_d = U0 - F0/K_m - u_k0 (it moves
+    // only under force); the Kelvin element recovers as u_k0 exp(-(t - t1)/tau_k); its free end
+    // u_d + u_k meets the surface at t* = t1 + tau_k ln(u_k0 / (U1 - u_d)) = t1 + tau_k ln 2 for
+    // U1 = u_d + u_k0 / 2. A channel that kept moving under the unclipped (tensile) force, or
+    // whose dashpot took up the pull, carries force again at once.
+    // Tolerances: the pull is a one-step ramp, during which the Kelvin element still feels
+    // about F0/2 and the dashpot moves h F0/C_m: u_k is off by at most g F0 = h F0/(C_k + K_k h)
+    // (h = dt/2), and t* by the time the Kelvin element needs to recover that and the dashpot's
+    // move, both bounded below by a margin of 2 dt.
+    const BurgersConstants& c = normal_ch;
+    const double v = 1.0e-6, t1 = 2.0, dt = 1.0e-3;
+    const int n1 = static_cast<int>(std::lround(t1 / dt));
+    const BurgersContact::Params p = contact(c, 0.5);
+    const test::TwoBalls balls = two_balls();
+    BurgersContact::State s;
+    double overlap = 0.0;
+    const auto step = [&](double next_overlap) {
+        const ContactGeometry g = test::geometry_of(
+            test::two_ball_kinematics(balls, -next_overlap, {-(next_overlap - overlap)}, dt), r_a, r_b);
+        overlap = next_overlap;
+        const BurgersContact::Result r = BurgersContact::update(p, s, g, dt);
+        s = r.state;
+        return r;
+    };
+    for (int k = 1; k <= n1; ++k) step(v * dt * k);
+    const double u0 = overlap, f0 = s.normal.force, uk0 = s.normal.u_kelvin;
+    const double ud0 = u0 - f0 / c.k_m - uk0;   // the Maxwell dashpot's share of the overlap
+    ASSERT_GT(f0, 0.0);
+    ASSERT_GT(uk0, 0.0);
+    ASSERT_GT(ud0, 0.0);
+    const double u1 = ud0 + 0.5 * uk0;           // below the spring's unloaded length u0 - F0/K_m
+    const double t_star = t1 + c.tau_k() * std::log(uk0 / (u1 - ud0));
+    const double h = 0.5 * dt, g_f0 = h * f0 / (c.c_k + c.k_k * h);
+    double t_meet = -1.0, worst_uk = 0.0;
+    for (int k = n1 + 1; k <= n1 + static_cast<int>(std::lround(3.0 * c.tau_k() / dt)); ++k) {
+        const BurgersContact::Result r = step(u1);
+        if (r.force_n > 0.0) {
+            t_meet = k * dt;
+            break;
+        }
+        EXPECT_EQ(r.force_n, 0.0) << "step " << k;
+        EXPECT_GT(r.state.gap, 0.0) << "step " << k;
+        EXPECT_TRUE(r.active);
+        worst_uk = std::max(worst_uk, std::abs(r.state.normal.u_kelvin - uk0 * std::exp(-(k * dt - t1) / c.tau_k())));
+    }
+    const double dt_bound = 2.0 * dt + c.tau_k() * 2.0 * g_f0 / (u1 - ud0) + (h * f0 / c.c_m) / (u1 - ud0) * c.tau_k();
+    std::printf("pulled past zero: F0 %.4e N, u_k0 %.4e m, u_d %.4e m; t* %.4f s, met at %.4f s (bound %.1e s); "
+                "u_k error %.2e m (bound %.2e m)\n",
+                f0, uk0, ud0, t_star, t_meet, dt_bound, worst_uk, 2.0 * g_f0);
+    ASSERT_GT(t_meet, 0.0) << "the surface never met the channel again";
+    EXPECT_NEAR(t_meet, t_star, dt_bound);
+    EXPECT_LT(worst_uk, 2.0 * g_f0);
+    EXPECT_GT(t_meet - t1, 100.0 * dt);          // the free recovery is resolved, not one step
+}
+
+TEST(BurgersContactSlip, WhileSlidingTheKelvinElementFeelsTheCarriedForce)
+{
+    // Overlap held with an elastic normal channel (C_m = C_k = inf: F_n = K_m U), A spinning
+    // about t so that the contact slides; the shear channel is a Burger's one. Once sliding, the
+    // shear force is the constant mu F_n, and the Kelvin element under a constant force F_c
+    // follows u_k(t) = F_c/K_k + (u_k(t_s) - F_c/K_k) exp(-(t - t_s)/tau_k) (theory.md §5.1),
+    // which the trapezoidal update reproduces to (dt/tau_k)^2/(12e) of the decaying amplitude
+    // (theory.md §5.4, error size). One fed by the unclipped force creeps further.
+    const double mu = 0.2, dt = 1.0e-2, overlap = 1.0e-6;
+    BurgersContact::Params p = contact(normal_ch, mu);
+    p.normal = {normal_ch.k_m, inf, normal_ch.k_k, inf};
+    const BurgersConstants sc = shear_ch;
+    const test::TwoBalls balls = two_balls(-overlap);
+    const test::TwoBallIncrements inc{0.0, 0.0, 0.0, 0.0, 1.0e-3 * dt};
+    const auto run = test::drive<BurgersContact>(
+        p, {}, r_a, r_b, [&](int k) { return test::two_ball_step(balls, inc, k, dt); }, 400, dt);
+    int first = -1;
+    double worst = 0.0, amplitude = 0.0, f_c = 0.0;
+    for (int k = 0; k < static_cast<int>(run.size()); ++k) {
+        const BurgersContact::Result& r = run[static_cast<std::size_t>(k)].result;
+        if (first < 0 && r.sliding) {
+            first = k;
+            f_c = mu * r.force_n;
+            amplitude = r.state.shear.u_kelvin.norm() - f_c / sc.k_k;
+            continue;
+        }
+        if (first < 0) continue;
+        ASSERT_TRUE(r.sliding) << "step " << k;
+        const double t = (k - first) * dt;
+        const double exact = f_c / sc.k_k + amplitude * std::exp(-t / sc.tau_k());
+        worst = std::max(worst, std::abs(r.state.shear.u_kelvin.norm() - exact));
+        EXPECT_LT(r.state.shear.u_kelvin.normalized().cross(r.state.shear.force.normalized()).norm(), 1.0e-12);
+    }
+    ASSERT_GT(first, 0);
+    ASSERT_LT(first, 200);   // the slide covers several tau_k
+    // The trapezoid's bound is its leading term, which the worst step reaches; the next term is
+    // smaller by a factor dt/tau_k.
+    const double bound = std::abs(amplitude) * std::pow(dt / sc.tau_k(), 2) / (12.0 * std::numbers::e)
+                             * (1.0 + dt / sc.tau_k())
+                       + 1.0e-12 * f_c / sc.k_k;
+    std::printf("sliding from step %d: F_c %.3e N, amplitude %.3e m, u_k error %.2e m (bound %.2e m)\n", first, f_c,
+                amplitude, worst, bound);
+    EXPECT_LT(worst, bound);
+}
+
 TEST(BurgersContactSlip, ShearForceIsBoundedByMuTimesTheNormalForce)
 {
     // Coulomb (theory.md §1.2): |F_s| <= mu F_n at every step, equality while sliding

@@ -10,6 +10,7 @@
 #include "engine/step.hpp"
 #include "core/provenance.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/output_files.hpp"
 #include "specimen/lattice.hpp"
 #include "support/world_support.hpp"
 
@@ -646,6 +647,41 @@ TEST(CheckpointTrust, FlippedByteAnywhereIsRefused)
         }
     }
     EXPECT_NO_THROW(load_checkpoint(good));
+}
+
+// A checkpoint of format 2 written before the Burger's point contact kept its gap (theory.md
+// §20.1) has no /burgers_contacts/state/gap; it is read with gap 0, the value every contact
+// had then (the old law never left its free end). The test removes the column and seals the
+// file again with a fresh checksum, as such a file would be.
+TEST(CheckpointTrust, BurgersContactGapOfAnOlderFileReadsAsZero)
+{
+    World w = prepared_block(Case::burgers_contact);
+    ASSERT_FALSE(w.burgers_contacts.empty());
+    for (auto& c : w.burgers_contacts) c.state.gap = 1.0e-9;   // so that a zero can only come from the rule
+    const fs::path p = scratch("before_gap.h5");
+    save_checkpoint(w, p);
+    {
+        h5::Id file(H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+        ASSERT_GE(H5Ldelete(file.get(), "burgers_contacts/state/gap", H5P_DEFAULT), 0);
+    }
+    std::string bytes;
+    {
+        std::ifstream in(p, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::size_t header = 512;   // the user block of the format
+    Fnv1a64 sum;
+    sum.add(bytes.data() + header, bytes.size() - header);
+    const std::size_t at = bytes.find("fnv1a64 ");
+    ASSERT_NE(at, std::string::npos);
+    bytes.replace(at + 8, sum.hex().size(), sum.hex());
+    std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
+    const World r = load_checkpoint(p);
+    ASSERT_EQ(r.burgers_contacts.size(), w.burgers_contacts.size());
+    for (std::size_t k = 0; k < r.burgers_contacts.size(); ++k) {
+        EXPECT_EQ(r.burgers_contacts[k].state.gap, 0.0);
+        EXPECT_EQ(r.burgers_contacts[k].state.normal.force, w.burgers_contacts[k].state.normal.force);
+    }
 }
 
 // The build that wrote a checkpoint is recorded (core/provenance.hpp) and read back.
