@@ -615,10 +615,12 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
     } else {
         r.known_keys(*t, "bonds", schema_keys("bonds law=burgers_bond"));
         spec.law = BondSpec::Law::burgers_bond;   // theory.md §6: mastic moduli -> per-area fibres
-        spec.burgers.maxwell_modulus = r.number(*t, "bonds", "maxwell_modulus", true, "Pa", positive).value_or(0.0);
-        spec.burgers.maxwell_viscosity = r.number(*t, "bonds", "maxwell_viscosity", true, "Pa s", positive).value_or(0.0);
-        spec.burgers.kelvin_modulus = r.number(*t, "bonds", "kelvin_modulus", true, "Pa", positive).value_or(0.0);
-        spec.burgers.kelvin_viscosity = r.number(*t, "bonds", "kelvin_viscosity", true, "Pa s", positive).value_or(0.0);
+        MasticBurgers mastic;
+        mastic.maxwell_modulus = r.number(*t, "bonds", "maxwell_modulus", true, "Pa", positive).value_or(0.0);
+        mastic.maxwell_viscosity = r.number(*t, "bonds", "maxwell_viscosity", true, "Pa s", positive).value_or(0.0);
+        mastic.kelvin_modulus = r.number(*t, "bonds", "kelvin_modulus", true, "Pa", positive).value_or(0.0);
+        mastic.kelvin_viscosity = r.number(*t, "bonds", "kelvin_viscosity", true, "Pa s", positive).value_or(0.0);
+        spec.burgers = mastic;
     }
     spec.stiffness_ratio = r.number(*t, "bonds", "stiffness_ratio", true, "-", positive).value_or(0.0);
     spec.radius_multiplier = r.number(*t, "bonds", "radius_multiplier", true, "-", [](double l) {

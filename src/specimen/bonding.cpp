@@ -18,6 +18,18 @@ void sort_unique(std::vector<Pair>& set)
 
 }  // namespace
 
+BurgersFibre burgers_fibre(const BurgersBondInput& input, double radius_multiplier, double r_a, double r_b)
+{
+    if (const auto* m = std::get_if<MasticBurgers>(&input)) {
+        const double length = r_a + r_b;                                   // theory.md §6.2 rule 4 (as seed Eq. 2)
+        return {m->maxwell_modulus / length, m->maxwell_viscosity / length, m->kelvin_modulus / length,
+                m->kelvin_viscosity / length};
+    }
+    const auto& c = std::get<PerContactBurgers>(input);
+    const double area = bond_disk(radius_multiplier, r_a, r_b).area;       // theory.md §6.2: k = K / A
+    return {c.k_maxwell / area, c.c_maxwell / area, c.k_kelvin / area, c.c_kelvin / area};
+}
+
 void bond_pairs(World& w, const BondSpec& spec, const std::vector<std::pair<BallId, BallId>>& pairs)
 {
     for (auto [a, b] : pairs) {
@@ -35,9 +47,7 @@ void bond_pairs(World& w, const BondSpec& spec, const std::vector<std::pair<Ball
                                                sigma_c, tau_c);
             w.bonds.push_back(bond);
         } else {
-            const double length = r_a + r_b;                     // theory.md §6.2 rule 4 (as seed Eq. 2)
-            const BurgersFibre fibre{spec.burgers.maxwell_modulus / length, spec.burgers.maxwell_viscosity / length,
-                                     spec.burgers.kelvin_modulus / length, spec.burgers.kelvin_viscosity / length};
+            const BurgersFibre fibre = burgers_fibre(spec.burgers, spec.radius_multiplier, r_a, r_b);
             BallPair<BurgersBond> bond;
             bond.a = a;
             bond.b = b;

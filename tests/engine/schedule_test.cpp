@@ -174,7 +174,7 @@ double load_unload_error(double dt)
     w.settings.dt_fixed = dt;
     BondSpec spec = test::bond_spec(0.0, 2.0, 0.5, 1.0e9, 1.0e9);
     spec.law = BondSpec::Law::burgers_bond;
-    spec.burgers = {1.0e8, 1.0e8, 5.0e7, 2.5e7};   // tau_m = 1 s, tau_k = 0.5 s
+    spec.burgers = MasticBurgers{1.0e8, 1.0e8, 5.0e7, 2.5e7};   // tau_m = 1 s, tau_k = 0.5 s
     bond_pairs(w, spec, {{0, 1}});
     const double v = -1.0e-6, t1 = 2.0;           // approach rate (separating), reversal time
     w.balls[0].velocity = Vec3(v, 0.0, 0.0);

@@ -128,7 +128,7 @@ TEST(ThreadCount, BurgersBondsEndInTheSameBitsOnOneTwoAndThreeThreads)
     World base = shaken_block(1.0, 0.5);
     BondSpec spec;
     spec.law = BondSpec::Law::burgers_bond;
-    spec.burgers = {1e8, 1e4, 1e8, 1e3};   // E1 [Pa], eta1 [Pa s], E2 [Pa], eta2 [Pa s]
+    spec.burgers = MasticBurgers{1e8, 1e4, 1e8, 1e3};   // E1 [Pa], eta1 [Pa s], E2 [Pa], eta2 [Pa s]
     spec.stiffness_ratio = 2.5;
     spec.radius_multiplier = 0.5;
     spec.tensile.value = 1e12;

@@ -343,7 +343,7 @@ World bonded_block(Case c, const Eigen::Vector3i& cells = Eigen::Vector3i(3, 3, 
     spec.seed = 7;
     if (c == Case::burgers_bond) {
         spec.law = BondSpec::Law::burgers_bond;
-        spec.burgers = {1.0e8, 1.0e4, 1.0e8, 5.0e3};   // tau_m = 1e-4 s: creeps within the run
+        spec.burgers = MasticBurgers{1.0e8, 1.0e4, 1.0e8, 5.0e3};   // tau_m = 1e-4 s: creeps within the run
     }
     bond_close_pairs(w, spec, 1.0e-6 * radius);
     if (c == Case::burgers_contact) {

@@ -42,7 +42,7 @@ SpecimenSpec small_specimen(bool burgers)
     b.shear = {StrengthDistribution::Kind::constant, 1e12};
     if (burgers) {   // mastic time-scaled: tau_m = 4 ms, tau_k = 1 ms (theory.md §9.2 ratios)
         b.law = BondSpec::Law::burgers_bond;
-        b.burgers = {2.0e9, 8.0e6, 1.0e9, 1.0e6};
+        b.burgers = MasticBurgers{2.0e9, 8.0e6, 1.0e9, 1.0e6};
     } else {
         b.law = BondSpec::Law::parallel_bond;
         b.modulus = 2.0e9;

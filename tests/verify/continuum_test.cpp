@@ -149,7 +149,7 @@ TEST(ContinuumAffine, BurgersConstantsAreSection81PerConstant)
             if (std::abs((w.balls[i].position - w.balls[j].position).norm() - 2.0 * r) < 1e-9 * r) pairs.emplace_back(i, j);
     BondSpec b;
     b.law = BondSpec::Law::burgers_bond;
-    b.burgers = {2e9, 4e7, 1e9, 5e6};
+    b.burgers = MasticBurgers{2e9, 4e7, 1e9, 5e6};
     b.stiffness_ratio = 2.5;
     b.radius_multiplier = 0.5;
     b.tensile = {StrengthDistribution::Kind::constant, 1e12};

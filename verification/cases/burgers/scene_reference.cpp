@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <variant>
 
 namespace adem::verify {
 
@@ -57,12 +58,17 @@ BondReference bond_reference(const Scene& s, BondReference::Load load, double dt
     const Ball& a = w.balls[ref.a];
     const Ball& b = w.balls[ref.b];
 
-    // theory.md §6.2: fibres E/(R_a + R_b) over the disk A = pi (lambda min R)^2.
-    const MasticBurgers& m = s.bonds->burgers;
-    const double r_bar = s.bonds->radius_multiplier * std::min(a.radius, b.radius);
-    const double area_over_length = std::numbers::pi * r_bar * r_bar / (a.radius + b.radius);
-    ref.normal = {m.maxwell_modulus * area_over_length, m.maxwell_viscosity * area_over_length,
-                  m.kelvin_modulus * area_over_length, m.kelvin_viscosity * area_over_length};
+    // theory.md §6.2: per-contact constants are the normal channel itself; a mastic's fibres
+    // E/(R_a + R_b) are integrated over the disk A = pi (lambda min R)^2.
+    if (const auto* c = std::get_if<PerContactBurgers>(&s.bonds->burgers)) {
+        ref.normal = {c->k_maxwell, c->c_maxwell, c->k_kelvin, c->c_kelvin};
+    } else {
+        const MasticBurgers& m = std::get<MasticBurgers>(s.bonds->burgers);
+        const double r_bar = s.bonds->radius_multiplier * std::min(a.radius, b.radius);
+        const double area_over_length = std::numbers::pi * r_bar * r_bar / (a.radius + b.radius);
+        ref.normal = {m.maxwell_modulus * area_over_length, m.maxwell_viscosity * area_over_length,
+                      m.kelvin_modulus * area_over_length, m.kelvin_viscosity * area_over_length};
+    }
 
     const Vec3 n = (b.position - a.position).normalized();   // theory.md §0.2: a -> b
     const std::string bond = "bond " + std::to_string(ref.a) + "-" + std::to_string(ref.b);

@@ -2,9 +2,9 @@
 // computed here from the scene's own constants (never from the engine's).
 //
 // The first tracked bond ([output] track_bonds) of the scene must be a Burger's bond. Its
-// normal channel's constants follow from the [bonds] table's mastic moduli and the two
-// balls' radii by the rule of theory.md §6.2 (fibres k = E/(R_a + R_b) over the disk area
-// A = pi (lambda min(R_a, R_b))^2). Two load histories have a closed form (theory.md §5.2):
+// normal channel's constants are the [bonds] table's per-contact constants, or follow from
+// its mastic moduli and the two balls' radii by the rule of theory.md §6.2 (fibres
+// k = E/(R_a + R_b) over the disk area A = pi (lambda min(R_a, R_b))^2). Two load histories have a closed form (theory.md §5.2):
 //   creep: the free ball of the pair pulled by its constant applied force F0 from t = 0,
 //          no [[schedule]] change of either ball: F_n = -F0, stretch = F0 J(t) (inertia
 //          ignored: the quasi-static answer);

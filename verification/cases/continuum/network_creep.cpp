@@ -132,14 +132,14 @@ NetworkRun run_network(double steps_per_tau_k, double elastic_fraction, int cell
     }
     BondSpec burgers;
     burgers.law = BondSpec::Law::burgers_bond;
-    burgers.burgers = {mastic_e1, mastic_e1 * net_tau_m, mastic_e2, mastic_e2 * net_tau_k};   // E1, eta1, E2, eta2
+    burgers.burgers = MasticBurgers{mastic_e1, mastic_e1 * net_tau_m, mastic_e2, mastic_e2 * net_tau_k};   // E1, eta1, E2, eta2
     burgers.stiffness_ratio = bond_ratio;
     burgers.radius_multiplier = bond_lambda;
     burgers.tensile = {StrengthDistribution::Kind::constant, unbreakable};
     burgers.shear = {StrengthDistribution::Kind::constant, unbreakable};
     BondSpec elastic = burgers;
     elastic.law = BondSpec::Law::parallel_bond;
-    elastic.modulus = burgers.burgers.maxwell_modulus;   // the same instantaneous springs K_m
+    elastic.modulus = mastic_e1;   // the same instantaneous springs K_m
     std::vector<std::pair<BallId, BallId>> visco, elas;
     std::mt19937_64 pick(mixing_seed);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
