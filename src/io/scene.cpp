@@ -46,6 +46,7 @@ const std::vector<SceneTable>& scene_schema()
         {"bonds law=parallel_bond", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
                                      "tensile_strength", "shear_strength"}},
         {"bonds law=burgers_bond", {"law", "maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity",
+                                    "contact_k_maxwell", "contact_c_maxwell", "contact_k_kelvin", "contact_c_kelvin",
                                     "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs", "tensile_strength",
                                     "shear_strength"}},
         {"bonds law=none", {"law"}},
@@ -564,6 +565,56 @@ std::optional<StrengthDistribution> read_strength(TomlReader& r, const toml::tab
     return d;
 }
 
+// The constants of a Burger's bond (theory.md §6.2): the mastic's four moduli, or four
+// per-contact constants of its normal channel; one set, whole. Both sets given: each key of
+// the smaller (the per-contact one on a tie) is a problem; part of a set: each missing key.
+BurgersBondInput read_burgers_bond_input(TomlReader& r, const toml::table& t)
+{
+    struct Key {
+        const char* name;
+        const char* unit;
+    };
+    using Set = std::array<Key, 4>;
+    const Set mastic = {{{"maxwell_modulus", "Pa"}, {"maxwell_viscosity", "Pa s"}, {"kelvin_modulus", "Pa"},
+                         {"kelvin_viscosity", "Pa s"}}};
+    const Set per_contact = {{{"contact_k_maxwell", "N/m"}, {"contact_c_maxwell", "N s/m"},
+                              {"contact_k_kelvin", "N/m"}, {"contact_c_kelvin", "N s/m"}}};
+    const auto given = [&](const Set& set) {
+        return std::count_if(set.begin(), set.end(), [&](const Key& k) { return t.get(k.name) != nullptr; });
+    };
+    const auto described = [&](const Set& set) {
+        std::string keys;
+        for (const Key& k : set) keys += (keys.empty() ? "" : ", ") + std::string(k.name) + " [" + k.unit + "]";
+        return (&set == &mastic ? "the mastic's moduli (" : "the per-contact constants (") + keys + ")";
+    };
+    const auto n_mastic = given(mastic), n_per_contact = given(per_contact);
+    if (n_mastic == 0 && n_per_contact == 0) {
+        r.problem("bonds", "", "a burgers_bond needs " + described(mastic) + " or " + described(per_contact));
+        return MasticBurgers{};
+    }
+    if (n_mastic > 0 && n_per_contact > 0) {
+        const bool keep_mastic = n_mastic >= n_per_contact;
+        const Set& kept = keep_mastic ? mastic : per_contact;
+        for (const Key& k : keep_mastic ? per_contact : mastic)
+            if (const toml::node* n = t.get(k.name))
+                r.problem(TomlReader::join("bonds", k.name), node_text(*n),
+                          "not beside " + described(kept) + ": give one set of Burger's constants, not both");
+        return MasticBurgers{};
+    }
+    const Set& set = n_mastic > 0 ? mastic : per_contact;
+    std::array<double, 4> v{};
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (!t.get(set[i].name)) {   // the four go together
+            r.problem(TomlReader::join("bonds", set[i].name), "",
+                      std::string("missing; required [") + set[i].unit + "] with the rest of " + described(set));
+            continue;
+        }
+        v[i] = r.number(t, "bonds", set[i].name, true, set[i].unit, positive).value_or(0.0);
+    }
+    if (&set == &mastic) return MasticBurgers{v[0], v[1], v[2], v[3]};   // per-area fibres by rule 4
+    return PerContactBurgers{v[0], v[1], v[2], v[3]};                    // the normal channel itself
+}
+
 // Bonds by pair or gap are made only when every ball was read (`balls_complete`): ids would
 // be off otherwise. Returns whether [bonds] was read without a problem.
 bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_complete)
@@ -614,13 +665,8 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
         spec.modulus = r.number(*t, "bonds", "modulus", true, "Pa", positive).value_or(0.0);
     } else {
         r.known_keys(*t, "bonds", schema_keys("bonds law=burgers_bond"));
-        spec.law = BondSpec::Law::burgers_bond;   // theory.md §6: mastic moduli -> per-area fibres
-        MasticBurgers mastic;
-        mastic.maxwell_modulus = r.number(*t, "bonds", "maxwell_modulus", true, "Pa", positive).value_or(0.0);
-        mastic.maxwell_viscosity = r.number(*t, "bonds", "maxwell_viscosity", true, "Pa s", positive).value_or(0.0);
-        mastic.kelvin_modulus = r.number(*t, "bonds", "kelvin_modulus", true, "Pa", positive).value_or(0.0);
-        mastic.kelvin_viscosity = r.number(*t, "bonds", "kelvin_viscosity", true, "Pa s", positive).value_or(0.0);
-        spec.burgers = mastic;
+        spec.law = BondSpec::Law::burgers_bond;
+        spec.burgers = read_burgers_bond_input(r, *t);
     }
     spec.stiffness_ratio = r.number(*t, "bonds", "stiffness_ratio", true, "-", positive).value_or(0.0);
     spec.radius_multiplier = r.number(*t, "bonds", "radius_multiplier", true, "-", [](double l) {
@@ -1237,7 +1283,11 @@ at most 200 bytes (output.stem + "_" + test name too), not "." or "..", without 
                    parallel_bond: modulus E_bar [Pa] (seed Eq. 2), stiffness_ratio n_bar [-] (seed Eq. 4)
                    burgers_bond (theory.md §6): the mastic's maxwell_modulus E1 [Pa], maxwell_viscosity
                    eta1 [Pa s], kelvin_modulus E2 [Pa], kelvin_viscosity eta2 [Pa s] (per-area fibres
-                   k = E/(R_a+R_b), c = eta/(R_a+R_b)); stiffness_ratio n_b [-] for springs and dashpots
+                   k = E/(R_a+R_b), c = eta/(R_a+R_b)), or instead per-contact constants of the normal
+                   channel as PFC prints them: contact_k_maxwell K_m [N/m], contact_c_maxwell C_m
+                   [N s/m], contact_k_kelvin K_k [N/m], contact_c_kelvin C_k [N s/m] (fibres k = K/A
+                   over the bond's disk: every bond gets this normal channel, whatever its size); one
+                   whole set of four, never the two; stiffness_ratio n_b [-] for springs and dashpots
                    both: radius_multiplier lambda in (0, 1] (R_bar = lambda min(R_a, R_b), seed Eq. 5),
                    gap_tolerance [m] (bond every pair with gap <= it) and/or pairs = [[a, b], ...],
                    tensile_strength, shear_strength = { distribution = "constant", value [Pa] }

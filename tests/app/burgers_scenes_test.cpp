@@ -1,6 +1,7 @@
 // The shipped Burger's bond scenes through `asphalt-dem run`: the simulated history against
 // the closed forms (adem::oracle) evaluated here from the scene's constants, theory.md §5.2
 // and §6.
+#include "io/text_file.hpp"
 #include "oracles/burgers_closed_form.hpp"
 #include "support/cli.hpp"
 
@@ -66,6 +67,39 @@ TEST(BondBurgersScene, RateFollowsLoadUnloadClosedForm)
         const double stretch = t[i] <= t1 + 0.5 * dt ? -v * t[i] : -v * (2.0 * t1 - t[i]);
         EXPECT_NEAR(-(x[i] - x[0]), stretch, 1e-12 * max_stretch);
     }
+}
+
+// The same cycle with per-contact constants of the normal channel in place of the mastic's
+// moduli (theory.md §6.2): the bond's normal channel is those constants, whatever its disk, so
+// F_n = v Phi(t) with Phi built from them directly. The same times (tau_m = 1 s, tau_k = 0.5 s)
+// and K_k/K_m = 0.5 as the mastic's, so the same trapezoidal bound: (dt/tau_m)^2 of max |F|.
+TEST(BondBurgersScene, PerContactRateFollowsTheClosedFormOfItsConstants)
+{
+    std::string scene = read_input_file(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    const auto from = scene.find("\nmaxwell_modulus") + 1, to = scene.find("\nstiffness_ratio", from) + 1;
+    const std::string mastic = scene.substr(from, to - from);
+    ASSERT_NE(mastic.find("kelvin_viscosity"), std::string::npos) << mastic;   // the four lines, nothing else
+    scene.replace(scene.find(mastic), mastic.size(),
+                  "contact_k_maxwell = 4.0e4\ncontact_c_maxwell = 4.0e4\ncontact_k_kelvin = 2.0e4\n"
+                  "contact_c_kelvin = 1.0e4\n");
+    const auto dir = test::scratch_dir("scene_per_contact_rate");
+    std::ofstream(dir / "per_contact_rate.toml") << scene;
+    const test::CliResult r = test::run_cli("run -q per_contact_rate.toml -o out", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Columns h = test::read_history(dir / "out" / "two_ball_burgers_rate.csv");
+    const auto& t = h.at("time");
+    const auto& f = h.at("bond.0-1.force_n");
+    const oracle::BurgersConstants c{4.0e4, 4.0e4, 2.0e4, 1.0e4};   // the constants above, not scaled by A
+    const double v = -1.0e-6, t1 = 2.0, dt = 2.5e-3;                 // scene: approach rate, [[schedule]] at, run.dt
+    ASSERT_NEAR(t.back(), 2.0 * t1, 1e-9);
+    double peak = 0.0, worst = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const double ref = t[i] <= t1 + 0.5 * dt ? oracle::ramp_force(c, v, t[i]) : oracle::ramp_unload_force(c, v, t1, t[i]);
+        peak = std::max(peak, std::abs(ref));
+        worst = std::max(worst, std::abs(f[i] - ref));
+    }
+    ASSERT_GT(peak, 1.0e-2);   // v Phi(t1) ~ -2e-2 N: K_m = 4e4 N/m is near the mastic's 3.9e4
+    EXPECT_LT(worst / peak, std::pow(dt / 1.0, 2)) << "max relative error " << worst / peak;   // theory.md §5.4
 }
 
 // Creep of a free ball under a constant pull F0 (C5.1): stretch = F0 J(t). The sudden load

@@ -297,9 +297,24 @@ std::string with_clumps(const std::string& dense_graded)
     return text_of(t);
 }
 
+// A Burger's bond scene with per-contact constants of the normal channel in place of the
+// mastic's moduli (theory.md §6.2), for those keys of [bonds].
+std::string with_per_contact_constants(const std::string& burgers_scene)
+{
+    toml::table t = toml::parse(burgers_scene);
+    toml::table& bonds = *t["bonds"].as_table();
+    for (const char* key : {"maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity"})
+        bonds.erase(key);
+    for (auto [key, value] : {std::pair{"contact_k_maxwell", 4.0e4}, std::pair{"contact_c_maxwell", 4.0e4},
+                              std::pair{"contact_k_kelvin", 2.0e4}, std::pair{"contact_c_kelvin", 1.0e4}})
+        bonds.insert(key, value);
+    return text_of(t);
+}
+
 TEST(InputFuzz, TheBaseScenesAreValid)
 {
-    for (const std::string& text : {every_key, every_lab_key, start_scene()}) {
+    const std::string rate = read_input_file(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    for (const std::string& text : {every_key, every_lab_key, start_scene(), with_per_contact_constants(rate)}) {
         const Outcome o = check_text(text);
         EXPECT_TRUE(o.accepted) << o.other << (o.problems.empty() ? "" : o.problems[0].field + ": " + o.problems[0].allowed)
                                 << "\n" << text.substr(0, 80);
@@ -318,6 +333,8 @@ std::vector<std::pair<std::string, std::string>> fuzzed_scenes()
                               "paper/scenes/dense_graded.toml"})
         scenes.emplace_back(scene, read_input_file(test::source_path(scene)));
     scenes.emplace_back("dense_graded with clumps", with_clumps(scenes.back().second));
+    const std::string rate = read_input_file(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
+    scenes.emplace_back("two_ball_burgers_rate with per-contact constants", with_per_contact_constants(rate));
     return scenes;
 }
 
