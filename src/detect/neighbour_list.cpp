@@ -117,7 +117,79 @@ std::vector<Pair> merge_pairs(const std::vector<Pair>& old, const std::vector<Ke
     return out;
 }
 
+
+// Whether (a, b) is an intact bond of either set (both sorted by (a, b)).
+bool bonded(const World& w, const std::pair<BallId, BallId>& k)
+{
+    const auto in = [&](const auto& set) {
+        const auto it = std::lower_bound(set.begin(), set.end(), k,
+                                         [](const auto& p, const auto& key) { return std::pair(p.a, p.b) < key; });
+        return it != set.end() && it->a == k.first && it->b == k.second;
+    };
+    return in(w.bonds) || in(w.burgers_bonds);
+}
+
+// The ball-ball keys of the scene's law: the close pairs, less the bonded ones under bond_only.
+std::vector<std::pair<BallId, BallId>> ball_ball_keys(const World& w)
+{
+    auto keys = find_close_pairs(w.balls, w.skin, w.settings.threads);
+    if (w.settings.bond_only && w.bond_count() > 0)
+        keys.erase(std::remove_if(keys.begin(), keys.end(), [&](const auto& k) { return bonded(w, k); }), keys.end());
+    return keys;
+}
+
+BallPair<LinearContact> fresh_linear_contact(const World& w, const std::pair<BallId, BallId>& k)
+{
+    BallPair<LinearContact> c;
+    c.a = k.first;
+    c.b = k.second;
+    c.params = linear_contact_params(w.springs_of(k.first), w.springs_of(k.second));
+    return c;
+}
+
+BallPair<BurgersContact> fresh_burgers_contact(const World& w, const std::pair<BallId, BallId>& k)
+{
+    BallPair<BurgersContact> c;
+    c.a = k.first;
+    c.b = k.second;
+    const double mu = std::min(w.springs_of(k.first).friction, w.springs_of(k.second).friction);
+    c.params = burgers_contact_params(w.burgers_contact.normal, w.burgers_contact.shear_ratio, mu);
+    return c;
+}
+
 }  // namespace
+
+void drop_bonded_contacts(World& w)
+{
+    const auto drop = [&](auto& set) {
+        set.erase(std::remove_if(set.begin(), set.end(), [&](const auto& c) { return bonded(w, {c.a, c.b}); }),
+                  set.end());
+    };
+    drop(w.contacts);
+    drop(w.burgers_contacts);
+    w.scratch.contacts.terms.detection = -1;
+    w.scratch.burgers_contacts.terms.detection = -1;
+}
+
+void add_fresh_contacts(World& w, const std::vector<std::pair<BallId, BallId>>& pairs)
+{
+    const auto add = [&](auto& set, auto make) {
+        const auto key = [](const auto& c) { return std::pair(c.a, c.b); };
+        std::vector<std::pair<BallId, BallId>> keys;
+        keys.reserve(set.size() + pairs.size());
+        for (const auto& c : set) keys.push_back(key(c));
+        keys.insert(keys.end(), pairs.begin(), pairs.end());
+        std::sort(keys.begin(), keys.end());
+        keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+        set = merge_pairs(set, keys, key, make);
+    };
+    if (w.ball_ball_law == BallBallLaw::linear)
+        add(w.contacts, [&](const auto& k) { return fresh_linear_contact(w, k); });
+    else if (w.ball_ball_law == BallBallLaw::burgers)
+        add(w.burgers_contacts, [&](const auto& k) { return fresh_burgers_contact(w, k); });
+    w.scratch.contacts.terms.detection = -1;
+    w.scratch.burgers_contacts.terms.detection = -1;
+}
 
 void update_neighbour_lists(World& w)
 {
@@ -128,28 +200,13 @@ void update_neighbour_lists(World& w)
     }
 
     if (w.ball_ball_law == BallBallLaw::linear) {
-        const auto keys = find_close_pairs(w.balls, w.skin, w.settings.threads);
         w.contacts = merge_pairs(
-            w.contacts, keys, [](const BallPair<LinearContact>& c) { return std::pair(c.a, c.b); },
-            [&](const std::pair<BallId, BallId>& k) {
-                BallPair<LinearContact> c;
-                c.a = k.first;
-                c.b = k.second;
-                c.params = linear_contact_params(w.springs_of(k.first), w.springs_of(k.second));
-                return c;
-            });
+            w.contacts, ball_ball_keys(w), [](const BallPair<LinearContact>& c) { return std::pair(c.a, c.b); },
+            [&](const std::pair<BallId, BallId>& k) { return fresh_linear_contact(w, k); });
     } else if (w.ball_ball_law == BallBallLaw::burgers) {
-        const auto keys = find_close_pairs(w.balls, w.skin, w.settings.threads);
         w.burgers_contacts = merge_pairs(
-            w.burgers_contacts, keys, [](const BallPair<BurgersContact>& c) { return std::pair(c.a, c.b); },
-            [&](const std::pair<BallId, BallId>& k) {
-                BallPair<BurgersContact> c;
-                c.a = k.first;
-                c.b = k.second;
-                const double mu = std::min(w.springs_of(k.first).friction, w.springs_of(k.second).friction);
-                c.params = burgers_contact_params(w.burgers_contact.normal, w.burgers_contact.shear_ratio, mu);
-                return c;
-            });
+            w.burgers_contacts, ball_ball_keys(w), [](const BallPair<BurgersContact>& c) { return std::pair(c.a, c.b); },
+            [&](const std::pair<BallId, BallId>& k) { return fresh_burgers_contact(w, k); });
     }
 
     if (w.ball_wall_law) {

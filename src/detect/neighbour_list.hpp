@@ -21,6 +21,13 @@ std::vector<std::pair<BallId, BallId>> find_close_pairs(const std::vector<Ball>&
 bool detection_is_stale(const World& w);
 
 // Rebuild the ball-ball set of the scene's law (w.contacts or w.burgers_contacts) and w.wall_contacts, keeping the state of pairs that stay.
+// With Settings::bond_only the ball-ball set leaves out every bonded pair (theory.md §6.3).
 void update_neighbour_lists(World& w);
+
+// Settings::bond_only (theory.md §6.3): remove the bonded pairs from the ball-ball set (after
+// bonds were made), or add fresh contacts for pairs whose bonds just broke (sorted (a, b),
+// a < b; a pair already in the set is left as it is). Both mark the set's term lists stale.
+void drop_bonded_contacts(World& w);
+void add_fresh_contacts(World& w, const std::vector<std::pair<BallId, BallId>>& pairs);
 
 }  // namespace adem

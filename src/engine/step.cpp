@@ -194,23 +194,27 @@ void accumulate(World& w)
     }
 }
 
-// Broken bonds of a set, in set order: logged (theory.md §2.3, §6.3) and removed.
+// Broken bonds of a set, in set order: logged (theory.md §2.3, §6.3) and removed. Under
+// Settings::bond_only their pairs go on under the contact law from a fresh contact.
 template <class Law>
 void log_breakages(World& w, std::vector<BallPair<Law>>& bonds, PairSetScratch& scratch)
 {
     const std::vector<PairLoad>& loads = scratch.loads;
     scratch.terms.detection = -1;   // the set's keys change
+    std::vector<std::pair<BallId, BallId>> freed;
     std::size_t kept = 0;
     for (std::size_t k = 0; k < bonds.size(); ++k) {
         const auto& bond = bonds[k];
         if (const PairLoad& l = loads[k]; l.broken) {
             w.breakages.push_back({w.step, w.time, bond.a, bond.b, l.point, l.mode, l.sigma_max, l.tau_max});
+            if (w.settings.bond_only) freed.emplace_back(bond.a, bond.b);
             continue;
         }
         if (kept != k) bonds[kept] = bond;
         ++kept;
     }
     bonds.resize(kept);
+    if (!freed.empty()) add_fresh_contacts(w, freed);
 }
 
 double sign(double x) { return (x > 0.0) - (x < 0.0); }

@@ -128,6 +128,7 @@ template <> struct Fields<Settings> {
         f(pre + "blowup_factor", "-", s.blowup_factor);
         f(pre + "threads", "-", s.threads);
         f(pre + "shear_projected", "-", s.shear_projected, "linear contacts carry F_s by projection");
+        f(pre + "bond_only", "-", s.bond_only, "a bonded pair carries its bond alone (theory.md §6.3)");
     }
 };
 
@@ -686,7 +687,7 @@ struct ScalarReader {
         const std::string path = group + "/" + name;
         // Settings added after format 2 began: a file without one was made with its default
         // (the behaviour before it existed), which the record already holds.
-        static const char* const added_later[] = {"settings/shear_projected"};
+        static const char* const added_later[] = {"settings/shear_projected", "settings/bond_only"};
         if (std::find(std::begin(added_later), std::end(added_later), path) != std::end(added_later)
             && !h5::exists(r.root, path))
             return;

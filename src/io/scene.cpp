@@ -44,11 +44,11 @@ const std::vector<SceneTable>& scene_schema()
         {"contacts", {"ball_ball", "ball_wall", "burgers", "shear_carry"}},
         {"contacts.burgers", {"k_maxwell", "c_maxwell", "k_kelvin", "c_kelvin", "shear_ratio"}},
         {"bonds law=parallel_bond", {"law", "modulus", "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs",
-                                     "tensile_strength", "shear_strength"}},
+                                     "tensile_strength", "shear_strength", "coupling"}},
         {"bonds law=burgers_bond", {"law", "maxwell_modulus", "maxwell_viscosity", "kelvin_modulus", "kelvin_viscosity",
                                     "contact_k_maxwell", "contact_c_maxwell", "contact_k_kelvin", "contact_c_kelvin",
                                     "stiffness_ratio", "radius_multiplier", "gap_tolerance", "pairs", "tensile_strength",
-                                    "shear_strength"}},
+                                    "shear_strength", "coupling"}},
         {"bonds law=none", {"law"}},
         {"strength distribution=constant", {"distribution", "value"}},
         {"strength distribution=normal", {"distribution", "mean", "std"}},
@@ -669,6 +669,10 @@ bool read_laws(TomlReader& r, const toml::table& root, Scene& s, bool balls_comp
         spec.burgers = read_burgers_bond_input(r, *t);
     }
     spec.stiffness_ratio = r.number(*t, "bonds", "stiffness_ratio", true, "-", positive).value_or(0.0);
+    // What acts at a bonded pair that also overlaps (theory.md §6.3): the bond beside the
+    // ball-ball contact law (default), or the bond alone until it breaks.
+    if (auto v = r.choice(*t, "bonds", "coupling", false, {"bond_and_contact", "bond_only"}))
+        spec.bond_only = *v == "bond_only";
     spec.radius_multiplier = r.number(*t, "bonds", "radius_multiplier", true, "-", [](double l) {
         return l > 0.0 && l <= 1.0 ? std::string() : std::string("must be in (0, 1]");
     }).value_or(0.0);
@@ -1289,6 +1293,9 @@ at most 200 bytes (output.stem + "_" + test name too), not "." or "..", without 
                    over the bond's disk: every bond gets this normal channel, whatever its size); one
                    whole set of four, never the two; stiffness_ratio n_b [-] for springs and dashpots
                    both: radius_multiplier lambda in (0, 1] (R_bar = lambda min(R_a, R_b), seed Eq. 5),
+                   coupling = "bond_and_contact" (default: the ball-ball contact law acts beside the
+                   bond) | "bond_only" (the bond alone until it breaks, as a PFC contact model that
+                   replaces the linear one; theory.md §6.3),
                    gap_tolerance [m] (bond every pair with gap <= it) and/or pairs = [[a, b], ...],
                    tensile_strength, shear_strength = { distribution = "constant", value [Pa] }
                                                     | { distribution = "normal", mean [Pa], std [Pa] }

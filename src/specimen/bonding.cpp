@@ -57,6 +57,8 @@ void bond_pairs(World& w, const BondSpec& spec, const std::vector<std::pair<Ball
     }
     sort_unique(w.bonds);
     sort_unique(w.burgers_bonds);
+    w.settings.bond_only = spec.bond_only;
+    if (spec.bond_only) drop_bonded_contacts(w);   // theory.md §6.3
 }
 
 std::size_t bond_close_pairs(World& w, const BondSpec& spec, double gap_tolerance)

@@ -43,6 +43,8 @@ struct BondSpec {
     StrengthDistribution tensile;     // sigma_c [Pa]
     StrengthDistribution shear;       // tau_c [Pa]
     std::uint64_t seed = 1;           // strength draws
+    bool bond_only = false;           // the bond replaces the pair's contact law until it breaks
+                                      // (theory.md §6.3; sets Settings::bond_only)
 };
 
 // The per-area fibre constants of a Burger's bond between balls of radii r_a, r_b [m]

@@ -58,6 +58,8 @@ struct Settings {
     double blowup_factor = 1.0e4;     // stop when E_kin + E_stored > factor x energy budget
     int threads = 1;                  // threads of the step's loops; results do not depend on it
     bool shear_projected = false;     // linear contacts carry F_s by projection, not rotation (theory.md §0.4)
+    bool bond_only = false;           // a bonded pair carries its bond alone; its ball-ball contact starts
+                                      // when the bond breaks (theory.md §6.3; the bond spec sets it)
 };
 
 // Loops of a step over more items than this (pairs of a set, balls, clumps) run on

@@ -223,6 +223,7 @@ kelvin_modulus = 1.0e8
 kelvin_viscosity = 1.0e5
 stiffness_ratio = 2.5
 radius_multiplier = 0.5
+coupling = "bond_only"
 gap_tolerance = 1.0e-5
 tensile_strength = { distribution = "normal", mean = 1.0e6, std = 1.0e5 }
 shear_strength = { distribution = "weibull", shape = 5.0, scale = 1.0e6 }
@@ -311,10 +312,20 @@ std::string with_per_contact_constants(const std::string& burgers_scene)
     return text_of(t);
 }
 
+// A bonded scene whose bonds replace the ball-ball contact law (theory.md §6.3), for that key.
+std::string with_bond_only(const std::string& bonded_scene)
+{
+    toml::table t = toml::parse(bonded_scene);
+    t["bonds"].as_table()->insert("coupling", "bond_only");
+    return text_of(t);
+}
+
 TEST(InputFuzz, TheBaseScenesAreValid)
 {
     const std::string rate = read_input_file(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
-    for (const std::string& text : {every_key, every_lab_key, start_scene(), with_per_contact_constants(rate)}) {
+    const std::string stretch = read_input_file(test::source_path("verification/scenes/two_ball_stretch.toml"));
+    for (const std::string& text :
+         {every_key, every_lab_key, start_scene(), with_per_contact_constants(rate), with_bond_only(stretch)}) {
         const Outcome o = check_text(text);
         EXPECT_TRUE(o.accepted) << o.other << (o.problems.empty() ? "" : o.problems[0].field + ": " + o.problems[0].allowed)
                                 << "\n" << text.substr(0, 80);
@@ -335,6 +346,8 @@ std::vector<std::pair<std::string, std::string>> fuzzed_scenes()
     scenes.emplace_back("dense_graded with clumps", with_clumps(scenes.back().second));
     const std::string rate = read_input_file(test::source_path("verification/scenes/two_ball_burgers_rate.toml"));
     scenes.emplace_back("two_ball_burgers_rate with per-contact constants", with_per_contact_constants(rate));
+    scenes.emplace_back("two_ball_stretch with coupling = bond_only",
+                        with_bond_only(read_input_file(test::source_path("verification/scenes/two_ball_stretch.toml"))));
     return scenes;
 }
 
