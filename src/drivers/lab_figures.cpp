@@ -2,6 +2,7 @@
 #include "drivers/lab_figures.hpp"
 
 #include "io/csv.hpp"
+#include "lab/lab_tests.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,16 +19,38 @@ PlotSpec lab_test_figure(const Scene& s, const LabTest& test, const std::vector<
     p.note = time_scaling_note(s.time_scale);
     p.y_scale = 1e-6;
     if (test.kind == LabTest::Kind::uniaxial) {
+        // Two panels: the stress and the radial strain, each against the axial strain, with the
+        // values the summary reports written in their titles (theory.md §11.3).
         p.title = s.name + ": uniaxial test at " + format_number(test.uniaxial.strain_rate) + " /s";
-        p.x_label = "strain [-] (axial; radial plotted negative)";
-        p.y_label = axis_label(quantity_of("axial_stress"), p.y_scale);
-        PlotSeries load{"axial strain, loading", {}}, unload{"axial strain, unloading", {}};
-        PlotSeries radial{"radial strain (plotted negative)", {}};
+        const LoadingFit fit = loading_fit(records, test.uniaxial.fit_fraction);
+        const double nu_initial = loading_fit(records, 0.1).poisson_ratio;
+        const auto fixed = [](double v, int digits) {
+            std::ostringstream o;
+            o.setf(std::ios::fixed);
+            o.precision(digits);
+            o << v;
+            return o.str();
+        };
+        const std::string window = format_number(100.0 * test.uniaxial.fit_fraction) + " %";
+        PlotSpec stress, radial;
+        stress.title = "axial stress";
+        stress.note = "E = " + fixed(fit.youngs_modulus * 1e-6, 1) + " MPa (fit to " + window + " of the peak)";
+        radial.title = "radial strain";
+        radial.note = "nu = " + fixed(nu_initial, 3) + " (first 10 % of the peak), " + fixed(fit.poisson_ratio, 3) +
+                      " (fit to " + window + "), " + fixed(poisson_secant(records), 3) + " (secant at the peak)";
+        stress.x_label = radial.x_label = axis_label(quantity_of("axial_strain"));
+        stress.y_scale = 1e-6;
+        stress.y_label = axis_label(quantity_of("axial_stress"), stress.y_scale);
+        radial.y_label = axis_label(quantity_of("radial_strain")) + " (expansion positive)";
+        PlotSeries load{"loading", {}}, unload{"unloading", {}}, r_load{"loading", {}}, r_unload{"unloading", {}};
         for (const LabRecord& r : records) {
             (r.phase == 0 ? load : unload).points.emplace_back(r.axial_strain, r.stress);
-            radial.points.emplace_back(-r.radial_strain, r.stress);
+            (r.phase == 0 ? r_load : r_unload).points.emplace_back(r.axial_strain, r.radial_strain);
         }
-        p.series = {load, unload, radial};
+        stress.series = {load, unload};
+        radial.series = {r_load, r_unload};
+        stress.width_share = radial.width_share = 700.0 / 900.0;
+        p.panels = {stress, radial};
     } else {
         p.title = s.name + ": creep at " + format_number(test.creep.stress * 1e-3) + " kPa";
         p.x_scale = 1e3;

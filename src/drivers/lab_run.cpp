@@ -194,6 +194,8 @@ LabRunSummary run_lab_scene(Scene& s, const RunOptions& options, const SpecimenH
             records = r.records;
             rows.push_back({t, "youngs_modulus", r.youngs_modulus, "Pa"});
             rows.push_back({t, "poisson_ratio", r.poisson_ratio, "-"});
+            rows.push_back({t, "poisson_ratio_initial", r.poisson_ratio_initial, "-"});
+            rows.push_back({t, "poisson_ratio_secant", r.poisson_ratio_secant, "-"});
             rows.push_back({t, "fit_points", r.fit_points, "-"});
             rows.push_back({t, "peak_stress", r.peak_stress, "Pa"});
             rows.push_back({t, "strain_at_peak", r.strain_at_peak, "-"});

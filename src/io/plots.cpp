@@ -101,6 +101,7 @@ Frame frame_of(const PlotSpec& spec)
 
 bool has_data(const PlotSpec& spec)
 {
+    if (!spec.panels.empty()) return std::any_of(spec.panels.begin(), spec.panels.end(), [](const PlotSpec& p) { return has_data(p); });
     return std::any_of(spec.series.begin(), spec.series.end(), [](const PlotSeries& s) { return !s.points.empty(); });
 }
 
@@ -114,7 +115,7 @@ std::string legend_position(const PlotSpec& spec)
     std::size_t longest = 0, lines = 0;
     for (const PlotSeries& s : spec.series)
         if (!s.points.empty()) longest = std::max(longest, s.title.size()), ++lines;
-    const double w = std::min(1.0, static_cast<double>(longest + key_sample_chars) * char_px / plot_width_px);
+    const double w = std::min(1.0, static_cast<double>(longest + key_sample_chars) * char_px / (plot_width_px * spec.width_share));
     const double h = std::min(1.0, (static_cast<double>(lines) + 1.0) * key_line_px / plot_height_px);
     struct Corner {
         const char* name;
@@ -144,13 +145,12 @@ std::string legend_position(const PlotSpec& spec)
     return "below";
 }
 
-std::string gnuplot_script(const PlotSpec& spec, const std::filesystem::path& output)
+namespace {
+
+// One plot's commands, from its title to its data (gnuplot_script's body; a panel's in a multiplot).
+void plot_commands(std::ostringstream& g, const PlotSpec& spec)
 {
     const bool categorical = !spec.x_categories.empty();
-    std::ostringstream g;
-    g << "set encoding utf8\n";
-    g << "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\n";
-    g << "set output " << quoted(output.string()) << "\n";
     g << "set title " << quoted(spec.note.empty() ? spec.title : spec.title + "\\n" + spec.note) << "\n";
     g << "set xlabel " << quoted(spec.x_label) << "\nset ylabel " << quoted(spec.y_label) << "\n";
     g << "set grid\n";
@@ -216,6 +216,31 @@ std::string gnuplot_script(const PlotSpec& spec, const std::filesystem::path& ou
             g << '\n';
         }
         g << "e\n";
+    }
+}
+
+}  // namespace
+
+std::string gnuplot_script(const PlotSpec& spec, const std::filesystem::path& output)
+{
+    std::ostringstream g;
+    g << "set encoding utf8\n";
+    if (spec.panels.empty()) {
+        g << "set terminal pngcairo size 900,600 font 'sans,11' noenhanced\n";
+        g << "set output " << quoted(output.string()) << "\n";
+        plot_commands(g, spec);
+    } else {   // side by side, each panel about 700 px wide; every setting a panel makes is reset before the next
+        g << "set terminal pngcairo size " << 700 * spec.panels.size() << ",640 font 'sans,11' noenhanced\n";
+        g << "set output " << quoted(output.string()) << "\n";
+        g << "set multiplot layout 1," << spec.panels.size() << " title "
+          << quoted(spec.note.empty() ? spec.title : spec.title + "\\n" + spec.note) << "\n";
+        for (const PlotSpec& panel : spec.panels) {
+            if (!panel.panels.empty()) throw std::invalid_argument("figure '" + spec.title + "': a panel holds panels");
+            g << "unset logscale\nset format x '% h'\nset format y '% h'\nset xtics autofreq\nset mxtics default\n"
+                 "set mytics default\nset bmargin\n";
+            plot_commands(g, panel);
+        }
+        g << "unset multiplot\n";
     }
     g << "set output\n";
     return g.str();
@@ -288,6 +313,8 @@ const std::map<std::string, Quantity>& quantity_table()
         {"test.duration", {"creep hold time", "s"}},
         {"youngs_modulus", {"Young's modulus E", "Pa"}},
         {"poisson_ratio", {"Poisson's ratio nu", "-"}},
+        {"poisson_ratio_initial", {"Poisson's ratio nu, first 10 % of the peak", "-"}},
+        {"poisson_ratio_secant", {"secant Poisson's ratio nu at the peak", "-"}},
         {"peak_stress", {"peak axial stress", "Pa"}},
         {"strain_at_peak", {"axial strain at the peak", "-"}},
         {"strain_at_end", {"axial strain at the end of the hold", "-"}},

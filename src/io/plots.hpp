@@ -38,6 +38,10 @@ struct PlotSpec {
     // gnuplot's legend position ("top left", "below", "off" ...); "auto" picks a corner the data
     // leave free, or below the plot when every corner has data (legend_position()).
     std::string key = "auto";
+    // Non-empty: the figure is these panels side by side, each with its own title, axes, series
+    // and legend; this spec gives the figure's title and note only (its own series are not drawn).
+    std::vector<PlotSpec> panels = {};
+    double width_share = 1.0;   // a panel's width as a share of a one-panel figure's (legend fitting) [-]
 };
 
 // The legend position "auto" resolves to for this figure: the first of top left, top right,

@@ -154,29 +154,66 @@ UniaxialResult run_uniaxial(World& w, const UniaxialSpec& spec, std::ostream* pr
             out.peak_stress = r.stress;
             out.strain_at_peak = r.axial_strain;
         }
-    // The specimen starts at the seating stress sigma_0 the platens held after preparation:
-    // the window is sigma_0 + fit_fraction (peak - sigma_0).
-    const double sigma_0 = out.records.front().stress;
-    std::vector<double> ea, sa, er;
     for (const LabRecord& r : out.records) {
         if (r.phase != 0) continue;
-        if (r.stress <= sigma_0 + spec.fit_fraction * (out.peak_stress - sigma_0) && r.axial_strain <= out.strain_at_peak) {
-            ea.push_back(r.axial_strain);
-            sa.push_back(r.stress);
-            er.push_back(r.radial_strain);
-        }
         if (r.axial_strain > 0.1 * spec.target_strain && r.work > 0.0)
             out.max_kinetic_to_work = std::max(out.max_kinetic_to_work, r.kinetic / r.work);
         if (out.peak_stress > 0.0)
             out.platen_imbalance = std::max(out.platen_imbalance, std::abs(r.stress_top - r.stress_bottom) / out.peak_stress);
     }
-    out.fit_points = static_cast<double>(ea.size());
-    if (ea.size() >= 2) {
-        out.youngs_modulus = fitted_slope(ea, sa);
-        out.poisson_ratio = fitted_slope(ea, er);   // compression-positive eps_a, expansion-positive eps_r
-    }
+    // The specimen starts at the seating stress sigma_0 the platens held after preparation:
+    // the window is sigma_0 + fit_fraction (peak - sigma_0).
+    const LoadingFit fit = loading_fit(out.records, spec.fit_fraction);
+    out.fit_points = static_cast<double>(fit.points);
+    out.youngs_modulus = fit.youngs_modulus;
+    out.poisson_ratio = fit.poisson_ratio;   // compression-positive eps_a, expansion-positive eps_r
+    out.poisson_ratio_initial = loading_fit(out.records, 0.1).poisson_ratio;
+    out.poisson_ratio_secant = poisson_secant(out.records);
     count_modes(w, out.broken_tension, out.broken_shear);
     return out;
+}
+
+namespace {
+
+// The loading record at the peak stress (the first of equal ones), or nullptr.
+const LabRecord* peak_record(const std::vector<LabRecord>& records)
+{
+    const LabRecord* peak = nullptr;
+    for (const LabRecord& r : records)
+        if (r.phase == 0 && (!peak || r.stress > peak->stress)) peak = &r;
+    return peak;
+}
+
+}  // namespace
+
+LoadingFit loading_fit(const std::vector<LabRecord>& records, double fraction)
+{
+    LoadingFit out;
+    const LabRecord* peak = peak_record(records);
+    if (!peak) return out;
+    const double sigma_0 = records.front().stress;
+    std::vector<double> ea, sa, er;
+    for (const LabRecord& r : records)
+        if (r.phase == 0 && r.stress <= sigma_0 + fraction * (peak->stress - sigma_0)
+            && r.axial_strain <= peak->axial_strain) {
+            ea.push_back(r.axial_strain);
+            sa.push_back(r.stress);
+            er.push_back(r.radial_strain);
+        }
+    out.points = ea.size();
+    if (ea.size() >= 2) {
+        out.youngs_modulus = fitted_slope(ea, sa);
+        out.poisson_ratio = fitted_slope(ea, er);
+    }
+    return out;
+}
+
+double poisson_secant(const std::vector<LabRecord>& records)
+{
+    const LabRecord* peak = peak_record(records);
+    if (!peak) return 0.0;
+    const double d_axial = peak->axial_strain - records.front().axial_strain;
+    return d_axial != 0.0 ? (peak->radial_strain - records.front().radial_strain) / d_axial : 0.0;
 }
 
 CreepResult run_creep(World& w, const CreepSpec& spec, std::ostream* progress, const WorldObserver& after_step)

@@ -64,7 +64,9 @@ struct UniaxialSpec {
 struct UniaxialResult {
     std::vector<LabRecord> records;
     double youngs_modulus = 0.0;        // [Pa]
-    double poisson_ratio = 0.0;         // [-]
+    double poisson_ratio = 0.0;         // slope of eps_r on eps_a in the fit window [-]
+    double poisson_ratio_initial = 0.0; // the same slope over the first 10 % of the peak (theory.md §11.3) [-]
+    double poisson_ratio_secant = 0.0;  // eps_r / eps_a at the peak, from the start of the test [-]
     double fit_points = 0.0;            // records in the fit [-]
     double peak_stress = 0.0;           // [Pa]
     double strain_at_peak = 0.0;        // [-]
@@ -137,5 +139,17 @@ void retarget(std::vector<WallServo>& servos, const ScheduledChange& c, double d
 
 // Least-squares line y = c0 + c1 x (GSL); returns c1.
 double fitted_slope(const std::vector<double>& x, const std::vector<double>& y);
+
+// E and nu of a constant-rate test's loading records (phase 0), theory.md §11.3: the slopes of
+// sigma and eps_r on eps_a over the records up to the strain at the peak with sigma <= sigma_0 +
+// fraction (peak - sigma_0), sigma_0 the first record's stress (zeros when fewer than two
+// records qualify); and the secant nu (eps_r / eps_a at the peak, counted from the first record).
+struct LoadingFit {
+    double youngs_modulus = 0.0;   // [Pa]
+    double poisson_ratio = 0.0;    // [-]
+    std::size_t points = 0;        // records in the window
+};
+LoadingFit loading_fit(const std::vector<LabRecord>& records, double fraction);
+double poisson_secant(const std::vector<LabRecord>& records);
 
 }  // namespace adem

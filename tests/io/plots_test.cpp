@@ -141,17 +141,63 @@ TEST(Plots, LegendGoesWhereTheDataAreNot)
     EXPECT_EQ(legend_position(p), "below");     // every corner holds data
     EXPECT_NE(gnuplot_script(p, "out.png").find("set key below center horizontal box opaque\nset bmargin 5\n"),
               std::string::npos);   // one legend row under the x label
-    // the main job's uniaxial figure: the radial curve (negative strain) rises to the top left
+    // the main job's uniaxial figure, two panels: a radial strain that falls while the stress
+    // rises takes the top left of its panel, and each panel's legend goes elsewhere
     const Scene s = read_scene(test::source_path("paper/scenes/dense_graded.toml").string());
     std::vector<LabRecord> rec;
     for (int k = 0; k <= 100; ++k) {
         LabRecord r;
         r.axial_strain = 0.005 * k / 100.0;
-        r.radial_strain = 0.02 * k / 100.0;
+        r.radial_strain = 0.02 * (1.0 - k / 100.0);
         r.stress = 1.5e6 * k / 100.0;
         rec.push_back(r);
     }
-    EXPECT_NE(legend_position(lab_test_figure(s, s.tests.at(0), rec)), "top left");
+    const PlotSpec fig = lab_test_figure(s, s.tests.at(0), rec);
+    ASSERT_EQ(fig.panels.size(), 2u);
+    EXPECT_EQ(legend_position(fig.panels[0]), "top left");    // the stress rises along the diagonal
+    EXPECT_EQ(legend_position(fig.panels[1]), "top right");   // the radial strain falls from the top left
+}
+
+// The uniaxial figure (issue 13): the stress and the radial strain on panels of their own, each
+// against the axial strain with loading and unloading apart, and E and the three nu of the
+// summary (theory.md §11.3) written on them. Records: E = 300 MPa from a seating stress of
+// 10 kPa, nu = 0.25 to the peak, then an unloading whose radial strain still grows.
+TEST(Plots, UniaxialFigureShowsTheRadialStrainOnItsOwnPanelWithEAndNu)
+{
+    const Scene s = read_scene(test::source_path("paper/scenes/dense_graded.toml").string());
+    std::vector<LabRecord> rec;
+    for (int k = 0; k <= 100; ++k) {
+        LabRecord r;
+        r.axial_strain = 0.005 * k / 100.0;
+        r.radial_strain = 0.25 * r.axial_strain;
+        r.stress = 1.0e4 + 3.0e8 * r.axial_strain;
+        rec.push_back(r);
+    }
+    for (int k = 1; k <= 40; ++k) {
+        LabRecord r = rec.back();
+        r.phase = 1;
+        r.axial_strain -= 0.0001 * k;
+        r.radial_strain += 0.0002 * k;
+        r.stress -= 3.0e4 * k;
+        rec.push_back(r);
+    }
+    const PlotSpec fig = lab_test_figure(s, s.tests.at(0), rec);
+    ASSERT_EQ(fig.panels.size(), 2u);
+    const PlotSpec& stress = fig.panels[0];
+    const PlotSpec& radial = fig.panels[1];
+    ASSERT_EQ(stress.series.size(), 2u);
+    ASSERT_EQ(radial.series.size(), 2u);
+    EXPECT_EQ(stress.series[0].points.size(), 101u);   // loading
+    EXPECT_EQ(radial.series[1].points.size(), 40u);    // unloading, on the radial panel
+    EXPECT_DOUBLE_EQ(radial.series[1].points.back().second, rec.back().radial_strain);
+    EXPECT_NE(stress.note.find("E = 300.0 MPa"), std::string::npos) << stress.note;
+    EXPECT_NE(radial.note.find("nu = 0.250 (first 10 % of the peak), 0.250 (fit to 40 %), 0.250 (secant at the peak)"),
+              std::string::npos)
+        << radial.note;
+    const std::string g = gnuplot_script(fig, "out.png");
+    EXPECT_NE(g.find("set multiplot layout 1,2"), std::string::npos) << g;
+    EXPECT_NE(g.find(fig.note), std::string::npos);
+    EXPECT_NE(g.find("unset multiplot"), std::string::npos);
 }
 
 TEST(Plots, AFigureWithoutAPointIsNotWritten)

@@ -187,6 +187,41 @@ TEST(LabVoigt, ElasticSpecimenFollowsTheTrendsAndStaysBelowTheBound)
     EXPECT_LT(nu[1], nu[2]);
 }
 
+// Poisson's ratio three ways (theory.md §11.3) on synthetic loading records: the specimen
+// starts at a seating stress, stiffens nothing, and dilates with nu_1 = 0.2 up to eps_1 and
+// nu_2 = 0.6 beyond (a specimen whose lateral response grows as bonds break), then unloads.
+// The initial slope (first 10 % of the peak, all below eps_1) is nu_1; the secant at the peak is
+// (nu_1 eps_1 + nu_2 (eps_p - eps_1)) / eps_p; the unloading records count for neither.
+// Tolerance 1e-12: least squares of exactly collinear points (E: 1e-6, a slope of 1e9 Pa through
+// stresses offset by the seating stress, rounded at 1e-16 of 1e4 Pa over strains of 1e-5).
+TEST(LabUniaxial, PoissonRatioInitialSlopeAndSecantOfKnownRecords)
+{
+    const double e_mod = 1.0e9, sigma_s = 1.0e4, nu_1 = 0.2, nu_2 = 0.6, eps_1 = 1.0e-3, eps_p = 5.0e-3;
+    std::vector<LabRecord> records;
+    const auto radial = [&](double e) { return e <= eps_1 ? nu_1 * e : nu_1 * eps_1 + nu_2 * (e - eps_1); };
+    for (int k = 0; k <= 100; ++k) {
+        LabRecord r;
+        r.axial_strain = eps_p * k / 100.0;
+        r.radial_strain = radial(r.axial_strain);
+        r.stress = sigma_s + e_mod * r.axial_strain;
+        records.push_back(r);
+    }
+    for (int k = 1; k <= 50; ++k) {   // unloading, laterally growing: must not count
+        LabRecord r;
+        r.phase = 1;
+        r.axial_strain = eps_p * (1.0 - k / 100.0);
+        r.radial_strain = radial(eps_p) + 1.0e-3 * k;
+        r.stress = sigma_s + e_mod * (eps_p - r.axial_strain) * 0.1;
+        records.push_back(r);
+    }
+    EXPECT_NEAR(loading_fit(records, 0.1).poisson_ratio, nu_1, 1.0e-12);
+    EXPECT_NEAR(loading_fit(records, 0.1).youngs_modulus, e_mod, 1.0e-6 * e_mod);
+    const double secant = (nu_1 * eps_1 + nu_2 * (eps_p - eps_1)) / eps_p;
+    EXPECT_NEAR(poisson_secant(records), secant, 1.0e-12);
+    EXPECT_GT(loading_fit(records, 0.4).poisson_ratio, nu_1);   // the 40 % window reaches past eps_1
+    EXPECT_LT(loading_fit(records, 0.4).poisson_ratio, nu_2);
+}
+
 TEST(LabUniaxial, PlatensBalanceAtAQuasiStaticRate)
 {
     // The specimen's net force is its mass times the acceleration of its centre, about 0 with
