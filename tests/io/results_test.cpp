@@ -375,8 +375,12 @@ TEST(OutputSnapshot, WallSurfacesLieOnTheWallsCoverTheBallsAndFaceThem)
                 const Vec3 rel = s.wall_vertex[i] - x.point;
                 EXPECT_NEAR((rel - rel.dot(x.direction) * x.direction).norm(), x.radius, 1e-15);
                 for (const Vec3& c : s.position) {   // spans the balls' height
-                    if (i == v[0]) EXPECT_LE(rel.dot(x.direction), (c - x.point).dot(x.direction) - r);
-                    if (i == v[1]) EXPECT_GE(rel.dot(x.direction), (c - x.point).dot(x.direction) + r);
+                    if (i == v[0]) {
+                        EXPECT_LE(rel.dot(x.direction), (c - x.point).dot(x.direction) - r);
+                    }
+                    if (i == v[1]) {
+                        EXPECT_GE(rel.dot(x.direction), (c - x.point).dot(x.direction) + r);
+                    }
                 }
             }
             Vec3 inward = x.point - centre;
