@@ -117,7 +117,6 @@ std::vector<Pair> merge_pairs(const std::vector<Pair>& old, const std::vector<Ke
     return out;
 }
 
-
 // Whether (a, b) is an intact bond of either set (both sorted by (a, b)).
 bool bonded(const World& w, const std::pair<BallId, BallId>& k)
 {
