@@ -26,6 +26,7 @@ struct Pulled {
     World w;
     double k_n = 0.0;   // the linear contact's k_n [N/m]
     double k_b = 0.0;   // the bond's K_n = k_bar_n A [N/m]
+    std::size_t contacts_after_bonding = 0;   // the contact set right after bond_pairs, before any rebuild
 };
 
 Pulled bonded_overlapping_pair(bool bond_only)
@@ -41,6 +42,7 @@ Pulled bonded_overlapping_pair(bool bond_only)
     p.w.settings.dt_fixed = 1.0e-7;   // 2.5e-9 m per step: the break after about 2000 steps
     prepare(p.w);   // the contact set of the overlapping pair, before the bond is made
     bond_pairs(p.w, spec, {{0, 1}});
+    p.contacts_after_bonding = p.w.contacts.size();
     p.k_b = ParallelBond::stiffness(p.w.bonds[0].params).normal;
     const double area = p.w.bonds[0].params.area;
     p.w.bonds[0].params.sigma_c = 0.5 * p.k_b * overlap0 / area;
@@ -53,6 +55,7 @@ void pull_until_broken_and_check(bool bond_only)
 {
     Pulled p = bonded_overlapping_pair(bond_only);
     World& w = p.w;
+    EXPECT_EQ(p.contacts_after_bonding, bond_only ? 0u : 1u) << "bonding takes the pair out of the set under bond_only";
     EXPECT_EQ(w.contacts.empty(), bond_only) << "a bonded pair is in the contact set only beside its bond";
     int intact_steps = 0, after_steps = 0;
     double worst_intact = 0.0, worst_after = 0.0;

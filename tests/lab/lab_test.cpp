@@ -198,7 +198,9 @@ TEST(LabUniaxial, PoissonRatioInitialSlopeAndSecantOfKnownRecords)
 {
     const double e_mod = 1.0e9, sigma_s = 1.0e4, nu_1 = 0.2, nu_2 = 0.6, eps_1 = 1.0e-3, eps_p = 5.0e-3;
     std::vector<LabRecord> records;
-    const auto radial = [&](double e) { return e <= eps_1 ? nu_1 * e : nu_1 * eps_1 + nu_2 * (e - eps_1); };
+    // the gauge reads r_0 at the start (a seated specimen), which the secant must count from
+    const double r_0 = 1.0e-4;
+    const auto radial = [&](double e) { return r_0 + (e <= eps_1 ? nu_1 * e : nu_1 * eps_1 + nu_2 * (e - eps_1)); };
     for (int k = 0; k <= 100; ++k) {
         LabRecord r;
         r.axial_strain = eps_p * k / 100.0;
